@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.22)
+project(vsim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(VSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(VSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED COMPONENTS ida nvecserial sunmatrixdense sunlinsoldense)
+find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Warnings on for our own targets only.
+add_library(vsim_warnings INTERFACE)
+target_compile_options(vsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion)
+
+add_subdirectory(core)
+add_subdirectory(tyres)
+add_subdirectory(controllers)
+add_subdirectory(vehicles)
+add_subdirectory(scenarios)
+add_subdirectory(render)
+add_subdirectory(app)
+
+if(VSIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(VSIM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

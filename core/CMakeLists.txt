@@ -1,0 +1,14 @@
+add_library(vsim_core
+  src/algorithms.cpp
+  src/dae.cpp
+  src/elements.cpp
+  src/model.cpp
+  src/outputs.cpp
+  src/signal.cpp
+  src/simulator.cpp)
+add_library(vsim::core ALIAS vsim_core)
+target_include_directories(vsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(vsim_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+          vsim_warnings)

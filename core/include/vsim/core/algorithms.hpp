@@ -1,0 +1,49 @@
+// Recursive multibody algorithms over (const Model&, Data&), after Featherstone, RBDA (2008).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "vsim/core/data.hpp"
+#include "vsim/core/model.hpp"
+
+namespace vsim::core {
+
+/// Positions and velocities of all bodies (RBDA Table 5.1, first loop without accelerations).
+void forward_kinematics(const Model& model, Data& data, const Eigen::VectorXd& q,
+                        const Eigen::VectorXd& v);
+
+/// Inverse dynamics by the recursive Newton-Euler algorithm (RBDA Table 5.1), with gravity as
+/// a base acceleration and the external forces data.f_ext. Needs forward_kinematics().
+/// Writes data.tau = M(q) qdd + C(q, v) - Q_ext.
+void rnea(const Model& model, Data& data, const Eigen::VectorXd& qdd);
+
+/// Joint-space mass matrix by the composite-rigid-body algorithm (RBDA Table 6.2) into data.M.
+/// Needs forward_kinematics() (only the X_up part).
+void crba(const Model& model, Data& data);
+
+/// World-frame motion subspace of every coordinate into data.S_world. Needs forward_kinematics().
+void update_motion_subspaces(const Model& model, Data& data);
+
+/// World position of a model point. Needs forward_kinematics().
+Vec3 point_position(const Model& model, const Data& data, int point);
+/// World position of a body-fixed location.
+Vec3 body_point_position(const Data& data, int body, const Vec3& local);
+/// World velocity of a body-fixed location. Needs forward_kinematics().
+Vec3 body_point_velocity(const Data& data, int body, const Vec3& local);
+
+/// 3 x nv Jacobian of the world velocity of the body-fixed point currently at p_world.
+/// Needs update_motion_subspaces().
+void point_jacobian(const Model& model, const Data& data, int body, const Vec3& p_world,
+                    Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> J);
+
+/// World acceleration of a body-fixed location for joint accelerations qdd (no gravity offset).
+/// Needs forward_kinematics().
+Vec3 body_point_acceleration(const Model& model, const Data& data, const Eigen::VectorXd& qdd,
+                             int body, const Vec3& local);
+
+/// Kinetic energy 1/2 v^T M v, summed over bodies. Needs forward_kinematics().
+double kinetic_energy(const Model& model, const Data& data);
+/// Gravitational potential energy -sum m g.p_com. Needs forward_kinematics().
+double gravity_potential_energy(const Model& model, const Data& data);
+
+}  // namespace vsim::core

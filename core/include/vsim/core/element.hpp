@@ -1,0 +1,61 @@
+// Force elements: everything that applies forces to bodies (struts, springs, loads, tyres).
+// An element may own continuous states x_e with explicit rates x_e' = f_e(q, v, x_e, u); the
+// DAE residual for them is x_e' - f_e.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "vsim/core/data.hpp"
+#include "vsim/core/model.hpp"
+
+namespace vsim::core {
+
+/// Where an element writes its Jacobian contributions. The DAE residual rows are
+/// [q' - v (nv rows); ID(q, v, v') - Q (nv rows); x' - f(x) (nx rows)], the columns
+/// [q, v, x]. Elements add -dQ/d(q, v, x) to the dynamics rows and -df/d(q, v, x) to their
+/// own state rows; the framework adds the mass matrix and the cj-terms.
+struct JacobianView {
+  Eigen::Ref<Eigen::MatrixXd> J;
+  int nv;
+  int x_offset;  ///< column/row of this element's first state in the DAE (2 nv + state_offset)
+};
+
+class ForceElement {
+ public:
+  explicit ForceElement(std::string name) : name_(std::move(name)) {}
+  virtual ~ForceElement() = default;
+
+  const std::string& name() const { return name_; }
+  virtual std::string_view type() const = 0;
+
+  virtual int num_states() const { return 0; }
+  virtual std::vector<std::string> state_names() const { return {}; }
+  /// Quantities this element can report as outputs, in the order evaluate() writes them.
+  virtual std::vector<std::string> quantity_names() const { return {}; }
+
+  /// Called once by Model::finalize(): resolve and check indices, compute nominal geometry.
+  virtual void finalize(const Model& model) = 0;
+
+  /// With data.pose and data.v current: adds spatial forces to data.f_ext, writes quantities to
+  /// `values` (size quantity_names()) and state rates to `xdot` (size num_states()).
+  virtual void evaluate(const Model& model, Data& data, const double* x, const Eigen::VectorXd& u,
+                        double* xdot, double* values) const = 0;
+
+  /// Adds this element's Jacobian terms (see JacobianView). data.S_world must be current.
+  virtual void add_jacobian(const Model& model, const Data& data, const double* x,
+                            const Eigen::VectorXd& u, JacobianView& jac) const = 0;
+
+  /// Stored energy of conservative parts (springs), for energy checks.
+  virtual double potential_energy(const Model&, const Data&, const double* /*x*/) const {
+    return 0.0;
+  }
+
+ private:
+  std::string name_;
+};
+
+}  // namespace vsim::core

@@ -1,0 +1,76 @@
+// Time integration of a MultibodyDae with SUNDIALS IDA (variable-order BDF, dense direct
+// linear solver, analytic Newton matrix). Input breakpoints (steps, table corners) are hit
+// exactly with IDASetStopTime, after which IDA is re-initialised with consistent rates.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "vsim/core/dae.hpp"
+#include "vsim/core/signal.hpp"
+
+namespace vsim::core {
+
+struct SolverOptions {
+  double rtol = 1e-6;
+  double atol = 1e-8;
+  double max_step = 0.0;      ///< 0: no limit
+  double initial_step = 0.0;  ///< 0: IDA's choice
+  int max_order = 5;
+  long max_steps = 1000000;   ///< per call of advance_to
+  bool analytic_jacobian = true;  ///< false: IDA's difference-quotient Jacobian
+};
+
+struct SolverStats {
+  long steps = 0, residual_evals = 0, jacobian_evals = 0, nonlinear_iterations = 0;
+  long nonlinear_failures = 0, error_test_failures = 0, reinitialisations = 0;
+  double last_step = 0.0;
+};
+
+class Simulator {
+ public:
+  Simulator(const Model& model, InputSchedule inputs, SolverOptions options);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  /// Starts at t0 from y0 = [q, v, x]; the rates are computed, not guessed.
+  void initialize(double t0, const Eigen::VectorXd& y0);
+  /// Integrates to t_out >= time(), through any breakpoints in between.
+  void advance_to(double t_out);
+
+  double time() const { return t_; }
+  const Eigen::VectorXd& y() const { return y_; }
+  /// Exact y' at the current (t, y) from the equations of motion (not IDA's interpolant).
+  const Eigen::VectorXd& rates();
+  /// Input values at the current time.
+  const Eigen::VectorXd& inputs() const { return u_; }
+  MultibodyDae& dae() { return dae_; }
+  const Model& model() const { return dae_.model(); }
+  SolverStats stats() const;
+
+  // Used by the IDA callbacks.
+  int residual_callback(double t, const double* y, const double* yp, double* res);
+  int jacobian_callback(double t, double cj, const double* y, double* J);
+
+ private:
+  void start_segment(double t);
+  void check(int flag, const char* where) const;
+  SolverStats current_stats() const;
+
+  MultibodyDae dae_;
+  InputSchedule schedule_;
+  SolverOptions options_;
+  struct Ida;
+  std::unique_ptr<Ida> ida_;
+  double t_ = 0.0, segment_end_ = 0.0;
+  Eigen::VectorXd y_, yp_, u_, u_cb_, rates_;
+  long reinits_ = 0;
+  SolverStats totals_;
+  std::string last_error_;
+  friend void ida_error_handler(int, const char*, const char*, char*, void*);
+};
+
+}  // namespace vsim::core

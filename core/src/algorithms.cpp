@@ -1,0 +1,169 @@
+#include "vsim/core/algorithms.hpp"
+
+namespace vsim::core {
+namespace {
+
+// Joint transform T_{joint frame, body} for coordinate value q (RBDA Table 4.1).
+Transform joint_transform(const Body& b, double q) {
+  switch (b.joint) {
+    case JointType::Revolute:
+      return {axis_rotation(b.axis, q), Vec3::Zero()};
+    case JointType::Prismatic:
+      return {Mat3::Identity(), b.axis * q};
+    case JointType::Fixed:
+      break;
+  }
+  return Transform::identity();
+}
+
+// Motion subspace S of a single-axis joint in body coordinates.
+Vec6 motion_subspace(const Body& b) {
+  Vec6 s = Vec6::Zero();
+  if (b.joint == JointType::Revolute) s.head<3>() = b.axis;
+  if (b.joint == JointType::Prismatic) s.tail<3>() = b.axis;
+  return s;
+}
+
+}  // namespace
+
+void forward_kinematics(const Model& model, Data& data, const Eigen::VectorXd& q,
+                        const Eigen::VectorXd& v) {
+  const auto n = model.bodies.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Body& b = model.bodies[i];
+    const double qi = b.dof >= 0 ? q[b.dof] : 0.0;
+    data.X_up[i] = b.X_tree * joint_transform(b, qi);
+    data.vJ[i] = b.dof >= 0 ? Vec6(motion_subspace(b) * v[b.dof]) : Vec6::Zero();
+    if (b.parent >= 0) {
+      data.pose[i] = data.pose[b.parent] * data.X_up[i];
+      data.v[i] = data.X_up[i].motion_to_child(data.v[b.parent]) + data.vJ[i];
+    } else {
+      data.pose[i] = data.X_up[i];
+      data.v[i] = data.vJ[i];
+    }
+  }
+}
+
+void rnea(const Model& model, Data& data, const Eigen::VectorXd& qdd) {
+  // RBDA Table 5.1: a_0 = -g, forward pass for accelerations and body forces, backward pass
+  // projecting forces onto the joint axes. External forces (world coordinates) are mapped to
+  // body coordinates with the force transform of T_{W,i}.
+  const int n = static_cast<int>(model.bodies.size());
+  Vec6 a0 = Vec6::Zero();
+  a0.tail<3>() = -model.gravity;
+  for (int i = 0; i < n; ++i) {
+    const Body& b = model.bodies[i];
+    const Vec6 a_parent = b.parent >= 0 ? data.a[b.parent] : a0;
+    Vec6 ai = data.X_up[i].motion_to_child(a_parent);
+    if (b.dof >= 0) ai += motion_subspace(b) * qdd[b.dof] + cross_motion(data.v[i], data.vJ[i]);
+    data.a[i] = ai;
+    const Vec6 Iv = b.I * data.v[i];
+    data.f[i] = b.I * ai + cross_force(data.v[i], Iv) - data.pose[i].force_to_child(data.f_ext[i]);
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    const Body& b = model.bodies[i];
+    if (b.dof >= 0) data.tau[b.dof] = motion_subspace(b).dot(data.f[i]);
+    if (b.parent >= 0) data.f[b.parent] += data.X_up[i].force_to_parent(data.f[i]);
+  }
+}
+
+void crba(const Model& model, Data& data) {
+  // RBDA Table 6.2.
+  const int n = static_cast<int>(model.bodies.size());
+  for (int i = 0; i < n; ++i) data.Ic[i] = model.bodies[i].I;
+  for (int i = n - 1; i >= 0; --i) {
+    const int p = model.bodies[i].parent;
+    if (p >= 0) {
+      const Mat6 X = data.X_up[i].motion_matrix();
+      data.Ic[p] += X.transpose() * data.Ic[i] * X;
+    }
+  }
+  data.M.setZero();
+  for (int i = 0; i < n; ++i) {
+    const Body& b = model.bodies[i];
+    if (b.dof < 0) continue;
+    Vec6 F = data.Ic[i] * motion_subspace(b);
+    data.M(b.dof, b.dof) = motion_subspace(b).dot(F);
+    int j = i;
+    while (model.bodies[j].parent >= 0) {
+      F = data.X_up[j].force_to_parent(F);
+      j = model.bodies[j].parent;
+      const Body& bj = model.bodies[j];
+      if (bj.dof >= 0) {
+        const double h = F.dot(motion_subspace(bj));
+        data.M(b.dof, bj.dof) = h;
+        data.M(bj.dof, b.dof) = h;
+      }
+    }
+  }
+}
+
+void update_motion_subspaces(const Model& model, Data& data) {
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+    const Body& b = model.bodies[i];
+    if (b.dof >= 0) data.S_world[b.dof] = data.pose[i].motion_to_parent(motion_subspace(b));
+  }
+}
+
+Vec3 point_position(const Model& model, const Data& data, int point) {
+  const Point& p = model.points[point];
+  return p.body >= 0 ? data.pose[p.body].apply(p.position) : p.position;
+}
+
+Vec3 body_point_position(const Data& data, int body, const Vec3& local) {
+  return body >= 0 ? data.pose[body].apply(local) : local;
+}
+
+Vec3 body_point_velocity(const Data& data, int body, const Vec3& local) {
+  if (body < 0) return Vec3::Zero();
+  const Vec6& v = data.v[body];
+  return data.pose[body].R * (v.tail<3>() + v.head<3>().cross(local));
+}
+
+void point_jacobian(const Model& model, const Data& data, int body, const Vec3& p_world,
+                    Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> J) {
+  J.setZero();
+  if (body < 0) return;
+  for (int dof : model.support(body)) {
+    const Vec6& s = data.S_world[dof];
+    J.col(dof) = s.tail<3>() + s.head<3>().cross(p_world);
+  }
+}
+
+Vec3 body_point_acceleration(const Model& model, const Data& data, const Eigen::VectorXd& qdd,
+                             int body, const Vec3& local) {
+  if (body < 0) return Vec3::Zero();
+  // Spatial accelerations without the gravity offset (RBDA eq. 5.7), then the classical
+  // acceleration of a body-fixed point: a_p = a_O + w x v_O + wd x c + w x (w x c) (RBDA 2.11).
+  std::vector<int> chain;
+  for (int b = body; b >= 0; b = model.bodies[b].parent) chain.push_back(b);
+  Vec6 a = Vec6::Zero();
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    const int i = *it;
+    const Body& b = model.bodies[i];
+    a = data.X_up[i].motion_to_child(a);
+    if (b.dof >= 0) a += motion_subspace(b) * qdd[b.dof] + cross_motion(data.v[i], data.vJ[i]);
+  }
+  const Vec3 w = data.v[body].head<3>(), vO = data.v[body].tail<3>();
+  const Vec3 wd = a.head<3>(), aO = a.tail<3>();
+  const Vec3 acc = aO + w.cross(vO) + wd.cross(local) + w.cross(w.cross(local));
+  return data.pose[body].R * acc;
+}
+
+double kinetic_energy(const Model& model, const Data& data) {
+  double T = 0.0;
+  for (std::size_t i = 0; i < model.bodies.size(); ++i)
+    T += 0.5 * data.v[i].dot(model.bodies[i].I * data.v[i]);
+  return T;
+}
+
+double gravity_potential_energy(const Model& model, const Data& data) {
+  double U = 0.0;
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+    const Body& b = model.bodies[i];
+    if (b.mass > 0) U -= b.mass * model.gravity.dot(data.pose[i].apply(b.com));
+  }
+  return U;
+}
+
+}  // namespace vsim::core

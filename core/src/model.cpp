@@ -1,0 +1,113 @@
+#include "vsim/core/model.hpp"
+
+#include <Eigen/Cholesky>
+
+#include "vsim/core/algorithms.hpp"
+#include "vsim/core/data.hpp"
+#include "vsim/core/element.hpp"
+
+namespace vsim::core {
+
+Model::~Model() = default;
+
+namespace {
+template <class Seq>
+int find_named(const Seq& seq, const std::string& n) {
+  for (std::size_t i = 0; i < seq.size(); ++i)
+    if (seq[i].name == n) return static_cast<int>(i);
+  return -1;
+}
+}  // namespace
+
+int Model::find_body(const std::string& n) const { return find_named(bodies, n); }
+int Model::find_point(const std::string& n) const { return find_named(points, n); }
+int Model::find_input(const std::string& n) const { return find_named(inputs, n); }
+int Model::find_output(const std::string& n) const { return find_named(outputs, n); }
+int Model::find_element(const std::string& n) const {
+  for (std::size_t i = 0; i < elements.size(); ++i)
+    if (elements[i]->name() == n) return static_cast<int>(i);
+  return -1;
+}
+int Model::find_dof(const std::string& n) const {
+  for (int d = 0; d < nv_; ++d)
+    if (bodies[dof_body_[d]].joint_name == n) return d;
+  return -1;
+}
+
+void Model::finalize() {
+  if (finalized_) throw Error("model '" + name + "' is already finalized");
+  nv_ = 0;
+  dof_body_.clear();
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    Body& b = bodies[i];
+    if (b.parent >= static_cast<int>(i))
+      throw Error("body '" + b.name + "' is listed before its parent");
+    if (b.joint != JointType::Fixed) {
+      if (b.axis.norm() < 1e-12) throw Error("joint '" + b.joint_name + "' has a zero axis");
+      b.axis.normalize();
+      b.dof = nv_++;
+      dof_body_.push_back(static_cast<int>(i));
+    } else {
+      b.dof = -1;
+    }
+    if (b.mass < 0) throw Error("body '" + b.name + "' has negative mass");
+    b.I = spatial_inertia(b.mass, b.com, b.inertia);
+  }
+  support_.assign(bodies.size(), {});
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    for (int j = static_cast<int>(i); j >= 0; j = bodies[j].parent)
+      if (bodies[j].dof >= 0) support_[i].push_back(bodies[j].dof);
+    std::reverse(support_[i].begin(), support_[i].end());
+  }
+  for (const Point& p : points)
+    if (p.body >= static_cast<int>(bodies.size()))
+      throw Error("point '" + p.name + "' refers to a missing body");
+  nx_ = 0;
+  state_offset_.clear();
+  for (auto& e : elements) {
+    state_offset_.push_back(nx_);
+    nx_ += e->num_states();
+  }
+  finalized_ = true;
+  for (auto& e : elements) e->finalize(*this);
+
+  // Every coordinate must move some mass, or M(q) is singular (MuJoCo's compiler checks the
+  // same at load). Test at the nominal configuration.
+  if (nv_ > 0) {
+    Data data(*this);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nv_);
+    forward_kinematics(*this, data, zero, zero);
+    crba(*this, data);
+    for (int d = 0; d < nv_; ++d)
+      if (!(data.M(d, d) > 0.0))
+        throw Error("coordinate '" + dof_name(d) +
+                    "' moves no mass (its joint carries only massless bodies); give a body "
+                    "below it a positive mass");
+    Eigen::LLT<Eigen::MatrixXd> llt(data.M);
+    if (llt.info() != Eigen::Success)
+      throw Error("the mass matrix of model '" + name +
+                  "' is singular at the nominal configuration: two coordinates describe the "
+                  "same motion");
+  }
+}
+
+Data::Data(const Model& model) {
+  const auto nb = model.bodies.size();
+  X_up.assign(nb, Transform::identity());
+  pose.assign(nb, Transform::identity());
+  v.assign(nb, Vec6::Zero());
+  vJ.assign(nb, Vec6::Zero());
+  a.assign(nb, Vec6::Zero());
+  f.assign(nb, Vec6::Zero());
+  f_ext.assign(nb, Vec6::Zero());
+  Ic.assign(nb, Mat6::Zero());
+  tau = Eigen::VectorXd::Zero(model.nv());
+  M = Eigen::MatrixXd::Zero(model.nv(), model.nv());
+  S_world.assign(model.nv(), Vec6::Zero());
+  element_values.resize(model.elements.size());
+  for (std::size_t e = 0; e < model.elements.size(); ++e)
+    element_values[e].assign(model.elements[e]->quantity_names().size(), 0.0);
+  u = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.inputs.size()));
+}
+
+}  // namespace vsim::core

@@ -1,0 +1,53 @@
+#include "vsim/core/outputs.hpp"
+
+#include "vsim/core/algorithms.hpp"
+
+namespace vsim::core {
+
+OutputEvaluator::OutputEvaluator(const Model& model, std::vector<int> selection)
+    : model_(model), selection_(std::move(selection)) {
+  for (int s : selection_)
+    if (s < 0 || s >= static_cast<int>(model.outputs.size()))
+      throw Error("output index " + std::to_string(s) + " out of range");
+  Data d(model);
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(model.nv());
+  forward_kinematics(model, d, z, z);
+  for (std::size_t p = 0; p < model.points.size(); ++p)
+    nominal_points_.push_back(point_position(model, d, static_cast<int>(p)));
+}
+
+void OutputEvaluator::evaluate(MultibodyDae& dae, const Eigen::VectorXd& y,
+                               const Eigen::VectorXd& yp, std::vector<double>& values) const {
+  const int nv = model_.nv();
+  const Data& data = dae.data();
+  values.resize(selection_.size());
+  Eigen::VectorXd qdd;
+  for (std::size_t k = 0; k < selection_.size(); ++k) {
+    const Output& o = model_.outputs[selection_[k]];
+    double v = 0.0;
+    switch (o.kind) {
+      case OutputKind::JointPosition: v = y[o.index]; break;
+      case OutputKind::JointVelocity: v = y[nv + o.index]; break;
+      case OutputKind::JointAcceleration: v = yp[nv + o.index]; break;
+      case OutputKind::PointPosition:
+        v = o.direction.dot(point_position(model_, data, o.index) - nominal_points_[o.index]);
+        break;
+      case OutputKind::PointVelocity: {
+        const Point& p = model_.points[o.index];
+        v = o.direction.dot(body_point_velocity(data, p.body, p.position));
+        break;
+      }
+      case OutputKind::PointAcceleration: {
+        const Point& p = model_.points[o.index];
+        if (qdd.size() == 0) qdd = yp.segment(nv, nv);
+        v = o.direction.dot(body_point_acceleration(model_, data, qdd, p.body, p.position));
+        break;
+      }
+      case OutputKind::ElementQuantity: v = data.element_values[o.index][o.quantity]; break;
+      case OutputKind::InputValue: v = data.u[o.index]; break;
+    }
+    values[k] = o.gain * v;
+  }
+}
+
+}  // namespace vsim::core

@@ -1,0 +1,202 @@
+#include "vsim/core/simulator.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <ida/ida.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+namespace vsim::core {
+
+struct Simulator::Ida {
+  SUNContext ctx = nullptr;
+  void* mem = nullptr;
+  N_Vector y = nullptr, yp = nullptr;
+  SUNMatrix A = nullptr;
+  SUNLinearSolver LS = nullptr;
+  ~Ida() {
+    if (mem) IDAFree(&mem);
+    if (LS) SUNLinSolFree(LS);
+    if (A) SUNMatDestroy(A);
+    if (y) N_VDestroy(y);
+    if (yp) N_VDestroy(yp);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+};
+
+namespace {
+
+int residual_fn(realtype t, N_Vector y, N_Vector yp, N_Vector r, void* user) {
+  return static_cast<Simulator*>(user)->residual_callback(t, N_VGetArrayPointer(y),
+                                                          N_VGetArrayPointer(yp),
+                                                          N_VGetArrayPointer(r));
+}
+
+int jacobian_fn(realtype t, realtype cj, N_Vector y, N_Vector, N_Vector, SUNMatrix J, void* user,
+                N_Vector, N_Vector, N_Vector) {
+  return static_cast<Simulator*>(user)->jacobian_callback(t, cj, N_VGetArrayPointer(y),
+                                                          SM_DATA_D(J));
+}
+
+}  // namespace
+
+void ida_error_handler(int, const char* module, const char* function, char* msg, void* user) {
+  auto* sim = static_cast<Simulator*>(user);
+  sim->last_error_ = std::string(module) + "/" + function + ": " + msg;
+}
+
+Simulator::Simulator(const Model& model, InputSchedule inputs, SolverOptions options)
+    : dae_(model), schedule_(std::move(inputs)), options_(options), ida_(std::make_unique<Ida>()) {
+  if (schedule_.size() != model.inputs.size())
+    throw Error("input schedule has " + std::to_string(schedule_.size()) + " signals, model has " +
+                std::to_string(model.inputs.size()) + " inputs");
+  if (!(options_.rtol > 0) || !(options_.atol > 0))
+    throw Error("solver tolerances rtol and atol must be positive");
+  const auto n = static_cast<sunindextype>(model.ny());
+  if (n == 0) throw Error("model '" + model.name + "' has no states to integrate");
+  check(SUNContext_Create(nullptr, &ida_->ctx), "SUNContext_Create");
+  ida_->y = N_VNew_Serial(n, ida_->ctx);
+  ida_->yp = N_VNew_Serial(n, ida_->ctx);
+  ida_->mem = IDACreate(ida_->ctx);
+  if (!ida_->y || !ida_->yp || !ida_->mem) throw Error("IDA: out of memory");
+  y_ = Eigen::VectorXd::Zero(n);
+  yp_ = Eigen::VectorXd::Zero(n);
+  rates_ = Eigen::VectorXd::Zero(n);
+}
+
+Simulator::~Simulator() = default;
+
+void Simulator::check(int flag, const char* where) const {
+  if (flag >= 0) return;
+  std::ostringstream os;
+  os << "solver failure in " << where << " at t = " << t_ << " s (flag " << flag;
+  if (ida_->mem) os << ", " << IDAGetReturnFlagName(flag);
+  os << ")";
+  if (!last_error_.empty()) os << ": " << last_error_;
+  throw Error(os.str());
+}
+
+int Simulator::residual_callback(double t, const double* y, const double* yp, double* res) {
+  schedule_.values(t, u_cb_);
+  dae_.residual(y, yp, u_cb_, res);
+  for (int i = 0; i < dae_.size(); ++i)
+    if (!std::isfinite(res[i])) return 1;  // recoverable: IDA cuts the step
+  return 0;
+}
+
+int Simulator::jacobian_callback(double t, double cj, const double* y, double* J) {
+  schedule_.values(t, u_cb_);
+  dae_.jacobian(y, u_cb_, cj, J);
+  return 0;
+}
+
+void Simulator::start_segment(double t) {
+  const auto bps = schedule_.breakpoints(t, std::numeric_limits<double>::infinity());
+  segment_end_ = bps.empty() ? std::numeric_limits<double>::infinity() : bps.front();
+  schedule_.begin_segment(t, segment_end_);
+  schedule_.values(t, u_);
+}
+
+void Simulator::initialize(double t0, const Eigen::VectorXd& y0) {
+  if (y0.size() != dae_.size())
+    throw Error("initial state has " + std::to_string(y0.size()) + " entries, the model needs " +
+                std::to_string(dae_.size()));
+  t_ = t0;
+  y_ = y0;
+  start_segment(t0);
+  dae_.consistent_rates(y_.data(), u_, yp_.data());
+  Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->y), y_.size()) = y_;
+  Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->yp), y_.size()) = yp_;
+  void* mem = ida_->mem;
+  check(IDASetErrHandlerFn(mem, ida_error_handler, this), "IDASetErrHandlerFn");
+  check(IDAInit(mem, residual_fn, t0, ida_->y, ida_->yp), "IDAInit");
+  check(IDASStolerances(mem, options_.rtol, options_.atol), "IDASStolerances");
+  check(IDASetUserData(mem, this), "IDASetUserData");
+  const auto n = static_cast<sunindextype>(y_.size());
+  ida_->A = SUNDenseMatrix(n, n, ida_->ctx);
+  ida_->LS = SUNLinSol_Dense(ida_->y, ida_->A, ida_->ctx);
+  if (!ida_->A || !ida_->LS) throw Error("IDA: out of memory for the dense linear solver");
+  check(IDASetLinearSolver(mem, ida_->LS, ida_->A), "IDASetLinearSolver");
+  if (options_.analytic_jacobian) check(IDASetJacFn(mem, jacobian_fn), "IDASetJacFn");
+  check(IDASetMaxNumSteps(mem, options_.max_steps), "IDASetMaxNumSteps");
+  check(IDASetMaxOrd(mem, options_.max_order), "IDASetMaxOrd");
+  if (options_.max_step > 0) check(IDASetMaxStep(mem, options_.max_step), "IDASetMaxStep");
+  if (options_.initial_step > 0) check(IDASetInitStep(mem, options_.initial_step), "IDASetInitStep");
+  if (std::isfinite(segment_end_)) check(IDASetStopTime(mem, segment_end_), "IDASetStopTime");
+}
+
+void Simulator::advance_to(double t_out) {
+  if (t_out < t_) throw Error("cannot integrate backwards");
+  void* mem = ida_->mem;
+  while (t_ < t_out) {
+    const bool hits_breakpoint = segment_end_ <= t_out;
+    const double target = hits_breakpoint ? segment_end_ : t_out;
+    double tret = t_;
+    last_error_.clear();
+    const int flag = IDASolve(mem, target, &tret, ida_->y, ida_->yp, IDA_NORMAL);
+    t_ = tret;
+    check(flag, "IDASolve");
+    y_ = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(ida_->y), y_.size());
+    if (hits_breakpoint && (flag == IDA_TSTOP_RETURN || tret >= segment_end_)) {
+      // Restart on the next input segment with rates consistent with the new inputs.
+      t_ = segment_end_;
+      start_segment(t_);
+      dae_.consistent_rates(y_.data(), u_, yp_.data());
+      Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->yp), y_.size()) = yp_;
+      totals_ = stats();
+      check(IDAReInit(mem, t_, ida_->y, ida_->yp), "IDAReInit");
+      // SUNDIALS 6.4 has no IDAClearStopTime: a stop time far away releases the old one.
+      check(IDASetStopTime(mem, std::isfinite(segment_end_) ? segment_end_ : 1e300),
+            "IDASetStopTime");
+      ++reinits_;
+    } else {
+      t_ = target;
+    }
+  }
+  schedule_.values(t_, u_);
+}
+
+const Eigen::VectorXd& Simulator::rates() {
+  schedule_.values(t_, u_);
+  dae_.consistent_rates(y_.data(), u_, rates_.data());
+  return rates_;
+}
+
+SolverStats Simulator::stats() const {
+  // IDAReInit zeroes IDA's counters; earlier segments are kept in totals_.
+  SolverStats s = current_stats();
+  s.steps += totals_.steps;
+  s.residual_evals += totals_.residual_evals;
+  s.jacobian_evals += totals_.jacobian_evals;
+  s.nonlinear_iterations += totals_.nonlinear_iterations;
+  s.nonlinear_failures += totals_.nonlinear_failures;
+  s.error_test_failures += totals_.error_test_failures;
+  s.reinitialisations = reinits_;
+  return s;
+}
+
+SolverStats Simulator::current_stats() const {
+  SolverStats s;
+  void* mem = ida_->mem;
+  long v = 0;
+  IDAGetNumSteps(mem, &v);
+  s.steps = v;
+  IDAGetNumResEvals(mem, &v);
+  s.residual_evals = v;
+  IDAGetNumJacEvals(mem, &v);
+  s.jacobian_evals = v;
+  IDAGetNumNonlinSolvIters(mem, &v);
+  s.nonlinear_iterations = v;
+  IDAGetNumNonlinSolvConvFails(mem, &v);
+  s.nonlinear_failures = v;
+  IDAGetNumErrTestFails(mem, &v);
+  s.error_test_failures = v;
+  IDAGetLastStep(mem, &s.last_step);
+  return s;
+}
+
+}  // namespace vsim::core

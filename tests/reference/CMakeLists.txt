@@ -1,0 +1,16 @@
+# Hand-derived linear reference models (spec M2, M4, M5) and their self-checks.
+add_library(vsim_reference STATIC linear_models.cpp)
+target_include_directories(vsim_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vsim_reference PUBLIC Eigen3::Eigen)
+target_compile_features(vsim_reference PUBLIC cxx_std_20)
+if(TARGET vsim_warnings)
+  target_link_libraries(vsim_reference PRIVATE vsim_warnings)
+endif()
+
+add_executable(test_reference test_reference.cpp)
+target_link_libraries(test_reference PRIVATE vsim_reference GTest::gtest_main)
+if(TARGET vsim_warnings)
+  target_link_libraries(test_reference PRIVATE vsim_warnings)
+endif()
+include(GoogleTest)
+gtest_discover_tests(test_reference)

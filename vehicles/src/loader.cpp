@@ -1,0 +1,718 @@
+#include <tinyxml2.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "vsim/core/elements.hpp"
+#include "vsim/vehicles/expression.hpp"
+#include "vsim/vehicles/vehicle.hpp"
+
+namespace vsim::vehicles {
+
+using core::Vec3;
+using tinyxml2::XMLElement;
+
+const Parameter* Vehicle::find_parameter(const std::string& name) const {
+  for (const auto& p : parameters)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+std::pair<std::string, std::string> parse_assignment(const std::string& text,
+                                                     const std::string& what) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw LoadError(what + " \"" + text + "\": expected name=value");
+  auto trim = [](std::string s) {
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
+    std::size_t b = 0;
+    while (b < s.size() && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
+    return s.substr(b);
+  };
+  return {trim(text.substr(0, eq)), trim(text.substr(eq + 1))};
+}
+
+namespace {
+
+constexpr const char* kPrefix = "vsim:";
+
+bool is_vsim(const XMLElement* e, const char* tag) {
+  return std::string(e->Name()) == std::string(kPrefix) + tag;
+}
+
+std::string describe(const XMLElement* e) {
+  std::string s = "<" + std::string(e->Name());
+  if (const char* n = e->Attribute("name")) s += " name=\"" + std::string(n) + "\"";
+  return s + ">";
+}
+
+// Reads attributes of one element with errors of the form
+//   FILE:LINE: <vsim:strut name="s">: attribute 'stiffness': expected ..., found "..."
+class Reader {
+ public:
+  Reader(const std::string& file, const XMLElement* e) : file_(file), e_(e) {}
+
+  [[noreturn]] void fail(const std::string& message) const {
+    throw LoadError(file_ + ":" + std::to_string(e_->GetLineNum()) + ": " + describe(e_) + ": " +
+                    message);
+  }
+  [[noreturn]] void fail_attr(const char* attr, const std::string& expected) const {
+    const char* v = e_->Attribute(attr);
+    fail("attribute '" + std::string(attr) + "': expected " + expected +
+         (v ? ", found \"" + std::string(v) + "\"" : ", but it is missing"));
+  }
+
+  bool has(const char* attr) const { return e_->Attribute(attr) != nullptr; }
+  std::string str(const char* attr) const {
+    const char* v = e_->Attribute(attr);
+    if (!v || !*v) fail_attr(attr, "a value");
+    return v;
+  }
+  std::string str(const char* attr, const std::string& dflt) const {
+    const char* v = e_->Attribute(attr);
+    return v ? std::string(v) : dflt;
+  }
+  double number(const char* attr) const {
+    if (!has(attr)) fail_attr(attr, "a number");
+    auto v = parse_number(e_->Attribute(attr));
+    if (!v) fail_attr(attr, "a number");
+    return *v;
+  }
+  double number(const char* attr, double dflt) const { return has(attr) ? number(attr) : dflt; }
+  double nonnegative(const char* attr, std::optional<double> dflt = std::nullopt) const {
+    if (!has(attr) && dflt) return *dflt;
+    const double v = number(attr);
+    if (v < 0) fail_attr(attr, "a non-negative number");
+    return v;
+  }
+  double positive(const char* attr, std::optional<double> dflt = std::nullopt) const {
+    if (!has(attr) && dflt) return *dflt;
+    const double v = number(attr);
+    if (!(v > 0)) fail_attr(attr, "a positive number");
+    return v;
+  }
+  Vec3 vec3(const char* attr, std::optional<Vec3> dflt = std::nullopt) const {
+    if (!has(attr)) {
+      if (dflt) return *dflt;
+      fail_attr(attr, "three numbers \"x y z\"");
+    }
+    std::istringstream is(e_->Attribute(attr));
+    std::string a, b, c, extra;
+    is >> a >> b >> c;
+    if (is >> extra || c.empty()) fail_attr(attr, "three numbers \"x y z\"");
+    auto x = parse_number(a), y = parse_number(b), z = parse_number(c);
+    if (!x || !y || !z) fail_attr(attr, "three numbers \"x y z\"");
+    return {*x, *y, *z};
+  }
+  Vec3 unit_vector(const char* attr, std::optional<Vec3> dflt = std::nullopt) const {
+    const Vec3 v = vec3(attr, dflt);
+    if (v.norm() < 1e-12) fail_attr(attr, "a non-zero direction");
+    return v.normalized();
+  }
+  bool boolean(const char* attr, bool dflt) const {
+    if (!has(attr)) return dflt;
+    const std::string v = e_->Attribute(attr);
+    if (v == "true" || v == "1") return true;
+    if (v == "false" || v == "0") return false;
+    fail_attr(attr, "true or false");
+  }
+  template <class Names>
+  [[noreturn]] void fail_name(const char* attr, const std::string& kind, const Names& known) const {
+    std::string list;
+    for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
+    fail_attr(attr, "the name of a declared " + kind + (list.empty() ? "" : " (one of: " + list + ")"));
+  }
+  int line() const { return e_->GetLineNum(); }
+
+ private:
+  const std::string& file_;
+  const XMLElement* e_;
+};
+
+// Captures urdfdom's console_bridge messages so they end up in our single error.
+class CaptureHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) {
+      if (!messages.empty()) messages += "; ";
+      messages += text;
+    }
+  }
+  std::string messages;
+};
+
+std::vector<const XMLElement*> children(const XMLElement* parent, const char* name = nullptr) {
+  std::vector<const XMLElement*> out;
+  for (auto* c = parent->FirstChildElement(name); c; c = c->NextSiblingElement(name))
+    out.push_back(c);
+  return out;
+}
+
+class Builder {
+ public:
+  Builder(std::string file, const LoadOptions& opts) : file_(std::move(file)), opts_(opts) {}
+
+  Vehicle build(const std::string& xml) {
+    tinyxml2::XMLDocument doc;
+    if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
+      throw LoadError(file_ + ":" + std::to_string(doc.ErrorLineNum()) +
+                      ": malformed XML: " + (doc.ErrorStr() ? doc.ErrorStr() : "parse error"));
+    XMLElement* robot = doc.RootElement();
+    if (!robot || std::string(robot->Name()) != "robot")
+      throw LoadError(file_ + ":" + std::to_string(robot ? robot->GetLineNum() : 1) +
+                      ": expected the root element <robot>");
+    vehicle_.file = file_;
+    vehicle_.model = std::make_unique<core::Model>();
+    core::Model& m = *vehicle_.model;
+    m.name = robot->Attribute("name") ? robot->Attribute("name") : "";
+    if (auto* d = robot->FirstChildElement("vsim:description"); d && d->GetText())
+      vehicle_.description = d->GetText();
+
+    read_parameters(robot);
+    substitute(robot);
+    validate_urdf(robot);
+    build_tree(robot, doc);
+    for (auto* e : children(robot)) {
+      if (is_vsim(e, "point")) read_point(e);
+      else if (is_vsim(e, "input")) read_input(e);
+    }
+    for (auto* e : children(robot)) {
+      if (is_vsim(e, "strut")) read_strut(e);
+      else if (is_vsim(e, "spring")) read_spring(e);
+      else if (is_vsim(e, "line_force")) read_line_force(e);
+      else if (is_vsim(e, "moment")) read_moment(e);
+      else if (is_vsim(e, "gravity")) m.gravity = Reader(file_, e).vec3("xyz");
+      else if (is_vsim(e, "output")) {
+      } else if (std::string(e->Name()).rfind(kPrefix, 0) == 0 && !is_vsim(e, "parameter") &&
+                 !is_vsim(e, "parameter_set") && !is_vsim(e, "point") && !is_vsim(e, "input") &&
+                 !is_vsim(e, "description"))
+        Reader(file_, e).fail(
+            "unknown vsim element; expected one of vsim:parameter, vsim:parameter_set, "
+            "vsim:point, vsim:input, vsim:strut, vsim:spring, vsim:line_force, vsim:moment, "
+            "vsim:gravity, vsim:output, vsim:description");
+    }
+    try {
+      m.finalize();
+    } catch (const core::Error& err) {
+      throw LoadError(file_ + ": " + err.what());
+    }
+    for (auto* e : children(robot, "vsim:output")) read_output(e);
+    return std::move(vehicle_);
+  }
+
+ private:
+  // --- parameters -----------------------------------------------------------------------
+  void read_parameters(XMLElement* robot) {
+    std::vector<std::pair<const XMLElement*, std::string>> decls;  // element, default expr
+    std::set<std::string> names;
+    for (auto* e : children(robot, "vsim:parameter")) {
+      Reader r(file_, e);
+      const std::string name = r.str("name");
+      if (!names.insert(name).second) r.fail("parameter '" + name + "' is declared twice");
+      decls.push_back({e, r.str("value")});
+    }
+    for (auto* e : children(robot, "vsim:parameter_set")) {
+      Reader r(file_, e);
+      ParameterSet set{r.str("name"), r.str("doc", ""), {}};
+      for (auto* s : children(e, "vsim:set")) {
+        Reader rs(file_, s);
+        const std::string n = rs.str("name");
+        if (!names.count(n)) rs.fail_name("name", "parameter", names);
+        set.values.push_back({n, rs.str("value")});
+      }
+      for (auto& other : vehicle_.parameter_sets)
+        if (other.name == set.name) r.fail("parameter set '" + set.name + "' is declared twice");
+      vehicle_.parameter_sets.push_back(std::move(set));
+    }
+    std::map<std::string, std::pair<std::string, std::string>> chosen;  // name -> expr, source
+    if (!opts_.parameter_set.empty()) {
+      const ParameterSet* set = nullptr;
+      for (auto& s : vehicle_.parameter_sets)
+        if (s.name == opts_.parameter_set) set = &s;
+      if (!set) {
+        std::string list;
+        for (auto& s : vehicle_.parameter_sets) list += (list.empty() ? "" : ", ") + s.name;
+        throw LoadError(file_ + ": unknown parameter set '" + opts_.parameter_set +
+                        "'; this model has: " + (list.empty() ? "none" : list));
+      }
+      for (auto& [n, v] : set->values) chosen[n] = {v, "set " + set->name};
+      vehicle_.active_set = set->name;
+    }
+    for (auto& [n, v] : opts_.overrides) {
+      if (!names.count(n)) {
+        std::string list;
+        for (auto& s : names) list += (list.empty() ? "" : ", ") + s;
+        throw LoadError(file_ + ": --set " + n + "=" + v + ": unknown parameter '" + n +
+                        "'; this model has: " + list);
+      }
+      chosen[n] = {v, "override"};
+    }
+    // Evaluate in declaration order; a parameter may use the ones declared before it.
+    for (auto& [e, dflt] : decls) {
+      Reader r(file_, e);
+      Parameter p;
+      p.name = r.str("name");
+      p.unit = r.str("unit", "");
+      p.doc = r.str("doc", "");
+      p.line = r.line();
+      std::string expr = dflt;
+      p.source = "default";
+      if (auto it = chosen.find(p.name); it != chosen.end()) {
+        expr = it->second.first;
+        p.source = it->second.second;
+      }
+      try {
+        p.value = evaluate_expression(expr, lookup());
+      } catch (const ExpressionError& err) {
+        r.fail(std::string("value") + (p.source == "default" ? "" : " (from " + p.source + ")") +
+               ": " + err.what());
+      }
+      if (r.has("min") && p.value < r.number("min"))
+        r.fail("value " + format_number(p.value) + (p.source == "default" ? "" : " (from " + p.source + ")") +
+               " is below the minimum " + r.str("min"));
+      if (r.has("max") && p.value > r.number("max"))
+        r.fail("value " + format_number(p.value) + (p.source == "default" ? "" : " (from " + p.source + ")") +
+               " is above the maximum " + r.str("max"));
+      values_[p.name] = p.value;
+      vehicle_.parameters.push_back(p);
+    }
+  }
+
+  NameLookup lookup() const {
+    return [this](const std::string& n) -> std::optional<double> {
+      auto it = values_.find(n);
+      if (it == values_.end()) return std::nullopt;
+      return it->second;
+    };
+  }
+
+  void substitute(XMLElement* e) {
+    if (!is_vsim(e, "parameter") && !is_vsim(e, "set")) {
+      for (auto* a = e->FirstAttribute(); a; a = a->Next()) {
+        const std::string v = a->Value();
+        if (v.find("${") == std::string::npos) continue;
+        try {
+          e->SetAttribute(a->Name(), substitute_expressions(v, lookup()).c_str());
+        } catch (const ExpressionError& err) {
+          Reader(file_, e).fail("attribute '" + std::string(a->Name()) + "': " + err.what());
+        }
+      }
+    }
+    for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) substitute(c);
+  }
+
+  // --- URDF part ------------------------------------------------------------------------
+  void validate_urdf(const XMLElement* robot) {
+    std::set<std::string> link_names;
+    for (auto* l : children(robot, "link")) {
+      Reader r(file_, l);
+      const std::string n = r.str("name");
+      if (!link_names.insert(n).second) r.fail("link '" + n + "' is declared twice");
+      link_line_[n] = r.line();
+      if (auto* in = l->FirstChildElement("inertial")) {
+        auto* mass = in->FirstChildElement("mass");
+        if (!mass) Reader(file_, in).fail("expected a <mass value=...> element");
+        const double mv = Reader(file_, mass).nonnegative("value");
+        auto* I = in->FirstChildElement("inertia");
+        if (!I) Reader(file_, in).fail("expected an <inertia ixx=... /> element");
+        Reader ri(file_, I);
+        const double ixx = ri.nonnegative("ixx", 0.0), iyy = ri.nonnegative("iyy", 0.0),
+                     izz = ri.nonnegative("izz", 0.0);
+        const double ixy = ri.number("ixy", 0.0), ixz = ri.number("ixz", 0.0),
+                     iyz = ri.number("iyz", 0.0);
+        core::Mat3 Im;
+        Im << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
+        const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<core::Mat3>(Im).eigenvalues();
+        const double tol = 1e-9 * std::max(1.0, ev.cwiseAbs().maxCoeff());
+        if (ev.minCoeff() < -tol || ev[0] + ev[1] < ev[2] - tol)
+          ri.fail("the inertia matrix is not physical: its principal moments " +
+                  format_number(ev[0]) + ", " + format_number(ev[1]) + ", " +
+                  format_number(ev[2]) + " must be non-negative and satisfy the triangle inequality");
+        (void)mv;
+      }
+    }
+    static const std::set<std::string> types = {"fixed", "revolute", "continuous",
+                                                "prismatic", "planar", "floating"};
+    std::set<std::string> joint_names;
+    for (auto* j : children(robot, "joint")) {
+      Reader r(file_, j);
+      const std::string n = r.str("name");
+      if (!joint_names.insert(n).second) r.fail("joint '" + n + "' is declared twice");
+      joint_line_[n] = r.line();
+      const std::string t = r.str("type");
+      if (!types.count(t))
+        r.fail_attr("type", "one of fixed, revolute, continuous, prismatic, planar, floating");
+      for (const char* tag : {"parent", "child"}) {
+        auto* pc = j->FirstChildElement(tag);
+        if (!pc) r.fail(std::string("expected a <") + tag + " link=\"...\"/> element");
+        Reader rp(file_, pc);
+        const std::string ln = rp.str("link");
+        if (!link_names.count(ln)) rp.fail_name("link", "link", link_names);
+      }
+      if (auto* ax = j->FirstChildElement("axis")) Reader(file_, ax).unit_vector("xyz");
+      if (auto* o = j->FirstChildElement("origin")) {
+        Reader ro(file_, o);
+        ro.vec3("xyz", Vec3::Zero());
+        ro.vec3("rpy", Vec3::Zero());
+      }
+      joint_order_.push_back(n);
+    }
+  }
+
+  void build_tree(XMLElement* robot, tinyxml2::XMLDocument& doc) {
+    tinyxml2::XMLPrinter printer;
+    doc.Print(&printer);
+    CaptureHandler capture;
+    console_bridge::useOutputHandler(&capture);
+    urdf::ModelInterfaceSharedPtr urdf;
+    try {
+      urdf = urdf::parseURDF(printer.CStr());
+    } catch (const std::exception& e) {
+      capture.messages += e.what();
+    }
+    console_bridge::restorePreviousOutputHandler();
+    if (!urdf) {
+      // Locate the element urdfdom complains about: its messages name it in [brackets].
+      int line = robot->GetLineNum();
+      const auto& msg = capture.messages;
+      if (auto a = msg.find('['), b = msg.find(']'); a != std::string::npos && b > a) {
+        const std::string n = msg.substr(a + 1, b - a - 1);
+        if (joint_line_.count(n)) line = joint_line_[n];
+        else if (link_line_.count(n)) line = link_line_[n];
+      }
+      throw LoadError(file_ + ":" + std::to_string(line) + ": invalid URDF: " +
+                      (msg.empty() ? "urdfdom rejected the model" : msg));
+    }
+    core::Model& m = *vehicle_.model;
+    auto root = urdf->getRoot();
+    ground_ = root->name;
+    if (root->inertial && root->inertial->mass > 0)
+      throw LoadError(file_ + ":" + std::to_string(link_line_[ground_]) + ": <link name=\"" +
+                      ground_ +
+                      "\">: the root link is the ground (fixed to the world); it must not have "
+                      "mass. Add a link for the ground, e.g. <link name=\"world\"/>, as parent");
+    body_of_[ground_] = -1;
+    // Place joints in document order, parents first.
+    std::vector<std::string> pending = joint_order_;
+    while (!pending.empty()) {
+      std::vector<std::string> next;
+      for (const auto& jn : pending) {
+        auto joint = urdf->getJoint(jn);
+        if (!body_of_.count(joint->parent_link_name)) {
+          next.push_back(jn);
+          continue;
+        }
+        add_joint(*joint, *urdf->getLink(joint->child_link_name));
+      }
+      if (next.size() == pending.size())
+        throw LoadError(file_ + ":" + std::to_string(joint_line_[next.front()]) +
+                        ": joint '" + next.front() + "' is not connected to the root link '" +
+                        ground_ + "'");
+      pending = std::move(next);
+    }
+    for (auto& [name, link] : urdf->links_)
+      if (name != ground_ && !body_of_.count(name))
+        throw LoadError(file_ + ":" + std::to_string(link_line_[name]) + ": link '" + name +
+                        "' is not connected to the tree");
+    (void)m;
+  }
+
+  static core::Transform pose_of(const urdf::Pose& p) {
+    double r, pi, y;
+    p.rotation.getRPY(r, pi, y);
+    return {core::rpy_rotation({r, pi, y}), {p.position.x, p.position.y, p.position.z}};
+  }
+
+  int add_body(const std::string& name, int parent, core::JointType type,
+               const std::string& coord, const core::Transform& X_tree, const Vec3& axis,
+               bool virtual_link) {
+    core::Body b;
+    b.name = name;
+    b.parent = parent;
+    b.joint = type;
+    b.joint_name = coord;
+    b.X_tree = X_tree;
+    b.axis = axis;
+    b.virtual_link = virtual_link;
+    vehicle_.model->bodies.push_back(b);
+    return static_cast<int>(vehicle_.model->bodies.size()) - 1;
+  }
+
+  void add_joint(const urdf::Joint& j, const urdf::Link& child) {
+    using core::JointType;
+    const int parent = body_of_.at(j.parent_link_name);
+    const core::Transform X = pose_of(j.parent_to_joint_origin_transform);
+    Vec3 axis(j.axis.x, j.axis.y, j.axis.z);
+    if (axis.norm() < 1e-12) axis = Vec3::UnitX();
+    axis.normalize();
+    int body = -1;
+    const std::string& n = j.name;
+    switch (j.type) {
+      case urdf::Joint::REVOLUTE:
+      case urdf::Joint::CONTINUOUS:
+        body = add_body(child.name, parent, JointType::Revolute, n, X, axis, false);
+        break;
+      case urdf::Joint::PRISMATIC:
+        body = add_body(child.name, parent, JointType::Prismatic, n, X, axis, false);
+        break;
+      case urdf::Joint::FIXED:
+        body = add_body(child.name, parent, JointType::Fixed, "", X, axis, false);
+        break;
+      case urdf::Joint::PLANAR: {
+        // Two translations in the plane normal to the axis, then the rotation about it.
+        const Vec3 t1 = axis.unitOrthogonal(), t2 = axis.cross(t1);
+        int b = add_body(n + "/t1", parent, JointType::Prismatic, n + ".t1", X, t1, true);
+        b = add_body(n + "/t2", b, JointType::Prismatic, n + ".t2", {}, t2, true);
+        body = add_body(child.name, b, JointType::Revolute, n + ".r", {}, axis, false);
+        break;
+      }
+      case urdf::Joint::FLOATING: {
+        // x, y, z translations, then yaw (z), pitch (y), roll (x) intrinsic rotations (ISO 8855
+        // Tait-Bryan order). Singular at pitch = +-90 degrees.
+        int b = add_body(n + "/x", parent, JointType::Prismatic, n + ".x", X, Vec3::UnitX(), true);
+        b = add_body(n + "/y", b, JointType::Prismatic, n + ".y", {}, Vec3::UnitY(), true);
+        b = add_body(n + "/z", b, JointType::Prismatic, n + ".z", {}, Vec3::UnitZ(), true);
+        b = add_body(n + "/yaw", b, JointType::Revolute, n + ".yaw", {}, Vec3::UnitZ(), true);
+        b = add_body(n + "/pitch", b, JointType::Revolute, n + ".pitch", {}, Vec3::UnitY(), true);
+        body = add_body(child.name, b, JointType::Revolute, n + ".roll", {}, Vec3::UnitX(), false);
+        break;
+      }
+      default:
+        throw LoadError(file_ + ":" + std::to_string(joint_line_[n]) + ": joint '" + n +
+                        "' has an unsupported type");
+    }
+    core::Body& b = vehicle_.model->bodies[body];
+    if (child.inertial) {
+      const core::Transform Ti = pose_of(child.inertial->origin);
+      const auto& in = *child.inertial;
+      core::Mat3 I;
+      I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      b.mass = in.mass;
+      b.com = Ti.p;
+      b.inertia = Ti.R * I * Ti.R.transpose();
+    }
+    body_of_[child.name] = body;
+  }
+
+  // --- vsim elements ----------------------------------------------------------------------
+  std::vector<std::string> names_of_links() const {
+    std::vector<std::string> v;
+    for (auto& [n, b] : body_of_) v.push_back(n);
+    return v;
+  }
+  int link_body(const Reader& r, const char* attr) const {
+    const std::string n = r.str(attr);
+    auto it = body_of_.find(n);
+    if (it == body_of_.end()) r.fail_name(attr, "link", names_of_links());
+    return it->second;
+  }
+  template <class Seq>
+  static std::vector<std::string> names(const Seq& seq) {
+    std::vector<std::string> v;
+    for (auto& x : seq) v.push_back(x.name);
+    return v;
+  }
+  int point_ref(const Reader& r, const char* attr) const {
+    const auto& m = *vehicle_.model;
+    const int p = m.find_point(r.str(attr));
+    if (p < 0) r.fail_name(attr, "point", names(m.points));
+    return p;
+  }
+  int input_ref(const Reader& r, const char* attr) const {
+    if (!r.has(attr)) return -1;
+    const auto& m = *vehicle_.model;
+    const int i = m.find_input(r.str(attr));
+    if (i < 0) r.fail_name(attr, "input (vsim:input)", names(m.inputs));
+    return i;
+  }
+  std::string element_name(const Reader& r) {
+    const std::string n = r.str("name");
+    if (!element_names_.insert(n).second) r.fail("an element named '" + n + "' already exists");
+    return n;
+  }
+
+  void read_point(const XMLElement* e) {
+    Reader r(file_, e);
+    core::Point p;
+    p.name = r.str("name");
+    if (vehicle_.model->find_point(p.name) >= 0) r.fail("point '" + p.name + "' is declared twice");
+    p.body = link_body(r, "link");
+    p.position = r.vec3("xyz");
+    vehicle_.model->points.push_back(p);
+  }
+
+  void read_input(const XMLElement* e) {
+    Reader r(file_, e);
+    core::Input in{r.str("name"), r.str("unit", ""), r.str("doc", "")};
+    if (vehicle_.model->find_input(in.name) >= 0) r.fail("input '" + in.name + "' is declared twice");
+    vehicle_.model->inputs.push_back(in);
+  }
+
+  void add_element(const Reader& r, std::unique_ptr<core::ForceElement> el) {
+    (void)r;
+    vehicle_.model->elements.push_back(std::move(el));
+    element_line_.push_back(r.line());
+  }
+
+  void read_strut(const XMLElement* e) {
+    Reader r(file_, e);
+    core::Strut::Params p;
+    const std::string name = element_name(r);
+    p.point1 = point_ref(r, "point1");
+    p.point2 = point_ref(r, "point2");
+    if (p.point1 == p.point2) r.fail_attr("point2", "a point different from point1");
+    p.stiffness = r.nonnegative("stiffness");
+    p.damping = r.nonnegative("damping", 0.0);
+    if (r.has("free_length")) p.free_length = r.positive("free_length");
+    p.preload = r.number("preload", 0.0);
+    p.actuator_input = input_ref(r, "actuator");
+    if (p.actuator_input >= 0) {
+      p.wn = r.positive("wn");
+      p.delta = r.positive("delta");
+    }
+    p.force_input = input_ref(r, "force_input");
+    add_element(r, std::make_unique<core::Strut>(name, p));
+  }
+
+  void read_spring(const XMLElement* e) {
+    Reader r(file_, e);
+    core::PointSpring::Params p;
+    const std::string name = element_name(r);
+    p.point = point_ref(r, "point");
+    p.direction = r.unit_vector("direction", Vec3::UnitZ());
+    p.stiffness = r.nonnegative("stiffness");
+    p.damping = r.nonnegative("damping", 0.0);
+    p.preload = r.number("preload", 0.0);
+    p.road_input = input_ref(r, "road");
+    p.lift_off = r.boolean("lift_off", false);
+    add_element(r, std::make_unique<core::PointSpring>(name, p));
+  }
+
+  bool frame_is_body(const Reader& r) const {
+    const std::string f = r.str("frame", "world");
+    if (f != "world" && f != "body") r.fail_attr("frame", "world or body");
+    return f == "body";
+  }
+
+  void read_line_force(const XMLElement* e) {
+    Reader r(file_, e);
+    core::LineForce::Params p;
+    const std::string name = element_name(r);
+    p.point = point_ref(r, "point");
+    p.direction = r.unit_vector("direction");
+    p.body_frame = frame_is_body(r);
+    p.input = input_ref(r, "input");
+    p.gain = r.number("gain", 1.0);
+    p.constant = r.number("constant", 0.0);
+    if (p.input < 0 && !r.has("constant")) r.fail("expected an 'input' or a 'constant' attribute");
+    add_element(r, std::make_unique<core::LineForce>(name, p));
+  }
+
+  void read_moment(const XMLElement* e) {
+    Reader r(file_, e);
+    core::Moment::Params p;
+    const std::string name = element_name(r);
+    p.body1 = link_body(r, "link");
+    if (p.body1 < 0) r.fail_attr("link", "a moving link (not the ground)");
+    p.body2 = r.has("reaction_link") ? link_body(r, "reaction_link") : -1;
+    if (p.body2 == p.body1 && p.body1 >= 0) r.fail_attr("reaction_link", "a link other than 'link'");
+    p.axis = r.unit_vector("axis");
+    p.body_frame = frame_is_body(r);
+    p.input = input_ref(r, "input");
+    p.gain = r.number("gain", 1.0);
+    p.constant = r.number("constant", 0.0);
+    if (p.input < 0 && !r.has("constant")) r.fail("expected an 'input' or a 'constant' attribute");
+    add_element(r, std::make_unique<core::Moment>(name, p));
+  }
+
+  void read_output(const XMLElement* e) {
+    using core::OutputKind;
+    Reader r(file_, e);
+    core::Model& m = *vehicle_.model;
+    core::Output o;
+    o.name = r.str("name");
+    if (m.find_output(o.name) >= 0) r.fail("output '" + o.name + "' is declared twice");
+    o.unit = r.str("unit", "");
+    o.gain = r.number("gain", 1.0);
+    const std::string type = r.str("type");
+    auto dof_ref = [&]() {
+      const int d = m.find_dof(r.str("joint"));
+      if (d < 0) {
+        std::vector<std::string> coords;
+        for (int i = 0; i < m.nv(); ++i) coords.push_back(m.dof_name(i));
+        r.fail_name("joint", "joint coordinate", coords);
+      }
+      return d;
+    };
+    if (type == "joint_position" || type == "joint_velocity" || type == "joint_acceleration") {
+      o.kind = type == "joint_position"   ? OutputKind::JointPosition
+               : type == "joint_velocity" ? OutputKind::JointVelocity
+                                          : OutputKind::JointAcceleration;
+      o.index = dof_ref();
+    } else if (type == "point_position" || type == "point_velocity" ||
+               type == "point_acceleration") {
+      o.kind = type == "point_position"   ? OutputKind::PointPosition
+               : type == "point_velocity" ? OutputKind::PointVelocity
+                                          : OutputKind::PointAcceleration;
+      o.index = point_ref(r, "point");
+      o.direction = r.unit_vector("direction", Vec3::UnitZ());
+    } else if (type == "element") {
+      o.kind = OutputKind::ElementQuantity;
+      const std::string en = r.str("element");
+      o.index = m.find_element(en);
+      if (o.index < 0) {
+        std::vector<std::string> el;
+        for (auto& x : m.elements) el.push_back(x->name());
+        r.fail_name("element", "element", el);
+      }
+      const auto q = m.elements[o.index]->quantity_names();
+      const std::string qn = r.str("quantity", q.front());
+      auto it = std::find(q.begin(), q.end(), qn);
+      if (it == q.end()) r.fail_name("quantity", "quantity of this element", q);
+      o.quantity = static_cast<int>(it - q.begin());
+    } else if (type == "input") {
+      o.kind = OutputKind::InputValue;
+      o.index = input_ref(r, "input");
+      if (o.index < 0) r.fail_attr("input", "the name of a declared input");
+    } else {
+      r.fail_attr("type",
+                  "one of joint_position, joint_velocity, joint_acceleration, point_position, "
+                  "point_velocity, point_acceleration, element, input");
+    }
+    m.outputs.push_back(o);
+  }
+
+  std::string file_;
+  const LoadOptions& opts_;
+  Vehicle vehicle_;
+  std::map<std::string, double> values_;
+  std::map<std::string, int> link_line_, joint_line_, body_of_;
+  std::vector<std::string> joint_order_;
+  std::set<std::string> element_names_;
+  std::vector<int> element_line_;
+  std::string ground_;
+};
+
+}  // namespace
+
+Vehicle load_vehicle_from_string(const std::string& xml, const std::string& display_name,
+                                 const LoadOptions& options) {
+  return Builder(display_name, options).build(xml);
+}
+
+Vehicle load_vehicle(const std::filesystem::path& file, const LoadOptions& options) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw LoadError(file.string() + ": cannot open the model file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return load_vehicle_from_string(ss.str(), file.string(), options);
+}
+
+}  // namespace vsim::vehicles
