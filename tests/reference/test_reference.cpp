@@ -31,9 +31,10 @@ Eigen::MatrixXd term_size(const LinearModel& m, double omega) {
   return m.C.cwiseAbs() * X.cwiseAbs() + m.D.cwiseAbs();
 }
 
-// Entry-wise |a - b| <= rel |b| + 1e-12 scale + 1e-13 P_j. scale comes from term_size (for plain
-// coordinate outputs scale ~ |b|, so the test is relative there); P_j is the largest coordinate
-// output (zs, zu, ...) in input column j, the round-off level of structural zeros such as zs/Tphi.
+// Entry-wise |a - b| <= rel |b| + 1e-12 scale_ij + 1e-13 |C_i|_1 P_j. scale comes from term_size
+// (for plain coordinate outputs scale ~ |b|, so the test is relative there); P_j is the largest
+// coordinate output (zs, zu, ...) in input column j, which sets the round-off level of structural
+// zeros such as zs/Tphi or Fr1/zr2 at d.c.
 void expect_matrix_near(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b,
                         const Eigen::MatrixXd& scale, double rel, const LinearModel& names,
                         const std::string& what) {
@@ -50,7 +51,8 @@ void expect_matrix_near(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b,
   for (Eigen::Index i = 0; i < b.rows(); ++i) {
     for (Eigen::Index j = 0; j < b.cols(); ++j) {
       EXPECT_LE(std::abs(a(i, j) - b(i, j)),
-                rel * std::abs(b(i, j)) + 1e-12 * scale(i, j) + 1e-13 * P[j])
+                rel * std::abs(b(i, j)) + 1e-12 * scale(i, j) +
+                    1e-13 * names.C.row(i).cwiseAbs().sum() * P[j])
           << what << ": output " << names.outputs[i] << " / input " << names.inputs[j]
           << ": got " << a(i, j) << ", expected " << b(i, j);
     }
@@ -397,7 +399,6 @@ void check_step_limits(const LinearModel& m) {
   const double t0 = 0.5, amp = 2.5;
   const std::vector<double> times = {0.0, 0.4999, t0, t0 + 60.0};
   const Eigen::MatrixXd G0 = freq_response(m, 0.0).real();
-  const Eigen::MatrixXd S0 = term_size(m, 0.0);
   for (const std::string& in : m.inputs) {
     const int j = m.input_index(in);
     const Eigen::MatrixXd y = step_response(m, in, amp, t0, times);
@@ -405,11 +406,13 @@ void check_step_limits(const LinearModel& m) {
     ASSERT_EQ(y.cols(), static_cast<Eigen::Index>(m.outputs.size()));
     EXPECT_EQ(y.row(0).cwiseAbs().maxCoeff(), 0.0) << in;
     EXPECT_EQ(y.row(1).cwiseAbs().maxCoeff(), 0.0) << in;
+    // Final state -A^{-1} b amp: its size sets the round-off floor of each output.
+    const double xdc = amp * m.A.fullPivLu().solve(m.B.col(j)).cwiseAbs().maxCoeff();
     for (Eigen::Index o = 0; o < y.cols(); ++o) {
       const double feed = amp * m.D(o, j), dc = amp * G0(o, j);
       EXPECT_NEAR(y(2, o), feed, 1e-12 * std::abs(feed)) << in << " -> " << m.outputs[o];
-      EXPECT_NEAR(y(3, o), dc, 1e-9 * std::abs(dc) + 1e-11 * amp * S0(o, j))
-          << in << " -> " << m.outputs[o];
+      const double floor = 1e-10 * (m.C.row(o).cwiseAbs().sum() * xdc + std::abs(feed));
+      EXPECT_NEAR(y(3, o), dc, 1e-9 * std::abs(dc) + floor) << in << " -> " << m.outputs[o];
     }
   }
 }
@@ -485,15 +488,15 @@ TEST(Reference, FullCarBouncePitchEqualsHalfCar) {
     out("zs_ddot", "zs_ddot", 1), out("zpsi_ddot", "ztheta_ddot", -1);
     for (double w : {0.0, 0.3, 1.0, 4.0, 12.0, 60.0, 300.0}) {
       const Eigen::MatrixXcd Gf = freq_response(full, w);
-      const Eigen::MatrixXd Sf = term_size(full, w) * Tin.cwiseAbs();
-      expect_matrix_near(Tout.cast<cd>() * Gf * Tin.cast<cd>(), freq_response(half, w),
-                         Tout.cwiseAbs() * Sf + term_size(half, w), 1e-10, half,
-                         "bounce/pitch omega=" + std::to_string(w));
-      // No roll under symmetric inputs.
-      const Eigen::Index r = full.output_index("zphi");
-      const Eigen::RowVectorXcd roll = Gf.row(r) * Tin.cast<cd>();
+      const Eigen::MatrixXcd Gh = freq_response(half, w);
+      expect_matrix_near(Tout.cast<cd>() * Gf * Tin.cast<cd>(), Gh,
+                         Tout.cwiseAbs() * term_size(full, w) * Tin.cwiseAbs() + term_size(half, w),
+                         1e-10, half, "bounce/pitch omega=" + std::to_string(w));
+      // No roll under symmetric inputs (round-off relative to the bounce/pitch coordinates).
+      const Eigen::RowVectorXcd roll = Gf.row(full.output_index("zphi")) * Tin.cast<cd>();
       for (Eigen::Index j = 0; j < roll.size(); ++j) {
-        EXPECT_LE(std::abs(roll[j]), 1e-12 * Sf(r, j)) << "zphi / " << half.inputs[j];
+        EXPECT_LE(std::abs(roll[j]), 1e-13 * Gh.col(j).head(4).cwiseAbs().maxCoeff())
+            << "zphi / " << half.inputs[j] << " omega=" << w;
       }
     }
   }

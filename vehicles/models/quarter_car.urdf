@@ -28,10 +28,10 @@
 
   <link name="world"/>
   <link name="sprung">
-    <inertial><mass value="${ms}"/><inertia ixx="0" iyy="0" izz="0"/></inertial>
+    <inertial><mass value="${ms}"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>
   </link>
   <link name="unsprung">
-    <inertial><mass value="${mu}"/><inertia ixx="0" iyy="0" izz="0"/></inertial>
+    <inertial><mass value="${mu}"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>
   </link>
 
   <joint name="zs" type="prismatic">

@@ -140,12 +140,14 @@ class Reader {
 class CaptureHandler : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+      errors = true;
       if (!messages.empty()) messages += "; ";
       messages += text;
     }
   }
   std::string messages;
+  bool errors = false;
 };
 
 std::vector<const XMLElement*> children(const XMLElement* parent, const char* name = nullptr) {
@@ -323,10 +325,10 @@ class Builder {
         auto* I = in->FirstChildElement("inertia");
         if (!I) Reader(file_, in).fail("expected an <inertia ixx=... /> element");
         Reader ri(file_, I);
-        const double ixx = ri.nonnegative("ixx", 0.0), iyy = ri.nonnegative("iyy", 0.0),
-                     izz = ri.nonnegative("izz", 0.0);
-        const double ixy = ri.number("ixy", 0.0), ixz = ri.number("ixz", 0.0),
-                     iyz = ri.number("iyz", 0.0);
+        // URDF requires all six entries.
+        const double ixx = ri.nonnegative("ixx"), iyy = ri.nonnegative("iyy"),
+                     izz = ri.nonnegative("izz");
+        const double ixy = ri.number("ixy"), ixz = ri.number("ixz"), iyz = ri.number("iyz");
         core::Mat3 Im;
         Im << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
         const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<core::Mat3>(Im).eigenvalues();
@@ -378,7 +380,7 @@ class Builder {
       capture.messages += e.what();
     }
     console_bridge::restorePreviousOutputHandler();
-    if (!urdf) {
+    if (!urdf || capture.errors) {
       // Locate the element urdfdom complains about: its messages name it in [brackets].
       int line = robot->GetLineNum();
       const auto& msg = capture.messages;
