@@ -28,6 +28,10 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(vsim_warnings INTERFACE)
 target_compile_options(vsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
+  # False positives of GCC 12 inside libstdc++'s std::string (GCC bugs 105329, 105562).
+  target_compile_options(vsim_warnings INTERFACE -Wno-restrict -Wno-maybe-uninitialized)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(tyres)

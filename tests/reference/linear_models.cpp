@@ -41,13 +41,13 @@ struct Layout {
 
 // Assembles x' = A x + B w for a rigid body on actuated corners. With the strut row
 // G_i = dD_i/dq (a_i on the body coordinates, -1 on zu_i) and
-//   up_i = c_i G_i.q' + k_i (G_i.q - e_i)                          (5.3), (6.5), (7.5) with za_i
-//   M q'' = Q_ext - sum_i G_i^T up_i + sum_i kt_i (zr_i - zu_i) 1_i  (body and wheel equations)
-//   e_i'' = wn^2 (u_i - e_i) - 2 delta wn e_i'                      (actuator, (5.1))
-// The body rows reproduce the spec equations term by term: quarter car (5.3); half car (6.1)-(6.2):
-// G_1 = [1, l1], G_2 = [1, -l2] give -up1 - up2 and -l1 up1 + l2 up2; full car (7.1)-(7.3):
-// G_1..4 = [1, -lf, tf], [1, -lf, -tf], [1, lr, tr], [1, lr, -tr] give -sum up_i,
-// +lf (up1 + up2) - lr (up3 + up4) and -tf up1 + tf up2 - tr up3 + tr up4. Wheel rows: +up_i + Fr_i.
+//   up_i = c_i G_i.q' + k_i (G_i.q - e_i)        (the up / up_i equation, za_i = corner_i - e_i)
+//   M q'' = Q_ext - sum_i G_i^T up_i + sum_i kt_i (zr_i - zu_i) 1_i   (body and wheel equations)
+//   e_i'' = wn^2 (u_i - e_i) - 2 delta wn e_i'                         (actuator (5.1)-(5.2))
+// The body rows reproduce the spec equations term by term: M2 ms zs'' = Fs - up; M4 with
+// G_1 = [1, l1], G_2 = [1, -l2]: -up1 - up2 and -l1 up1 + l2 up2; M5 with G_1..4 = [1, -lf, tf],
+// [1, -lf, -tf], [1, lr, tr], [1, lr, -tr]: -sum up_i, +lf (up1 + up2) - lr (up3 + up4) and
+// -tf up1 + tf up2 - tr up3 + tr up4. Wheel rows: m_i zu_i'' = up_i + Fr_i.
 // State order: q_body, zu, q_body', zu', e, e'. Input order: body forces, zr_i, u_i.
 LinearModel assemble(const Layout& L, const std::vector<std::string>& outputs) {
   const int nb = static_cast<int>(L.body.size());
@@ -157,7 +157,7 @@ int LinearModel::output_index(const std::string& name) const {
   return find_name(outputs, name, "output");
 }
 
-// M2, (5.1)-(5.6): D = zs - zu.
+// M2 (5.1)-(5.6): D = zs - zu.
 LinearModel quarter_car(const Params& p) {
   Layout L;
   L.body = {"zs"};
@@ -180,8 +180,8 @@ LinearModel half_car(const Params& p) {
                {{1.0, -l2}, get(p, "m2"), get(p, "k2"), get(p, "c2"), get(p, "kt2"), "2"}};
   L.wn = get(p, "wn");
   L.delta = get(p, "delta");
-  return assemble(L, {"zs", "zpsi", "zu1", "zu2", "D1", "D2", "Fr1", "Fr2", "zs_ddot",
-                      "zpsi_ddot"});
+  return assemble(L,
+                  {"zs", "zpsi", "zu1", "zu2", "D1", "D2", "Fr1", "Fr2", "zs_ddot", "zpsi_ddot"});
 }
 
 // M5, (7.1)-(7.9): D1..D4 = zs - lf zth + tf zph, zs - lf zth - tf zph, zs + lr zth + tr zph,
@@ -200,9 +200,8 @@ LinearModel full_car(const Params& p) {
                {{1.0, lr, -tr}, mr, kr, cr, ktr, "4"}};
   L.wn = get(p, "wn");
   L.delta = get(p, "delta");
-  return assemble(L, {"zs",  "ztheta", "zphi", "zu1", "zu2", "zu3", "zu4",     "D1",
-                      "D2",  "D3",     "D4",   "Fr1", "Fr2", "Fr3", "Fr4",     "zs_ddot",
-                      "ztheta_ddot",   "zphi_ddot"});
+  return assemble(L, {"zs", "ztheta", "zphi", "zu1", "zu2", "zu3", "zu4", "D1", "D2", "D3", "D4",
+                      "Fr1", "Fr2", "Fr3", "Fr4", "zs_ddot", "ztheta_ddot", "zphi_ddot"});
 }
 
 Params quarter_car_defaults() {
@@ -211,15 +210,15 @@ Params quarter_car_defaults() {
 }
 
 Params half_car_defaults() {
-  return {{"ms", 1600.0}, {"Ipsi", 1000.0}, {"m1", 100.0}, {"m2", 100.0}, {"k1", 40e3},
-          {"k2", 40e3},   {"c1", 10e3},     {"c2", 10e3},  {"kt1", 500e3}, {"kt2", 500e3},
+  return {{"ms", 1600.0}, {"Ipsi", 1000.0}, {"m1", 100.0}, {"m2", 100.0},    {"k1", 40e3},
+          {"k2", 40e3},   {"c1", 10e3},     {"c2", 10e3},  {"kt1", 500e3},   {"kt2", 500e3},
           {"l1", 1.15},   {"l2", 1.35},     {"wn", 100.0}, {"delta", 0.7071}};
 }
 
 Params full_car_defaults() {
-  return {{"ms", 1600.0}, {"Itheta", 1000.0}, {"Iphi", 450.0}, {"mf", 50.0},   {"mr", 50.0},
-          {"kf", 20e3},   {"kr", 20e3},       {"cf", 5e3},     {"cr", 5e3},    {"ktf", 250e3},
-          {"ktr", 250e3}, {"lf", 1.15},       {"lr", 1.35},    {"tf", 0.75},   {"tr", 0.75},
+  return {{"ms", 1600.0}, {"Itheta", 1000.0}, {"Iphi", 450.0}, {"mf", 50.0}, {"mr", 50.0},
+          {"kf", 20e3},   {"kr", 20e3},       {"cf", 5e3},     {"cr", 5e3},  {"ktf", 250e3},
+          {"ktr", 250e3}, {"lf", 1.15},       {"lr", 1.35},    {"tf", 0.75}, {"tr", 0.75},
           {"wn", 100.0},  {"delta", 0.7071}};
 }
 
@@ -246,8 +245,7 @@ Eigen::MatrixXd step_response(const LinearModel& m, const std::string& input, do
 Eigen::MatrixXcd freq_response(const LinearModel& m, double omega) {
   using cd = std::complex<double>;
   const Eigen::Index n = m.A.rows();
-  const Eigen::MatrixXcd sI_A =
-      cd(0.0, omega) * Eigen::MatrixXcd::Identity(n, n) - m.A.cast<cd>();
+  const Eigen::MatrixXcd sI_A = cd(0.0, omega) * Eigen::MatrixXcd::Identity(n, n) - m.A.cast<cd>();
   const Eigen::MatrixXcd X = sI_A.partialPivLu().solve(m.B.cast<cd>());
   return m.C.cast<cd>() * X + m.D.cast<cd>();
 }

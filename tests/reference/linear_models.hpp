@@ -28,7 +28,7 @@ struct LinearModel {
 
 using Params = std::map<std::string, double>;
 
-// Quarter car with Sharp actuator, spec M2 (5.3)-(5.9). Keys: ms, mu, ks, cs, kt, wn, delta.
+// Quarter car with Sharp actuator, spec M2 (5.1)-(5.9). Keys: ms, mu, ks, cs, kt, wn, delta.
 // States zs, zu, zs_dot, zu_dot, e, e_dot. Inputs Fs, zr, u.
 // Outputs zs, zu, D, Fr, zs_ddot, zu_ddot.
 LinearModel quarter_car(const Params& p);

@@ -50,11 +50,10 @@ void expect_matrix_near(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b,
   }
   for (Eigen::Index i = 0; i < b.rows(); ++i) {
     for (Eigen::Index j = 0; j < b.cols(); ++j) {
-      EXPECT_LE(std::abs(a(i, j) - b(i, j)),
-                rel * std::abs(b(i, j)) + 1e-12 * scale(i, j) +
-                    1e-13 * names.C.row(i).cwiseAbs().sum() * P[j])
-          << what << ": output " << names.outputs[i] << " / input " << names.inputs[j]
-          << ": got " << a(i, j) << ", expected " << b(i, j);
+      EXPECT_LE(std::abs(a(i, j) - b(i, j)), rel * std::abs(b(i, j)) + 1e-12 * scale(i, j) +
+                                                 1e-13 * names.C.row(i).cwiseAbs().sum() * P[j])
+          << what << ": output " << names.outputs[i] << " / input " << names.inputs[j] << ": got "
+          << a(i, j) << ", expected " << b(i, j);
     }
   }
 }
@@ -87,7 +86,9 @@ Eigen::MatrixXcd laplace_response(int nx, int nw, const Residual& R, const Resid
   return Yx * X + Yw;
 }
 
-cd gamma_of(cd s, double wn, double delta) { return wn * wn / (s * s + 2.0 * delta * wn * s + wn * wn); }
+cd gamma_of(cd s, double wn, double delta) {
+  return wn * wn / (s * s + 2.0 * delta * wn * s + wn * wn);
+}
 
 // ---------------------------------------------------------------------------------------------
 TEST(Reference, NamesAndShapes) {
@@ -103,10 +104,9 @@ TEST(Reference, NamesAndShapes) {
   const LinearModel f = full_car(full_car_defaults());
   EXPECT_EQ(f.inputs, (std::vector<std::string>{"Fs", "Ttheta", "Tphi", "zr1", "zr2", "zr3", "zr4",
                                                 "u1", "u2", "u3", "u4"}));
-  EXPECT_EQ(f.outputs,
-            (std::vector<std::string>{"zs", "ztheta", "zphi", "zu1", "zu2", "zu3", "zu4", "D1",
-                                      "D2", "D3", "D4", "Fr1", "Fr2", "Fr3", "Fr4", "zs_ddot",
-                                      "ztheta_ddot", "zphi_ddot"}));
+  EXPECT_EQ(f.outputs, (std::vector<std::string>{"zs", "ztheta", "zphi", "zu1", "zu2", "zu3", "zu4",
+                                                 "D1", "D2", "D3", "D4", "Fr1", "Fr2", "Fr3", "Fr4",
+                                                 "zs_ddot", "ztheta_ddot", "zphi_ddot"}));
   EXPECT_EQ(f.A.rows(), 22);
   EXPECT_EQ(f.B.cols(), 11);
   EXPECT_EQ(f.C.rows(), 18);
@@ -135,8 +135,7 @@ TEST(Reference, AllModelsStable) {
 // (a) Quarter car against the polynomial transfer functions (5.7)-(5.9).
 TEST(Reference, QuarterCarTransferFunctions) {
   const Params p = quarter_car_defaults();
-  const double ms = p.at("ms"), mu = p.at("mu"), ks = p.at("ks"), cs = p.at("cs"),
-               kt = p.at("kt");
+  const double ms = p.at("ms"), mu = p.at("mu"), ks = p.at("ks"), cs = p.at("cs"), kt = p.at("kt");
   const LinearModel m = quarter_car(p);
   for (double w : log_space(0.1, 1000.0, 20)) {
     const cd s(0.0, w);
@@ -149,13 +148,13 @@ TEST(Reference, QuarterCarTransferFunctions) {
     const cd zu_zr = kt * (ms * s * s + cs * s + ks) / d, zu_Fs = (cs * s + ks) / d,
              zu_u = -g * ks * ms * s * s / d;
     // Measurement rows follow from these (M2): D = zs - zu, accelerations s^2 z, Fr = kt(zr - zu).
-    Eigen::MatrixXcd want(6, 3);  // columns Fs, zr, u as in the model
-    want << zs_Fs, zs_zr, zs_u,                                   // zs
-        zu_Fs, zu_zr, zu_u,                                       // zu
-        zs_Fs - zu_Fs, zs_zr - zu_zr, zs_u - zu_u,                // D
-        -kt * zu_Fs, kt * (1.0 - zu_zr), -kt * zu_u,              // Fr
-        s * s * zs_Fs, s * s * zs_zr, s * s * zs_u,               // zs_ddot
-        s * s * zu_Fs, s * s * zu_zr, s * s * zu_u;               // zu_ddot
+    Eigen::MatrixXcd want(6, 3);                      // columns Fs, zr, u as in the model
+    want << zs_Fs, zs_zr, zs_u,                       // zs
+        zu_Fs, zu_zr, zu_u,                           // zu
+        zs_Fs - zu_Fs, zs_zr - zu_zr, zs_u - zu_u,    // D
+        -kt * zu_Fs, kt * (1.0 - zu_zr), -kt * zu_u,  // Fr
+        s * s * zs_Fs, s * s * zs_zr, s * s * zs_u,   // zs_ddot
+        s * s * zu_Fs, s * s * zu_zr, s * s * zu_u;   // zu_ddot
     expect_matrix_near(freq_response(m, w), want, term_size(m, w), 1e-10, m,
                        "omega=" + std::to_string(w));
   }
@@ -173,9 +172,9 @@ TEST(Reference, HalfCarLaplaceEquations) {
   Params p = half_car_defaults();
   p["m2"] = 80.0, p["k2"] = 30e3, p["c2"] = 7e3, p["kt2"] = 400e3, p["delta"] = 0.5;
   const LinearModel m = half_car(p);
-  const double ms = p["ms"], I = p["Ipsi"], m1 = p["m1"], m2 = p["m2"], k1 = p["k1"],
-               k2 = p["k2"], c1 = p["c1"], c2 = p["c2"], kt1 = p["kt1"], kt2 = p["kt2"],
-               l1 = p["l1"], l2 = p["l2"];
+  const double ms = p["ms"], I = p["Ipsi"], m1 = p["m1"], m2 = p["m2"], k1 = p["k1"], k2 = p["k2"],
+               c1 = p["c1"], c2 = p["c2"], kt1 = p["kt1"], kt2 = p["kt2"], l1 = p["l1"],
+               l2 = p["l2"];
   for (double w : log_space(0.1, 1000.0, 20)) {
     const cd s(0.0, w);
     const cd g = gamma_of(s, p["wn"], p["delta"]);
@@ -188,7 +187,7 @@ TEST(Reference, HalfCarLaplaceEquations) {
       q.D1 = X[0] + l1 * X[1] - X[2];
       q.D2 = X[0] - l2 * X[1] - X[3];
       const cd za1 = X[0] + l1 * X[1] - g * W[4], za2 = X[0] - l2 * X[1] - g * W[5];
-      q.up1 = c1 * s * q.D1 + k1 * (za1 - X[2]);  // (6.5)
+      q.up1 = c1 * s * q.D1 + k1 * (za1 - X[2]);  // M4 up_i
       q.up2 = c2 * s * q.D2 + k2 * (za2 - X[3]);
       q.Fr1 = kt1 * (W[2] - X[2]);
       q.Fr2 = kt2 * (W[3] - X[3]);
@@ -197,10 +196,10 @@ TEST(Reference, HalfCarLaplaceEquations) {
     auto R = [=](const Eigen::VectorXcd& X, const Eigen::VectorXcd& W) {
       const Q q = forces(X, W);
       Eigen::VectorXcd r(4);
-      r << ms * s * s * X[0] - (W[0] - q.up1 - q.up2),  // (6.1)
-          I * s * s * X[1] - (W[1] - l1 * q.up1 + l2 * q.up2),  // (6.2)
-          m1 * s * s * X[2] - (q.up1 + q.Fr1),  // (6.3)
-          m2 * s * s * X[3] - (q.up2 + q.Fr2);  // (6.4)
+      r << ms * s * s * X[0] - (W[0] - q.up1 - q.up2),          // M4 bounce
+          I * s * s * X[1] - (W[1] - l1 * q.up1 + l2 * q.up2),  // M4 pitch
+          m1 * s * s * X[2] - (q.up1 + q.Fr1),                  // M4 wheel 1
+          m2 * s * s * X[3] - (q.up2 + q.Fr2);                  // M4 wheel 2
       return r;
     };
     auto Y = [=](const Eigen::VectorXcd& X, const Eigen::VectorXcd& W) {
@@ -210,8 +209,8 @@ TEST(Reference, HalfCarLaplaceEquations) {
           (W[1] - l1 * q.up1 + l2 * q.up2) / I;
       return y;
     };
-    expect_matrix_near(freq_response(m, w), laplace_response(4, 6, R, Y), term_size(m, w), 1e-10,
-                       m, "half car omega=" + std::to_string(w));
+    expect_matrix_near(freq_response(m, w), laplace_response(4, 6, R, Y), term_size(m, w), 1e-10, m,
+                       "half car omega=" + std::to_string(w));
   }
 }
 
@@ -247,16 +246,16 @@ TEST(Reference, FullCarLaplaceEquations) {
         const cd zu = X[3 + i], zr = W[3 + i], u = W[7 + i];
         q.D[i] = corner[i] - zu;
         const cd za = corner[i] - g * u;
-        q.up[i] = cc[i] * s * q.D[i] + kc[i] * (za - zu);  // (7.5)
+        q.up[i] = cc[i] * s * q.D[i] + kc[i] * (za - zu);  // M5 up_i
         q.Fr[i] = ktc[i] * (zr - zu);
       }
       return q;
     };
     auto body = [=](const Q& q, const Eigen::VectorXcd& W) {
       Eigen::Vector3cd f;
-      f << W[0] - q.up[0] - q.up[1] - q.up[2] - q.up[3],                 // (7.1)
-          W[1] + lf * (q.up[0] + q.up[1]) - lr * (q.up[2] + q.up[3]),    // (7.2)
-          W[2] - tf * q.up[0] + tf * q.up[1] - tr * q.up[2] + tr * q.up[3];  // (7.3)
+      f << W[0] - q.up[0] - q.up[1] - q.up[2] - q.up[3],                     // M5 bounce
+          W[1] + lf * (q.up[0] + q.up[1]) - lr * (q.up[2] + q.up[3]),        // M5 pitch
+          W[2] - tf * q.up[0] + tf * q.up[1] - tr * q.up[2] + tr * q.up[3];  // M5 roll
       return f;
     };
     auto R = [=](const Eigen::VectorXcd& X, const Eigen::VectorXcd& W) {
@@ -277,8 +276,8 @@ TEST(Reference, FullCarLaplaceEquations) {
           q.Fr[1], q.Fr[2], q.Fr[3], f[0] / ms, f[1] / It, f[2] / Ip;
       return y;
     };
-    expect_matrix_near(freq_response(m, w), laplace_response(7, 11, R, Y), term_size(m, w),
-                       1e-10, m, "full car omega=" + std::to_string(w));
+    expect_matrix_near(freq_response(m, w), laplace_response(7, 11, R, Y), term_size(m, w), 1e-10,
+                       m, "full car omega=" + std::to_string(w));
   }
 }
 
@@ -350,9 +349,10 @@ void check_full_car_static(const Params& p) {
     std::string input;
     double upf, upr;
   };
-  // Fs: 2 upf + 2 upr = Fs, lf upf = lr upr. Ttheta: upf = -upr, Ttheta + 2 L upf = 0 (7.2).
-  for (const Case& c : {Case{"Fs", lr / (2 * L), lf / (2 * L)},
-                        Case{"Ttheta", -1.0 / (2 * L), 1.0 / (2 * L)}}) {
+  // Fs: 2 upf + 2 upr = Fs, lf upf = lr upr. Ttheta: upf = -upr, Ttheta + 2 L upf = 0
+  // (M5 pitch equation).
+  for (const Case& c :
+       {Case{"Fs", lr / (2 * L), lf / (2 * L)}, Case{"Ttheta", -1.0 / (2 * L), 1.0 / (2 * L)}}) {
     const double cf = c.upf * kapf, cr = c.upr * kapr;  // cf = zs - lf zth, cr = zs + lr zth
     const std::string w = " (" + c.input + ")";
     expect_rel(gain(G0, m, "zs", c.input), (lr * cf + lf * cr) / L, 1e-11, "zs" + w);
@@ -447,7 +447,8 @@ TEST(Reference, StepResponseMatchesRk4) {
       const Eigen::VectorXd yr = m.C * x + amp * m.D.col(j);
       for (Eigen::Index o = 0; o < yr.size(); ++o) {
         const double scale = std::max(yr.cwiseAbs().maxCoeff(), 1e-300);
-        EXPECT_NEAR(y(static_cast<Eigen::Index>(k), o), yr[o], 1e-9 * std::abs(yr[o]) + 1e-10 * scale)
+        EXPECT_NEAR(y(static_cast<Eigen::Index>(k), o), yr[o],
+                    1e-9 * std::abs(yr[o]) + 1e-10 * scale)
             << in << " -> " << m.outputs[o] << " at t=" << t;
       }
     }
@@ -460,13 +461,11 @@ TEST(Reference, StepResponseMatchesRk4) {
 // forces axle sums.
 TEST(Reference, FullCarBouncePitchEqualsHalfCar) {
   for (const Params& pf : {full_car_defaults(), asymmetric_full_car()}) {
-    Params ph = {{"ms", pf.at("ms")},        {"Ipsi", pf.at("Itheta")},
-                 {"m1", 2 * pf.at("mf")},    {"m2", 2 * pf.at("mr")},
-                 {"k1", 2 * pf.at("kf")},    {"k2", 2 * pf.at("kr")},
-                 {"c1", 2 * pf.at("cf")},    {"c2", 2 * pf.at("cr")},
-                 {"kt1", 2 * pf.at("ktf")},  {"kt2", 2 * pf.at("ktr")},
-                 {"l1", pf.at("lf")},        {"l2", pf.at("lr")},
-                 {"wn", pf.at("wn")},        {"delta", pf.at("delta")}};
+    Params ph = {{"ms", pf.at("ms")},       {"Ipsi", pf.at("Itheta")}, {"m1", 2 * pf.at("mf")},
+                 {"m2", 2 * pf.at("mr")},   {"k1", 2 * pf.at("kf")},   {"k2", 2 * pf.at("kr")},
+                 {"c1", 2 * pf.at("cf")},   {"c2", 2 * pf.at("cr")},   {"kt1", 2 * pf.at("ktf")},
+                 {"kt2", 2 * pf.at("ktr")}, {"l1", pf.at("lf")},       {"l2", pf.at("lr")},
+                 {"wn", pf.at("wn")},       {"delta", pf.at("delta")}};
     const LinearModel full = full_car(pf), half = half_car(ph);
     // Full-car inputs for each half-car input column.
     Eigen::MatrixXd Tin = Eigen::MatrixXd::Zero(11, 6);
@@ -541,8 +540,8 @@ TEST(Reference, FullCarRollEqualsQuarterCar) {
   for (double w : {0.0, 0.5, 3.0, 10.0, 40.0, 200.0}) {
     const Eigen::MatrixXcd Gq = freq_response(quarter, w).topRows(5);
     const Eigen::MatrixXcd Gf = Tout.cast<cd>() * freq_response(full, w) * Tin.cast<cd>();
-    const Eigen::MatrixXd scale = Tout.cwiseAbs() * term_size(full, w) * Tin.cwiseAbs() +
-                                  term_size(quarter, w).topRows(5);
+    const Eigen::MatrixXd scale =
+        Tout.cwiseAbs() * term_size(full, w) * Tin.cwiseAbs() + term_size(quarter, w).topRows(5);
     expect_matrix_near(Gf, Gq, scale, 1e-10, quarter, "roll omega=" + std::to_string(w));
   }
 }

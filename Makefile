@@ -1,0 +1,37 @@
+# The two commands of the README:
+#   make run   installs missing Debian packages, builds, runs the default scenario
+#   make test  installs missing Debian packages, builds, runs the whole test suite (ctest)
+BUILD ?= build
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+DEFAULT_SCENARIO ?= scenarios/files/full_car_braking.yaml
+RUN_DIR ?= runs/full_car_braking
+
+.PHONY: all deps configure build run test bench format clean
+
+all: build
+
+deps:
+	@./scripts/install-deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release > $(BUILD).configure.log 2>&1 || \
+	  (cat $(BUILD).configure.log; exit 1)
+
+build: configure
+	@cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	@$(BUILD)/bin/vsim run $(DEFAULT_SCENARIO) --out $(RUN_DIR)
+	@echo "Results: $(RUN_DIR)/timeseries.csv (one row per output step) and $(RUN_DIR)/summary.json"
+
+test: build
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	@$(BUILD)/bin/bench_full_car
+
+format:
+	@find core vehicles scenarios app tests bench -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i
+
+clean:
+	@rm -rf $(BUILD) $(BUILD).configure.log

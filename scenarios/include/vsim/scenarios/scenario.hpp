@@ -1,0 +1,69 @@
+// Scenario files (YAML): which model, which parameters, which inputs over time, how long, what
+// to record. See docs/file-formats.md#scenario-files.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "vsim/core/signal.hpp"
+#include "vsim/core/simulator.hpp"
+
+namespace vsim::scenarios {
+
+/// A user-facing scenario error; what() names the file, line, key and what was expected.
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct InputSpec {
+  std::string name;
+  std::string kind;  ///< constant, step, ramp or table
+  core::PiecewiseLinear signal;
+  int line = 0;
+};
+
+struct Scenario {
+  std::filesystem::path file;        ///< the scenario file
+  std::filesystem::path model;       ///< resolved model path
+  std::string name, description;
+  std::string parameter_set;
+  std::vector<std::pair<std::string, std::string>> parameters;  ///< overrides, in file order
+  double duration = 0.0;
+  double output_dt = 0.0;
+  std::vector<std::string> signals;  ///< empty: every model output
+  std::vector<InputSpec> inputs;
+  std::map<std::string, double> initial_positions, initial_velocities;  ///< by coordinate
+  core::SolverOptions solver;
+  int signals_line = 0, inputs_line = 0, initial_line = 0;
+};
+
+Scenario load_scenario(const std::filesystem::path& file);
+/// As load_scenario, from text; relative model paths resolve against `base_dir`.
+Scenario load_scenario_from_string(const std::string& yaml, const std::string& display_name,
+                                   const std::filesystem::path& base_dir);
+
+struct RunOptions {
+  std::filesystem::path out_dir;  ///< empty: runs/<scenario name>
+  std::string parameter_set;      ///< overrides the scenario's parameter_set when not empty
+  std::vector<std::pair<std::string, std::string>> overrides;  ///< --set, after the scenario's
+  bool quiet = false;
+};
+
+struct RunResult {
+  std::filesystem::path out_dir, timeseries, summary;
+  long rows = 0;
+  double wall_time = 0.0;
+  core::SolverStats stats;
+};
+
+/// Runs the scenario and writes out_dir/timeseries.csv and out_dir/summary.json. Rows are
+/// streamed; files appear only when the run succeeded (written under temporary names first).
+RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
+
+}  // namespace vsim::scenarios

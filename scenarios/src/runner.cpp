@@ -1,0 +1,248 @@
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "vsim/core/outputs.hpp"
+#include "vsim/scenarios/scenario.hpp"
+#include "vsim/vehicles/vehicle.hpp"
+
+namespace vsim::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string list_names(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& n : v) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+// Online statistics of one signal.
+struct SignalStats {
+  double min = std::numeric_limits<double>::infinity(), t_min = 0.0;
+  double max = -std::numeric_limits<double>::infinity(), t_max = 0.0;
+  double final = 0.0, sum_sq = 0.0;
+  long n = 0;
+  void add(double t, double v) {
+    if (v < min) min = v, t_min = t;
+    if (v > max) max = v, t_max = t;
+    final = v;
+    sum_sq += v * v;
+    ++n;
+  }
+};
+
+// A file written under a temporary name and renamed into place only on commit(); removed
+// otherwise, so a failed run leaves nothing half-written.
+class AtomicFile {
+ public:
+  explicit AtomicFile(fs::path target)
+      : target_(std::move(target)), temp_(target_.string() + ".partial") {
+    out_.open(temp_, std::ios::binary | std::ios::trunc);
+    if (!out_) throw ScenarioError(target_.string() + ": cannot open for writing");
+  }
+  ~AtomicFile() {
+    if (!committed_) {
+      out_.close();
+      std::error_code ec;
+      fs::remove(temp_, ec);
+    }
+  }
+  std::ofstream& stream() { return out_; }
+  void commit() {
+    out_.close();
+    if (!out_) throw ScenarioError(target_.string() + ": write failed");
+    fs::rename(temp_, target_);
+    committed_ = true;
+  }
+
+ private:
+  fs::path target_, temp_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
+
+}  // namespace
+
+RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const std::string file = sc.file.string();
+
+  vehicles::LoadOptions lo;
+  lo.parameter_set = opt.parameter_set.empty() ? sc.parameter_set : opt.parameter_set;
+  lo.overrides = sc.parameters;
+  lo.overrides.insert(lo.overrides.end(), opt.overrides.begin(), opt.overrides.end());
+  if (!fs::exists(sc.model))
+    throw ScenarioError(file + ": model file '" + sc.model.string() + "' does not exist");
+  vehicles::Vehicle vehicle = vehicles::load_vehicle(sc.model, lo);
+  const core::Model& model = *vehicle.model;
+
+  // Inputs.
+  core::InputSchedule schedule(model.inputs.size());
+  std::vector<std::string> input_names;
+  for (const auto& in : model.inputs) input_names.push_back(in.name);
+  for (const auto& spec : sc.inputs) {
+    const int i = model.find_input(spec.name);
+    if (i < 0)
+      throw ScenarioError(file + ":" + std::to_string(spec.line) + ": key 'inputs." + spec.name +
+                          "': model '" + model.name + "' has no input '" + spec.name +
+                          "'; its inputs are: " + list_names(input_names));
+    schedule.set(static_cast<std::size_t>(i), spec.signal);
+  }
+
+  // Signals: model outputs, or inputs by name.
+  std::vector<std::string> signals = sc.signals;
+  if (signals.empty())
+    for (const auto& o : model.outputs) signals.push_back(o.name);
+  std::vector<int> output_sel, input_sel;
+  std::vector<int> column_source;  // >= 0: position in output_sel, < 0: -(input index) - 1
+  for (const auto& s : signals) {
+    if (const int o = model.find_output(s); o >= 0) {
+      column_source.push_back(static_cast<int>(output_sel.size()));
+      output_sel.push_back(o);
+    } else if (const int i = model.find_input(s); i >= 0) {
+      column_source.push_back(-i - 1);
+    } else {
+      std::vector<std::string> outs;
+      for (const auto& x : model.outputs) outs.push_back(x.name);
+      throw ScenarioError(file + ":" + std::to_string(sc.signals_line) + ": key 'output.signals': '" +
+                          s + "' is neither an output nor an input of model '" + model.name +
+                          "'; outputs: " + list_names(outs) + "; inputs: " +
+                          list_names(input_names));
+    }
+  }
+  core::OutputEvaluator evaluator(model, output_sel);
+
+  // Initial state: nominal configuration at rest, plus any given coordinates.
+  Eigen::VectorXd y0 = Eigen::VectorXd::Zero(model.ny());
+  auto set_coords = [&](const std::map<std::string, double>& values, int offset) {
+    for (const auto& [name, value] : values) {
+      const int d = model.find_dof(name);
+      if (d < 0) {
+        std::vector<std::string> coords;
+        for (int k = 0; k < model.nv(); ++k) coords.push_back(model.dof_name(k));
+        throw ScenarioError(file + ":" + std::to_string(sc.initial_line) + ": key 'initial': '" +
+                            name + "' is not a coordinate of model '" + model.name +
+                            "'; coordinates: " + list_names(coords));
+      }
+      y0[offset + d] = value;
+    }
+  };
+  set_coords(sc.initial_positions, 0);
+  set_coords(sc.initial_velocities, model.nv());
+
+  // Output files.
+  const fs::path out_dir = opt.out_dir.empty() ? fs::path("runs") / sc.name : opt.out_dir;
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw ScenarioError(out_dir.string() + ": cannot create the output directory: " + ec.message());
+  RunResult result;
+  result.out_dir = out_dir;
+  result.timeseries = out_dir / "timeseries.csv";
+  result.summary = out_dir / "summary.json";
+  AtomicFile csv(result.timeseries);
+  auto& os = csv.stream();
+  os << "time";
+  for (const auto& s : signals) os << "," << s;
+  os << "\n";
+
+  core::Simulator sim(model, schedule, sc.solver);
+  std::vector<SignalStats> stats(signals.size());
+  std::vector<double> outs;
+  char buf[32];
+  auto write_row = [&]() {
+    const Eigen::VectorXd& yp = sim.rates();  // also evaluates the elements at y
+    evaluator.evaluate(sim.dae(), sim.y(), yp, outs);
+    const double t = sim.time();
+    std::snprintf(buf, sizeof buf, "%.12g", t);
+    os << buf;
+    for (std::size_t c = 0; c < signals.size(); ++c) {
+      const int src = column_source[c];
+      const double v = src >= 0 ? outs[static_cast<std::size_t>(src)] : sim.inputs()[-src - 1];
+      std::snprintf(buf, sizeof buf, ",%.12g", v);
+      os << buf;
+      stats[c].add(t, v);
+    }
+    os << "\n";
+    ++result.rows;
+  };
+
+  const std::string context = "scenario '" + sc.name + "' (" + file + ")";
+  try {
+    sim.initialize(0.0, y0);
+    write_row();
+    const long n_out = static_cast<long>(std::floor(sc.duration / sc.output_dt + 1e-9));
+    for (long k = 1; k <= n_out; ++k) {
+      sim.advance_to(std::min(static_cast<double>(k) * sc.output_dt, sc.duration));
+      write_row();
+    }
+    if (sim.time() < sc.duration * (1 - 1e-12)) {
+      sim.advance_to(sc.duration);
+      write_row();
+    }
+  } catch (const core::Error& e) {
+    throw ScenarioError(context + ": " + e.what());
+  }
+  if (!os) throw ScenarioError(result.timeseries.string() + ": write failed");
+
+  result.stats = sim.stats();
+  result.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  nlohmann::ordered_json j;
+  j["vsim_version"] = VSIM_VERSION;
+  j["scenario"] = sc.name;
+  j["scenario_file"] = file;
+  j["model"] = model.name;
+  j["model_file"] = sc.model.string();
+  j["parameter_set"] = vehicle.active_set;
+  nlohmann::ordered_json params;
+  for (const auto& p : vehicle.parameters) params[p.name] = p.value;
+  j["parameters"] = params;
+  j["duration"] = sc.duration;
+  j["output_dt"] = sc.output_dt;
+  j["rows"] = result.rows;
+  nlohmann::ordered_json sig;
+  for (std::size_t c = 0; c < signals.size(); ++c) {
+    const auto& st = stats[c];
+    nlohmann::ordered_json e;
+    const int src = column_source[c];
+    e["unit"] = src >= 0 ? model.outputs[output_sel[src]].unit : model.inputs[-src - 1].unit;
+    e["min"] = st.min;
+    e["t_min"] = st.t_min;
+    e["max"] = st.max;
+    e["t_max"] = st.t_max;
+    e["peak_abs"] = std::max(std::fabs(st.min), std::fabs(st.max));
+    e["final"] = st.final;
+    e["rms"] = st.n > 0 ? std::sqrt(st.sum_sq / static_cast<double>(st.n)) : 0.0;
+    sig[signals[c]] = e;
+  }
+  j["signals"] = sig;
+  const auto& s = result.stats;
+  j["solver"] = {{"integrator", "SUNDIALS IDA (BDF), dense direct linear solver"},
+                 {"jacobian", sc.solver.analytic_jacobian ? "analytic" : "finite_difference"},
+                 {"rtol", sc.solver.rtol},
+                 {"atol", sc.solver.atol},
+                 {"steps", s.steps},
+                 {"residual_evals", s.residual_evals},
+                 {"jacobian_evals", s.jacobian_evals},
+                 {"nonlinear_iterations", s.nonlinear_iterations},
+                 {"nonlinear_convergence_failures", s.nonlinear_failures},
+                 {"error_test_failures", s.error_test_failures},
+                 {"breakpoint_restarts", s.reinitialisations}};
+  j["wall_time_s"] = result.wall_time;
+  j["real_time_factor"] = result.wall_time > 0 ? sc.duration / result.wall_time : 0.0;
+  j["status"] = "ok";
+
+  AtomicFile summary(result.summary);
+  summary.stream() << j.dump(2) << "\n";
+  csv.commit();
+  summary.commit();
+  return result;
+}
+
+}  // namespace vsim::scenarios

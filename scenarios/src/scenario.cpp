@@ -1,0 +1,234 @@
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "vsim/scenarios/scenario.hpp"
+
+namespace vsim::scenarios {
+namespace {
+
+// Reads YAML nodes with errors of the form FILE:LINE: key 'a.b': expected ..., found ...
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& key,
+                         const std::string& message) const {
+    const int line = n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
+    throw ScenarioError(file_ + ":" + std::to_string(line) + ": " +
+                        (key.empty() ? "" : "key '" + key + "': ") + message);
+  }
+  static std::string found(const YAML::Node& n) {
+    if (!n.IsDefined() || n.IsNull()) return "nothing";
+    if (n.IsScalar()) return "\"" + n.Scalar() + "\"";
+    if (n.IsSequence()) return "a list";
+    return "a mapping";
+  }
+  [[noreturn]] void expected(const YAML::Node& n, const std::string& key,
+                             const std::string& what) const {
+    fail(n, key, "expected " + what + ", found " + found(n));
+  }
+
+  double number(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) expected(n, key, "a number");
+    const std::string& s = n.Scalar();
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
+      expected(n, key, "a number");
+    return v;
+  }
+  double positive(const YAML::Node& n, const std::string& key) const {
+    const double v = number(n, key);
+    if (!(v > 0)) expected(n, key, "a positive number");
+    return v;
+  }
+  double nonnegative(const YAML::Node& n, const std::string& key) const {
+    const double v = number(n, key);
+    if (v < 0) expected(n, key, "a non-negative number");
+    return v;
+  }
+  std::string string(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar() || n.Scalar().empty()) expected(n, key, "a string");
+    return n.Scalar();
+  }
+  void mapping(const YAML::Node& n, const std::string& key, const std::set<std::string>& allowed,
+               const std::set<std::string>& required = {}) const {
+    if (!n.IsMap()) expected(n, key, "a mapping");
+    for (const auto& kv : n) {
+      const std::string k = kv.first.Scalar();
+      if (!allowed.count(k)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(kv.first, key.empty() ? k : key + "." + k, "unknown key; expected one of: " + list);
+      }
+    }
+    for (const auto& r : required)
+      if (!n[r]) fail(n, key, "missing required key '" + r + "'");
+  }
+
+ private:
+  std::string file_;
+};
+
+core::PiecewiseLinear read_signal(const Reader& r, const YAML::Node& spec, const std::string& key,
+                                  double duration, std::string& kind) {
+  if (spec.IsScalar()) {  // shorthand: a constant
+    kind = "constant";
+    return core::PiecewiseLinear(r.number(spec, key));
+  }
+  r.mapping(spec, key, {"constant", "step", "ramp", "table"});
+  if (spec.size() != 1)
+    r.fail(spec, key, "expected exactly one of constant, step, ramp, table");
+  const auto kv = *spec.begin();
+  kind = kv.first.Scalar();
+  const YAML::Node& v = kv.second;
+  const std::string k = key + "." + kind;
+  try {
+    if (kind == "constant") return core::PiecewiseLinear(r.number(v, k));
+    if (kind == "step") {
+      r.mapping(v, k, {"time", "value", "initial"}, {"time", "value"});
+      const double t = r.nonnegative(v["time"], k + ".time");
+      const double before = v["initial"] ? r.number(v["initial"], k + ".initial") : 0.0;
+      return core::PiecewiseLinear({{t, before}, {t, r.number(v["value"], k + ".value")}});
+    }
+    if (kind == "ramp") {
+      r.mapping(v, k, {"start", "slope", "end", "initial"}, {"start", "slope"});
+      const double t0 = r.nonnegative(v["start"], k + ".start");
+      const double slope = r.number(v["slope"], k + ".slope");
+      const double t1 = v["end"] ? r.number(v["end"], k + ".end") : std::max(duration, t0);
+      if (t1 < t0) r.expected(v["end"], k + ".end", "a time not before start");
+      const double y0 = v["initial"] ? r.number(v["initial"], k + ".initial") : 0.0;
+      if (t1 == t0) return core::PiecewiseLinear(y0);
+      return core::PiecewiseLinear({{t0, y0}, {t1, y0 + slope * (t1 - t0)}});
+    }
+    // table
+    if (!v.IsSequence() || v.size() == 0) r.expected(v, k, "a list of [time, value] rows");
+    std::vector<std::pair<double, double>> rows;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const YAML::Node& row = v[i];
+      const std::string rk = k + "[" + std::to_string(i) + "]";
+      if (!row.IsSequence() || row.size() != 2) r.expected(row, rk, "a [time, value] pair");
+      rows.emplace_back(r.number(row[0], rk), r.number(row[1], rk));
+    }
+    return core::PiecewiseLinear(std::move(rows));
+  } catch (const core::Error& e) {
+    r.fail(v, k, e.what());
+  }
+}
+
+}  // namespace
+
+Scenario load_scenario_from_string(const std::string& text, const std::string& display_name,
+                                   const std::filesystem::path& base_dir) {
+  Reader r(display_name);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(display_name + ":" + std::to_string(e.mark.line + 1) +
+                        ": malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap())
+    throw ScenarioError(display_name + ":1: expected a mapping of scenario keys");
+  r.mapping(root, "",
+            {"name", "description", "model", "parameter_set", "parameters", "duration", "output",
+             "inputs", "solver", "initial"},
+            {"model", "duration"});
+  Scenario s;
+  s.file = display_name;
+  s.name = root["name"] ? r.string(root["name"], "name")
+                        : std::filesystem::path(display_name).stem().string();
+  if (root["description"]) s.description = r.string(root["description"], "description");
+  const std::filesystem::path model = r.string(root["model"], "model");
+  s.model = model.is_absolute() ? model : base_dir / model;
+  if (root["parameter_set"]) s.parameter_set = r.string(root["parameter_set"], "parameter_set");
+  if (auto p = root["parameters"]) {
+    if (!p.IsMap()) r.expected(p, "parameters", "a mapping of parameter names to values");
+    for (const auto& kv : p) {
+      const std::string k = kv.first.Scalar();
+      if (!kv.second.IsScalar()) r.expected(kv.second, "parameters." + k, "a number or expression");
+      s.parameters.emplace_back(k, kv.second.Scalar());
+    }
+  }
+  s.duration = r.positive(root["duration"], "duration");
+
+  s.output_dt = s.duration / 1000.0;
+  if (auto o = root["output"]) {
+    r.mapping(o, "output", {"dt", "signals"});
+    if (o["dt"]) s.output_dt = r.positive(o["dt"], "output.dt");
+    if (auto sig = o["signals"]) {
+      if (!sig.IsSequence()) r.expected(sig, "output.signals", "a list of signal names");
+      s.signals_line = sig.Mark().line + 1;
+      for (std::size_t i = 0; i < sig.size(); ++i)
+        s.signals.push_back(r.string(sig[i], "output.signals[" + std::to_string(i) + "]"));
+    }
+  }
+  if (s.output_dt > s.duration) r.expected(root["output"]["dt"], "output.dt", "at most the duration");
+  if (s.duration / s.output_dt > 1e8)
+    r.fail(root["output"], "output.dt", "would write more than 1e8 rows; choose a larger dt");
+
+  if (auto in = root["inputs"]) {
+    if (!in.IsMap()) r.expected(in, "inputs", "a mapping of input names to signals");
+    s.inputs_line = in.Mark().line + 1;
+    for (const auto& kv : in) {
+      InputSpec spec;
+      spec.name = kv.first.Scalar();
+      spec.line = kv.first.Mark().line + 1;
+      spec.signal = read_signal(r, kv.second, "inputs." + spec.name, s.duration, spec.kind);
+      s.inputs.push_back(std::move(spec));
+    }
+  }
+  if (auto so = root["solver"]) {
+    r.mapping(so, "solver", {"rtol", "atol", "max_step", "initial_step", "max_order", "jacobian"});
+    if (so["rtol"]) s.solver.rtol = r.positive(so["rtol"], "solver.rtol");
+    if (so["atol"]) s.solver.atol = r.positive(so["atol"], "solver.atol");
+    if (so["max_step"]) s.solver.max_step = r.positive(so["max_step"], "solver.max_step");
+    if (so["initial_step"])
+      s.solver.initial_step = r.positive(so["initial_step"], "solver.initial_step");
+    if (so["max_order"]) {
+      const double o = r.number(so["max_order"], "solver.max_order");
+      if (o != std::floor(o) || o < 1 || o > 5)
+        r.expected(so["max_order"], "solver.max_order", "an integer from 1 to 5");
+      s.solver.max_order = static_cast<int>(o);
+    }
+    if (so["jacobian"]) {
+      const std::string j = r.string(so["jacobian"], "solver.jacobian");
+      if (j != "analytic" && j != "finite_difference")
+        r.expected(so["jacobian"], "solver.jacobian", "analytic or finite_difference");
+      s.solver.analytic_jacobian = j == "analytic";
+    }
+  }
+  if (auto init = root["initial"]) {
+    s.initial_line = init.Mark().line + 1;
+    if (init.IsScalar()) {
+      if (init.Scalar() != "rest" && init.Scalar() != "nominal")
+        r.expected(init, "initial",
+                   "'rest' (nominal configuration at rest) or a mapping with positions/velocities");
+    } else {
+      r.mapping(init, "initial", {"positions", "velocities"});
+      for (const char* part : {"positions", "velocities"}) {
+        auto n = init[part];
+        if (!n) continue;
+        const std::string k = std::string("initial.") + part;
+        if (!n.IsMap()) r.expected(n, k, "a mapping of coordinate names to values");
+        auto& dst = std::string(part) == "positions" ? s.initial_positions : s.initial_velocities;
+        for (const auto& kv : n) dst[kv.first.Scalar()] = r.number(kv.second, k + "." + kv.first.Scalar());
+      }
+    }
+  }
+  return s;
+}
+
+Scenario load_scenario(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ScenarioError(file.string() + ": cannot open the scenario file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return load_scenario_from_string(ss.str(), file.string(), file.parent_path());
+}
+
+}  // namespace vsim::scenarios
