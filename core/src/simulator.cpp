@@ -1,5 +1,6 @@
 #include "vsim/core/simulator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -131,9 +132,12 @@ void Simulator::initialize(double t0, const Eigen::VectorXd& y0) {
 
 void Simulator::advance_to(double t_out) {
   if (t_out < t_) throw Error("cannot integrate backwards");
+  // Times closer than this are the same instant (output grids k*dt meet breakpoints only up to
+  // rounding; IDA refuses a tout that close to its current time).
+  const double eps = 1e-12 * std::max(1.0, std::fabs(t_out));
   void* mem = ida_->mem;
-  while (t_ < t_out) {
-    const bool hits_breakpoint = segment_end_ <= t_out;
+  while (t_out - t_ > eps) {
+    const bool hits_breakpoint = segment_end_ <= t_out + eps;
     const double target = hits_breakpoint ? segment_end_ : t_out;
     double tret = t_;
     last_error_.clear();
@@ -141,7 +145,7 @@ void Simulator::advance_to(double t_out) {
     t_ = tret;
     check(flag, "IDASolve");
     y_ = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(ida_->y), y_.size());
-    if (hits_breakpoint && (flag == IDA_TSTOP_RETURN || tret >= segment_end_)) {
+    if (hits_breakpoint) {
       // Restart on the next input segment with rates consistent with the new inputs.
       t_ = segment_end_;
       start_segment(t_);
@@ -157,6 +161,7 @@ void Simulator::advance_to(double t_out) {
       t_ = target;
     }
   }
+  t_ = std::max(t_, t_out);
   schedule_.values(t_, u_);
 }
 
