@@ -137,7 +137,13 @@ int main(int argc, char** argv) {
       const auto r = scenarios::run_scenario(sc, ro);
       std::printf("%s: %.6g s simulated in %.3f s wall (%ld steps, %ld rows)\n",
                   sc.name.c_str(), sc.duration, r.wall_time, r.stats.steps, r.rows);
-      std::printf("  %s\n  %s\n", r.timeseries.string().c_str(), r.summary.string().c_str());
+      std::printf("  %-14s %-8s %13s %9s %13s %9s %13s\n", "signal", "unit", "min", "at [s]",
+                  "max", "at [s]", "final");
+      for (const auto& s : r.signals)
+        std::printf("  %-14s %-8s %13.6g %9.4g %13.6g %9.4g %13.6g\n", s.name.c_str(),
+                    s.unit.c_str(), s.min, s.t_min, s.max, s.t_max, s.final);
+      std::printf("written: %s\n         %s\n", r.timeseries.string().c_str(),
+                  r.summary.string().c_str());
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vsim: error: %s\n", e.what());

@@ -220,6 +220,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     e["final"] = st.final;
     e["rms"] = st.n > 0 ? std::sqrt(st.sum_sq / static_cast<double>(st.n)) : 0.0;
     sig[signals[c]] = e;
+    result.signals.push_back({signals[c], e["unit"], st.min, st.t_min, st.max, st.t_max, st.final});
   }
   j["signals"] = sig;
   const auto& s = result.stats;

@@ -55,8 +55,14 @@ struct RunOptions {
   bool quiet = false;
 };
 
+struct SignalSummary {
+  std::string name, unit;
+  double min = 0, t_min = 0, max = 0, t_max = 0, final = 0;
+};
+
 struct RunResult {
   std::filesystem::path out_dir, timeseries, summary;
+  std::vector<SignalSummary> signals;
   long rows = 0;
   double wall_time = 0.0;
   core::SolverStats stats;
