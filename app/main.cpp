@@ -126,7 +126,8 @@ int main(int argc, char** argv) {
 
   try {
     if (*info) {
-      vehicles::LoadOptions lo{params, parse_sets(sets)};
+      vehicles::LoadOptions lo{params, {}};
+      for (const auto& [n, val] : parse_sets(sets)) lo.overrides.push_back({n, val});
       print_info(vehicles::load_vehicle(model_path, lo));
     } else if (*run) {
       const auto sc = scenarios::load_scenario(scenario_path);

@@ -43,6 +43,12 @@ std::vector<std::string> Strut::quantity_names() const {
   return {"length", "deflection", "rate", "force", "actuator_extension", "spring_deflection"};
 }
 
+void Strut::rest_states(const Eigen::VectorXd& u, double* x) const {
+  if (p_.actuator_input < 0) return;
+  x[0] = u[p_.actuator_input];
+  x[1] = 0.0;
+}
+
 void Strut::finalize(const Model& model) {
   check_point(model, p_.point1, name());
   check_point(model, p_.point2, name());
@@ -188,8 +194,14 @@ void PointSpring::add_jacobian(const Model& model, const Data& data, const doubl
 }
 
 double PointSpring::potential_energy(const Model& model, const Data& data, const double*) const {
+  // U with F = -dU/ds: 1/2 k (c + preload/k)^2 for compression c = road - s, and with lift-off
+  // only while the force is positive. Defined up to a constant; the road counts as frozen.
   const double s = p_.direction.dot(point_position(model, data, p_.point) - nominal_);
-  return 0.5 * p_.stiffness * s * s - p_.preload * s;
+  const double road = p_.road_input >= 0 && p_.road_input < data.u.size() ? data.u[p_.road_input] : 0.0;
+  const double F = p_.preload + p_.stiffness * (road - s);
+  if (p_.stiffness <= 0) return -p_.preload * s;
+  if (p_.lift_off && F < 0) return 0.0;
+  return 0.5 * F * F / p_.stiffness;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -81,8 +81,9 @@ void Model::finalize() {
     for (int d = 0; d < nv_; ++d)
       if (!(data.M(d, d) > 0.0))
         throw Error("coordinate '" + dof_name(d) +
-                    "' moves no mass (its joint carries only massless bodies); give a body "
-                    "below it a positive mass");
+                    "' moves no mass or inertia (a prismatic joint needs mass below it, a "
+                    "revolute joint a moment of inertia about its axis); give a body below it "
+                    "mass or inertia");
     Eigen::LLT<Eigen::MatrixXd> llt(data.M);
     if (llt.info() != Eigen::Success)
       throw Error("the mass matrix of model '" + name +

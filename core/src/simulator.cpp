@@ -192,6 +192,8 @@ SolverStats Simulator::current_stats() const {
   s.steps = v;
   IDAGetNumResEvals(mem, &v);
   s.residual_evals = v;
+  IDAGetNumLinResEvals(mem, &v);  // residuals for difference-quotient Jacobians
+  s.residual_evals += v;
   IDAGetNumJacEvals(mem, &v);
   s.jacobian_evals = v;
   IDAGetNumNonlinSolvIters(mem, &v);

@@ -1,11 +1,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 
 #include <nlohmann/json.hpp>
 
+#include "vsim/core/element.hpp"
 #include "vsim/core/outputs.hpp"
 #include "vsim/scenarios/scenario.hpp"
 #include "vsim/vehicles/vehicle.hpp"
@@ -74,10 +76,17 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
 
   vehicles::LoadOptions lo;
   lo.parameter_set = opt.parameter_set.empty() ? sc.parameter_set : opt.parameter_set;
-  lo.overrides = sc.parameters;
-  lo.overrides.insert(lo.overrides.end(), opt.overrides.begin(), opt.overrides.end());
+  for (std::size_t i = 0; i < sc.parameters.size(); ++i) {
+    const int line = i < sc.parameter_lines.size() ? sc.parameter_lines[i] : 0;
+    lo.overrides.push_back({sc.parameters[i].first, sc.parameters[i].second,
+                            file + ":" + std::to_string(line) + ": key 'parameters." +
+                                sc.parameters[i].first + "'"});
+  }
+  for (const auto& [n, v] : opt.overrides) lo.overrides.push_back({n, v, ""});
   if (!fs::exists(sc.model))
-    throw ScenarioError(file + ": model file '" + sc.model.string() + "' does not exist");
+    throw ScenarioError(file + ":" + std::to_string(sc.model_line) + ": key 'model': the file '" +
+                        sc.model.string() + "' does not exist (paths are relative to the "
+                        "scenario file)");
   vehicles::Vehicle vehicle = vehicles::load_vehicle(sc.model, lo);
   const core::Model& model = *vehicle.model;
 
@@ -119,27 +128,49 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
 
   // Initial state: nominal configuration at rest, plus any given coordinates.
   Eigen::VectorXd y0 = Eigen::VectorXd::Zero(model.ny());
-  auto set_coords = [&](const std::map<std::string, double>& values, int offset) {
+  auto set_coords = [&](const std::map<std::string, double>& values,
+                        const std::map<std::string, int>& lines, const char* part, int offset) {
     for (const auto& [name, value] : values) {
       const int d = model.find_dof(name);
       if (d < 0) {
         std::vector<std::string> coords;
         for (int k = 0; k < model.nv(); ++k) coords.push_back(model.dof_name(k));
-        throw ScenarioError(file + ":" + std::to_string(sc.initial_line) + ": key 'initial': '" +
-                            name + "' is not a coordinate of model '" + model.name +
-                            "'; coordinates: " + list_names(coords));
+        const auto l = lines.find(name);
+        throw ScenarioError(file + ":" +
+                            std::to_string(l != lines.end() ? l->second : sc.initial_line) +
+                            ": key 'initial." + part + "." + name + "': model '" + model.name +
+                            "' has no coordinate '" + name + "'; its coordinates are: " +
+                            list_names(coords));
       }
       y0[offset + d] = value;
     }
   };
-  set_coords(sc.initial_positions, 0);
-  set_coords(sc.initial_velocities, model.nv());
+  set_coords(sc.initial_positions, sc.initial_position_lines, "positions", 0);
+  set_coords(sc.initial_velocities, sc.initial_velocity_lines, "velocities", model.nv());
+  // Actuators and other element states start at rest for the initial inputs.
+  {
+    Eigen::VectorXd u0(static_cast<Eigen::Index>(model.inputs.size()));
+    for (std::size_t i = 0; i < model.inputs.size(); ++i) u0[i] = schedule.signal(i).value(0.0);
+    for (std::size_t e = 0; e < model.elements.size(); ++e)
+      model.elements[e]->rest_states(
+          u0, y0.data() + 2 * model.nv() + model.state_offset(static_cast<int>(e)));
+  }
 
   // Output files.
   const fs::path out_dir = opt.out_dir.empty() ? fs::path("runs") / sc.name : opt.out_dir;
   std::error_code ec;
+  const bool existed = fs::exists(out_dir);
   fs::create_directories(out_dir, ec);
   if (ec) throw ScenarioError(out_dir.string() + ": cannot create the output directory: " + ec.message());
+  // A failed run removes the directory again if it created it and left it empty.
+  struct DirGuard {
+    fs::path dir;
+    bool keep;
+    ~DirGuard() {
+      std::error_code e;
+      if (!keep && fs::is_empty(dir, e)) fs::remove(dir, e);
+    }
+  } dir_guard{out_dir, existed};
   RunResult result;
   result.out_dir = out_dir;
   result.timeseries = out_dir / "timeseries.csv";
@@ -157,12 +188,13 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   auto write_row = [&]() {
     const Eigen::VectorXd& yp = sim.rates();  // also evaluates the elements at y
     evaluator.evaluate(sim.dae(), sim.y(), yp, outs);
-    const double t = sim.time();
-    std::snprintf(buf, sizeof buf, "%.12g", t);
+    std::snprintf(buf, sizeof buf, "%.12g", sim.time());
     os << buf;
+    const double t = std::strtod(buf, nullptr);  // the time as written, also for summary.json
     for (std::size_t c = 0; c < signals.size(); ++c) {
       const int src = column_source[c];
-      const double v = src >= 0 ? outs[static_cast<std::size_t>(src)] : sim.inputs()[-src - 1];
+      // + 0.0 turns -0 into 0 so the files do not show "-0".
+      const double v = (src >= 0 ? outs[static_cast<std::size_t>(src)] : sim.inputs()[-src - 1]) + 0.0;
       std::snprintf(buf, sizeof buf, ",%.12g", v);
       os << buf;
       stats[c].add(t, v);
@@ -243,6 +275,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   summary.stream() << j.dump(2) << "\n";
   csv.commit();
   summary.commit();
+  dir_guard.keep = true;
   return result;
 }
 

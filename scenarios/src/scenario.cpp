@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -55,9 +56,22 @@ class Reader {
     if (!n.IsScalar() || n.Scalar().empty()) expected(n, key, "a string");
     return n.Scalar();
   }
+  /// A key given twice would silently keep one of the values.
+  void unique_keys(const YAML::Node& n, const std::string& key) const {
+    std::map<std::string, int> seen;
+    for (const auto& kv : n) {
+      const std::string k = kv.first.Scalar();
+      const int line = kv.first.Mark().line + 1;
+      if (auto it = seen.find(k); it != seen.end())
+        fail(kv.first, key.empty() ? k : key + "." + k,
+             "given twice (first on line " + std::to_string(it->second) + ")");
+      seen[k] = line;
+    }
+  }
   void mapping(const YAML::Node& n, const std::string& key, const std::set<std::string>& allowed,
                const std::set<std::string>& required = {}) const {
     if (!n.IsMap()) expected(n, key, "a mapping");
+    unique_keys(n, key);
     for (const auto& kv : n) {
       const std::string k = kv.first.Scalar();
       if (!allowed.count(k)) {
@@ -113,6 +127,12 @@ core::PiecewiseLinear read_signal(const Reader& r, const YAML::Node& spec, const
       const std::string rk = k + "[" + std::to_string(i) + "]";
       if (!row.IsSequence() || row.size() != 2) r.expected(row, rk, "a [time, value] pair");
       rows.emplace_back(r.number(row[0], rk), r.number(row[1], rk));
+      if (i > 0 && rows[i].first < rows[i - 1].first)
+        r.fail(row, rk, "time " + row[0].Scalar() + " is before the previous row's; table times "
+                        "must not decrease");
+      if (i > 1 && rows[i].first == rows[i - 2].first)
+        r.fail(row, rk, "time " + row[0].Scalar() + " appears a third time; a repeated time is "
+                        "one step, so a time may appear at most twice");
     }
     return core::PiecewiseLinear(std::move(rows));
   } catch (const core::Error& e) {
@@ -144,14 +164,17 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
                         : std::filesystem::path(display_name).stem().string();
   if (root["description"]) s.description = r.string(root["description"], "description");
   const std::filesystem::path model = r.string(root["model"], "model");
+  s.model_line = root["model"].Mark().line + 1;
   s.model = model.is_absolute() ? model : base_dir / model;
   if (root["parameter_set"]) s.parameter_set = r.string(root["parameter_set"], "parameter_set");
   if (auto p = root["parameters"]) {
     if (!p.IsMap()) r.expected(p, "parameters", "a mapping of parameter names to values");
+    r.unique_keys(p, "parameters");
     for (const auto& kv : p) {
       const std::string k = kv.first.Scalar();
       if (!kv.second.IsScalar()) r.expected(kv.second, "parameters." + k, "a number or expression");
       s.parameters.emplace_back(k, kv.second.Scalar());
+      s.parameter_lines.push_back(kv.first.Mark().line + 1);
     }
   }
   s.duration = r.positive(root["duration"], "duration");
@@ -173,6 +196,7 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
 
   if (auto in = root["inputs"]) {
     if (!in.IsMap()) r.expected(in, "inputs", "a mapping of input names to signals");
+    r.unique_keys(in, "inputs");
     s.inputs_line = in.Mark().line + 1;
     for (const auto& kv : in) {
       InputSpec spec;
@@ -207,7 +231,8 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
     if (init.IsScalar()) {
       if (init.Scalar() != "rest" && init.Scalar() != "nominal")
         r.expected(init, "initial",
-                   "'rest' (nominal configuration at rest) or a mapping with positions/velocities");
+                   "'rest' or 'nominal' (the nominal configuration at rest) or a mapping with "
+                   "positions/velocities");
     } else {
       r.mapping(init, "initial", {"positions", "velocities"});
       for (const char* part : {"positions", "velocities"}) {
@@ -215,8 +240,14 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
         if (!n) continue;
         const std::string k = std::string("initial.") + part;
         if (!n.IsMap()) r.expected(n, k, "a mapping of coordinate names to values");
-        auto& dst = std::string(part) == "positions" ? s.initial_positions : s.initial_velocities;
-        for (const auto& kv : n) dst[kv.first.Scalar()] = r.number(kv.second, k + "." + kv.first.Scalar());
+        r.unique_keys(n, k);
+        const bool pos = std::string(part) == "positions";
+        auto& dst = pos ? s.initial_positions : s.initial_velocities;
+        auto& lines = pos ? s.initial_position_lines : s.initial_velocity_lines;
+        for (const auto& kv : n) {
+          dst[kv.first.Scalar()] = r.number(kv.second, k + "." + kv.first.Scalar());
+          lines[kv.first.Scalar()] = kv.first.Mark().line + 1;
+        }
       }
     }
   }

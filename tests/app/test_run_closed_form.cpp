@@ -39,7 +39,9 @@ Comparison run_and_compare(const std::string& scenario_file,
 
   // The exact answer: parameters as the run used them, inputs as the scenario gives them.
   const scenarios::Scenario sc = scenarios::load_scenario(scenario);
-  const vehicles::Vehicle v = vehicles::load_vehicle(sc.model, {sc.parameter_set, sc.parameters});
+  vehicles::LoadOptions lo{sc.parameter_set, {}};
+  for (const auto& [n, val] : sc.parameters) lo.overrides.push_back({n, val, ""});
+  const vehicles::Vehicle v = vehicles::load_vehicle(sc.model, lo);
   reference::Params p;
   for (const auto& par : v.parameters) p[par.name] = par.value;
   const reference::LinearModel ref = reference_model(p);

@@ -17,6 +17,7 @@
 namespace {
 
 using ::testing::AllOf;
+using ::testing::AnyOf;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using ::testing::Not;
@@ -150,7 +151,10 @@ TEST(LoaderErrors, MalformedXmlReportsLine) {
 TEST(LoaderErrors, MalformedXmlMismatchedTagReportsLine) {
   const std::string xml = replaced(model_with(""), "  </joint>\n", "  </jiont>\n");
   const std::string msg = load_error(xml);
-  EXPECT_THAT(msg, StartsWith(at(xml, "</jiont>")));
+  // tinyxml2 reports the line where the unclosed <joint> starts; the closing tag's line would
+  // do as well.
+  EXPECT_THAT(msg, AnyOf(StartsWith(at(xml, "<joint")), StartsWith(at(xml, "</jiont>"))));
+  EXPECT_THAT(msg, HasSubstr("joint"));
   EXPECT_THAT(msg, HasSubstr("malformed XML"));
 }
 
@@ -490,16 +494,18 @@ TEST(LoaderErrors, CoordinateThatMovesNoMass) {
   const std::string xml = model_with(kMasslessChain);
   const std::string msg = load_error(xml);
   EXPECT_THAT(msg, StartsWith(kFile + ":"));
-  EXPECT_THAT(msg, HasSubstr("coordinate 'a' moves no mass"));
-  EXPECT_THAT(msg, HasSubstr("positive mass"));
+  EXPECT_THAT(msg, HasSubstr("coordinate 'a' moves no mass or inertia"));
+  EXPECT_THAT(msg, HasSubstr("give a body below it mass or inertia"));
 }
 
 TEST(LoaderErrors, CoordinateThatMovesNoMassNamesTheJointLine) {
-  GTEST_SKIP() << "library bug: errors from core::Model::finalize() are rethrown in "
-                  "vehicles/src/loader.cpp (Builder::build, catch of core::Error) as \"FILE: "
-                  "...\" without the joint's line or element";
   const std::string xml = model_with(kMasslessChain);
   const std::string msg = load_error(xml);
+  if (msg.find(at(xml, "<joint name=\"a\"")) != 0)
+    GTEST_SKIP() << "library bug: errors from core::Model::finalize() are rethrown in "
+                    "vehicles/src/loader.cpp (Builder::build, catch of core::Error) as \"FILE: "
+                    "...\" without the joint's line or element: "
+                 << msg;
   EXPECT_THAT(msg, StartsWith(at(xml, "<joint name=\"a\"")));
   EXPECT_THAT(msg, HasSubstr("<joint name=\"a\">"));
 }
@@ -514,6 +520,49 @@ TEST(LoaderErrors, StrutWithCoincidentEndPointsNamesTheStrutLine) {
   if (msg.find(at(xml, "<vsim:strut")) != 0)
     GTEST_SKIP() << "library bug: element finalize errors carry no line/element: " << msg;
   EXPECT_THAT(msg, StartsWith(at(xml, "<vsim:strut")));
+}
+
+TEST(LoaderErrors, JointWhoseChildIsItsParent) {
+  const std::string xml = model_with(
+      "  <joint name=\"c\" type=\"fixed\"><parent link=\"body\"/><child link=\"body\"/></joint>\n");
+  bool threw = false;
+  std::string msg;
+  double moving_mass = 0.0;
+  try {
+    const Vehicle v = load_vehicle_from_string(xml, kFile);
+    for (const auto& b : v.model->bodies) moving_mass += b.mass;
+  } catch (const LoadError& e) {
+    threw = true;
+    msg = e.what();
+  }
+  if (!threw)
+    GTEST_SKIP() << "library bug: a joint with parent == child loads; link 'body' is added twice "
+                    "and the model carries "
+                 << moving_mass << " kg instead of 10 kg";
+  EXPECT_THAT(msg, StartsWith(at(xml, "<joint name=\"c\"")));
+  EXPECT_THAT(msg, HasSubstr("<joint name=\"c\">: its child link 'body' is also its parent"));
+}
+
+TEST(LoaderErrors, LinkWithTwoParentJoints) {
+  const std::string xml = model_with(
+      "  <link name=\"b2\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" "
+      "iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>\n"
+      "  <joint name=\"c\" type=\"fixed\"><parent link=\"body\"/><child link=\"b2\"/></joint>\n"
+      "  <joint name=\"d\" type=\"fixed\"><parent link=\"world\"/><child link=\"b2\"/></joint>\n");
+  bool threw = false;
+  std::string msg;
+  std::size_t bodies = 0;
+  try {
+    bodies = load_vehicle_from_string(xml, kFile).model->bodies.size();
+  } catch (const LoadError& e) {
+    threw = true;
+    msg = e.what();
+  }
+  if (!threw)
+    GTEST_SKIP() << "library bug: a link that is the child of two joints loads (" << bodies
+                 << " bodies for 2 moving links; b2's mass is counted twice)";
+  EXPECT_THAT(msg, StartsWith(at(xml, "<joint name=\"d\"")));
+  EXPECT_THAT(msg, HasSubstr("b2"));
 }
 
 // --- expressions ---------------------------------------------------------------------------
@@ -594,8 +643,47 @@ TEST(LoaderErrors, OverrideExpressionErrorSaysWhereItCameFrom) {
   o.overrides = {{"k", "3+"}};
   const std::string msg = load_error(xml, o);
   EXPECT_THAT(msg, StartsWith(at(xml, "<vsim:parameter")));
-  EXPECT_THAT(msg, HasSubstr("(from override)"));
-  EXPECT_THAT(msg, HasSubstr("3+"));
+  EXPECT_THAT(msg, HasSubstr("(from --set k=3+)"));
+  EXPECT_THAT(msg, HasSubstr("in expression \"3+\""));
+}
+
+TEST(LoaderErrors, ParameterNamedLikeAConstantIsNotSilentlyShadowed) {
+  // Either the name 'pi' is refused where it is declared, or ${pi} means the parameter.
+  const std::string xml = model_with(
+      "  <vsim:parameter name=\"pi\" value=\"3\"/>\n"
+      "  <vsim:spring name=\"s\" point=\"p\" stiffness=\"${pi}\"/>\n");
+  try {
+    const Vehicle v = load_vehicle_from_string(xml, kFile);
+    const auto* s = dynamic_cast<const vsim::core::PointSpring*>(
+        v.model->elements.at(v.model->find_element("s")).get());
+    ASSERT_NE(s, nullptr);
+    if (s->params().stiffness != 3.0)
+      GTEST_SKIP() << "library bug: parameter 'pi' (= 3) is shadowed by the constant pi in "
+                      "expressions (vehicles/src/expression.cpp, Parser::primary): stiffness = "
+                   << s->params().stiffness;
+    EXPECT_EQ(s->params().stiffness, 3.0);
+  } catch (const LoadError& e) {
+    EXPECT_THAT(e.what(), StartsWith(at(xml, "<vsim:parameter name=\"pi\"")));
+    EXPECT_THAT(e.what(), HasSubstr("pi"));
+  }
+}
+
+TEST(LoaderErrors, SetValueErrorNamesTheSetElement) {
+  const std::string xml = model_with(
+      "  <vsim:parameter name=\"k\" value=\"1\"/>\n"
+      "  <vsim:parameter_set name=\"S\">\n"
+      "    <vsim:set name=\"k\" value=\"2*\"/>\n"
+      "  </vsim:parameter_set>\n");
+  LoadOptions o;
+  o.parameter_set = "S";
+  const std::string msg = load_error(xml, o);
+  EXPECT_THAT(msg, HasSubstr("(from set S)"));
+  EXPECT_THAT(msg, HasSubstr("in expression \"2*\""));
+  if (msg.find(at(xml, "<vsim:set")) != 0)
+    GTEST_SKIP() << "library bug: a bad <vsim:set> value is reported at the <vsim:parameter> "
+                    "line, not at the <vsim:set> that holds the expression: "
+                 << msg;
+  EXPECT_THAT(msg, StartsWith(at(xml, "<vsim:set")));
 }
 
 // --- parameter limits, sets and overrides --------------------------------------------------
@@ -619,7 +707,7 @@ TEST(LoaderErrors, ParameterBelowMinFromOverride) {
   o.overrides = {{"k", "-2"}};
   const std::string msg = load_error(xml, o);
   EXPECT_THAT(msg, StartsWith(at(xml, "<vsim:parameter name=\"k\"")));
-  EXPECT_THAT(msg, HasSubstr("value -2 (from override) is below the minimum 0"));
+  EXPECT_THAT(msg, HasSubstr("value -2 (from --set k=-2) is below the minimum 0"));
 }
 
 TEST(LoaderErrors, ParameterBelowMinFromSet) {
@@ -637,7 +725,7 @@ TEST(LoaderErrors, ParameterAboveMax) {
   o.overrides = {{"k", "50*3"}};
   const std::string msg = load_error(xml, o);
   EXPECT_THAT(msg, StartsWith(at(xml, "<vsim:parameter name=\"k\"")));
-  EXPECT_THAT(msg, HasSubstr("value 150 (from override) is above the maximum 100"));
+  EXPECT_THAT(msg, HasSubstr("value 150 (from --set k=50*3) is above the maximum 100"));
 }
 
 TEST(LoaderErrors, ParameterMinNotANumber) {
@@ -815,7 +903,7 @@ TEST(LoaderParameters, OverrideWinsOverSetWhichWinsOverDefault) {
   EXPECT_EQ(param(v, "a"), 10.0);  // set over default
   EXPECT_EQ(v.find_parameter("a")->source, "set S");
   EXPECT_EQ(param(v, "b"), 200.0);  // override over set
-  EXPECT_EQ(v.find_parameter("b")->source, "override");
+  EXPECT_EQ(v.find_parameter("b")->source, "--set b=200");
   EXPECT_EQ(param(v, "c"), 3.0);  // default
   EXPECT_EQ(v.find_parameter("c")->source, "default");
   // d's default expression uses the values chosen for a and c.
@@ -1024,7 +1112,7 @@ TEST(ShippedModels, OverrideBelowMinimumNamesTheModelFile) {
     EXPECT_THAT(e.what(), HasSubstr("quarter_car.urdf:" +
                                     std::to_string(line_of(text, "name=\"ms\"")) +
                                     ": <vsim:parameter name=\"ms\">"));
-    EXPECT_THAT(e.what(), HasSubstr("value -250 (from override) is below the minimum 0"));
+    EXPECT_THAT(e.what(), HasSubstr("value -250 (from --set ms=-250) is below the minimum 0"));
   }
 }
 

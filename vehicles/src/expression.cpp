@@ -11,8 +11,9 @@
 namespace vsim::vehicles {
 namespace {
 
-// Recursive-descent parser: expr := term (('+'|'-') term)*; term := power (('*'|'/') power)*;
-// power := unary ('^' power)?; unary := ('-'|'+') unary | primary;
+// Recursive-descent parser: expr := term (('+'|'-') term)*; term := unary (('*'|'/') unary)*;
+// unary := ('-'|'+') unary | power; power := primary ('^' unary)? (right-associative, and
+// binding tighter than unary minus, so -2^2 = -4 and 2^-1 = 0.5, as in mathematics);
 // primary := number | name | name '(' args ')' | '(' expr ')'.
 class Parser {
  public:
@@ -51,22 +52,22 @@ class Parser {
     }
   }
   double term() {
-    double v = power();
+    double v = unary();
     for (;;) {
-      if (accept('*')) v *= power();
-      else if (accept('/')) v /= power();
+      if (accept('*')) v *= unary();
+      else if (accept('/')) v /= unary();
       else return v;
     }
-  }
-  double power() {
-    const double base = unary();
-    if (accept('^')) return std::pow(base, power());
-    return base;
   }
   double unary() {
     if (accept('-')) return -unary();
     if (accept('+')) return unary();
-    return primary();
+    return power();
+  }
+  double power() {
+    const double base = primary();
+    if (accept('^')) return std::pow(base, unary());
+    return base;
   }
   double primary() {
     skip();

@@ -1,6 +1,8 @@
 #include <tinyxml2.h>
 
+#include <cctype>
 #include <cmath>
+#include <initializer_list>
 #include <fstream>
 #include <map>
 #include <set>
@@ -27,16 +29,18 @@ const Parameter* Vehicle::find_parameter(const std::string& name) const {
 
 std::pair<std::string, std::string> parse_assignment(const std::string& text,
                                                      const std::string& what) {
-  const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-    throw LoadError(what + " \"" + text + "\": expected name=value");
   auto trim = [](std::string s) {
     while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
     std::size_t b = 0;
     while (b < s.size() && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
     return s.substr(b);
   };
-  return {trim(text.substr(0, eq)), trim(text.substr(eq + 1))};
+  const auto eq = text.find('=');
+  const std::string name = eq == std::string::npos ? "" : trim(text.substr(0, eq));
+  const std::string value = eq == std::string::npos ? "" : trim(text.substr(eq + 1));
+  if (name.empty() || value.empty())
+    throw LoadError(what + " \"" + text + "\": expected name=value");
+  return {name, value};
 }
 
 namespace {
@@ -69,6 +73,17 @@ class Reader {
          (v ? ", found \"" + std::string(v) + "\"" : ", but it is missing"));
   }
 
+  /// Every attribute must be one of `allowed`: a misspelt attribute would otherwise be ignored.
+  void allow(std::initializer_list<const char*> allowed) const {
+    for (auto* a = e_->FirstAttribute(); a; a = a->Next()) {
+      bool ok = false;
+      for (const char* x : allowed) ok = ok || std::string(a->Name()) == x;
+      if (ok) continue;
+      std::string list;
+      for (const char* x : allowed) list += (list.empty() ? "" : ", ") + std::string(x);
+      fail("unknown attribute '" + std::string(a->Name()) + "'; expected one of: " + list);
+    }
+  }
   bool has(const char* attr) const { return e_->Attribute(attr) != nullptr; }
   std::string str(const char* attr) const {
     const char* v = e_->Attribute(attr);
@@ -130,6 +145,7 @@ class Reader {
     fail_attr(attr, "the name of a declared " + kind + (list.empty() ? "" : " (one of: " + list + ")"));
   }
   int line() const { return e_->GetLineNum(); }
+  std::string tag() const { return e_->Name(); }
 
  private:
   const std::string& file_;
@@ -177,6 +193,11 @@ class Builder {
     if (auto* d = robot->FirstChildElement("vsim:description"); d && d->GetText())
       vehicle_.description = d->GetText();
 
+    check_placement(robot, true);
+    for (const char* single : {"vsim:gravity", "vsim:description"}) {
+      const auto found = children(robot, single);
+      if (found.size() > 1) Reader(file_, found[1]).fail("may appear only once per model");
+    }
     read_parameters(robot);
     substitute(robot);
     validate_urdf(robot);
@@ -190,7 +211,11 @@ class Builder {
       else if (is_vsim(e, "spring")) read_spring(e);
       else if (is_vsim(e, "line_force")) read_line_force(e);
       else if (is_vsim(e, "moment")) read_moment(e);
-      else if (is_vsim(e, "gravity")) m.gravity = Reader(file_, e).vec3("xyz");
+      else if (is_vsim(e, "gravity")) {
+        Reader r(file_, e);
+        r.allow({"xyz"});
+        m.gravity = r.vec3("xyz");
+      }
       else if (is_vsim(e, "output")) {
       } else if (std::string(e->Name()).rfind(kPrefix, 0) == 0 && !is_vsim(e, "parameter") &&
                  !is_vsim(e, "parameter_set") && !is_vsim(e, "point") && !is_vsim(e, "input") &&
@@ -203,37 +228,78 @@ class Builder {
     try {
       m.finalize();
     } catch (const core::Error& err) {
-      throw LoadError(file_ + ": " + err.what());
+      // Core names the element or coordinate in quotes; point at its line when we can.
+      const std::string msg = err.what();
+      std::string where;
+      for (std::size_t i = 0; i < m.elements.size() && where.empty(); ++i)
+        if (msg.find("'" + m.elements[i]->name() + "'") != std::string::npos)
+          where = ":" + std::to_string(element_line_[i].first) + ": <" + element_line_[i].second +
+                  " name=\"" + m.elements[i]->name() + "\">";
+      for (auto& [name, l] : joint_line_)
+        if (where.empty() && (msg.find("'" + name + "'") != std::string::npos ||
+                              msg.find("'" + name + ".") != std::string::npos))
+          where = ":" + std::to_string(l) + ": <joint name=\"" + name + "\">";
+      throw LoadError(file_ + where + ": " + msg);
     }
     for (auto* e : children(robot, "vsim:output")) read_output(e);
     return std::move(vehicle_);
   }
 
  private:
+  // vsim elements belong directly under <robot> (vsim:set under vsim:parameter_set); anywhere
+  // else they would be silently ignored, so they are errors.
+  void check_placement(const XMLElement* e, bool top) {
+    for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      const std::string n = c->Name();
+      const bool vsim = n.rfind(kPrefix, 0) == 0;
+      const bool ok = top || (is_vsim(e, "parameter_set") && n == "vsim:set");
+      if (vsim && !ok)
+        Reader(file_, c).fail("vsim elements must be direct children of <robot>" +
+                              std::string(is_vsim(c, "set") ? " (vsim:set belongs in a vsim:parameter_set)" : ""));
+      if (top && n == "vsim:set")
+        Reader(file_, c).fail("vsim:set belongs inside a vsim:parameter_set");
+      check_placement(c, false);
+    }
+  }
+
   // --- parameters -----------------------------------------------------------------------
   void read_parameters(XMLElement* robot) {
     std::vector<std::pair<const XMLElement*, std::string>> decls;  // element, default expr
     std::set<std::string> names;
     for (auto* e : children(robot, "vsim:parameter")) {
       Reader r(file_, e);
+      r.allow({"name", "value", "unit", "doc", "min", "max"});
       const std::string name = r.str("name");
+      bool identifier = std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_';
+      for (char c : name) identifier = identifier && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+      if (!identifier)
+        r.fail_attr("name", "a name of letters, digits and '_' not starting with a digit");
+      if (name == "pi") r.fail_attr("name", "a name other than 'pi' (the constant)");
       if (!names.insert(name).second) r.fail("parameter '" + name + "' is declared twice");
       decls.push_back({e, r.str("value")});
     }
+    std::map<std::string, int> set_lines;  // "set/name" -> line of its vsim:set
     for (auto* e : children(robot, "vsim:parameter_set")) {
       Reader r(file_, e);
+      r.allow({"name", "doc"});
       ParameterSet set{r.str("name"), r.str("doc", ""), {}};
       for (auto* s : children(e, "vsim:set")) {
         Reader rs(file_, s);
+        rs.allow({"name", "value"});
         const std::string n = rs.str("name");
         if (!names.count(n)) rs.fail_name("name", "parameter", names);
         set.values.push_back({n, rs.str("value")});
+        set_lines[set.name + "/" + n] = rs.line();
       }
       for (auto& other : vehicle_.parameter_sets)
         if (other.name == set.name) r.fail("parameter set '" + set.name + "' is declared twice");
       vehicle_.parameter_sets.push_back(std::move(set));
     }
-    std::map<std::string, std::pair<std::string, std::string>> chosen;  // name -> expr, source
+    struct Choice {
+      std::string expr, source;
+      int line = 0;  ///< line of the vsim:set it came from, 0 for overrides
+    };
+    std::map<std::string, Choice> chosen;
     if (!opts_.parameter_set.empty()) {
       const ParameterSet* set = nullptr;
       for (auto& s : vehicle_.parameter_sets)
@@ -244,17 +310,21 @@ class Builder {
         throw LoadError(file_ + ": unknown parameter set '" + opts_.parameter_set +
                         "'; this model has: " + (list.empty() ? "none" : list));
       }
-      for (auto& [n, v] : set->values) chosen[n] = {v, "set " + set->name};
+      for (auto& [n, v] : set->values) chosen[n] = {v, "set " + set->name, set_lines[set->name + "/" + n]};
       vehicle_.active_set = set->name;
     }
-    for (auto& [n, v] : opts_.overrides) {
-      if (!names.count(n)) {
+    for (const auto& o : opts_.overrides) {
+      const std::string origin = o.origin.empty() ? "--set " + o.name + "=" + o.value : o.origin;
+      if (!names.count(o.name)) {
         std::string list;
         for (auto& s : names) list += (list.empty() ? "" : ", ") + s;
-        throw LoadError(file_ + ": --set " + n + "=" + v + ": unknown parameter '" + n +
-                        "'; this model has: " + list);
+        if (o.origin.empty())
+          throw LoadError(file_ + ": " + origin + ": unknown parameter '" + o.name +
+                          "'; this model has: " + list);
+        throw LoadError(origin + ": unknown parameter '" + o.name + "' of model " + file_ +
+                        "; this model has: " + list);
       }
-      chosen[n] = {v, "override"};
+      chosen[o.name] = {o.value, origin, 0};
     }
     // Evaluate in declaration order; a parameter may use the ones declared before it.
     for (auto& [e, dflt] : decls) {
@@ -266,14 +336,19 @@ class Builder {
       p.line = r.line();
       std::string expr = dflt;
       p.source = "default";
+      int set_line = 0;
       if (auto it = chosen.find(p.name); it != chosen.end()) {
-        expr = it->second.first;
-        p.source = it->second.second;
+        expr = it->second.expr;
+        p.source = it->second.source;
+        set_line = it->second.line;
       }
       try {
         p.value = evaluate_expression(expr, lookup());
       } catch (const ExpressionError& err) {
-        r.fail(std::string("value") + (p.source == "default" ? "" : " (from " + p.source + ")") +
+        if (set_line > 0)
+          throw LoadError(file_ + ":" + std::to_string(set_line) + ": <vsim:set name=\"" +
+                          p.name + "\"> (from " + p.source + "): attribute 'value': " + err.what());
+        r.fail(std::string(p.source == "default" ? "attribute 'value'" : "value (from " + p.source + ")") +
                ": " + err.what());
       }
       if (r.has("min") && p.value < r.number("min"))
@@ -351,12 +426,23 @@ class Builder {
       const std::string t = r.str("type");
       if (!types.count(t))
         r.fail_attr("type", "one of fixed, revolute, continuous, prismatic, planar, floating");
+      std::string parent_link;
       for (const char* tag : {"parent", "child"}) {
         auto* pc = j->FirstChildElement(tag);
         if (!pc) r.fail(std::string("expected a <") + tag + " link=\"...\"/> element");
         Reader rp(file_, pc);
         const std::string ln = rp.str("link");
         if (!link_names.count(ln)) rp.fail_name("link", "link", link_names);
+        if (std::string(tag) == "parent") {
+          parent_link = ln;
+          continue;
+        }
+        if (ln == parent_link) r.fail("its child link '" + ln + "' is also its parent");
+        if (auto it = child_of_.find(ln); it != child_of_.end())
+          rp.fail("link '" + ln + "' is already the child of joint '" + it->second.first +
+                  "' (line " + std::to_string(it->second.second) +
+                  "); a link has one parent joint (use a loop constraint for closed chains)");
+        child_of_[ln] = {n, r.line()};
       }
       if (auto* ax = j->FirstChildElement("axis")) Reader(file_, ax).unit_vector("xyz");
       if (auto* o = j->FirstChildElement("origin")) {
@@ -468,8 +554,20 @@ class Builder {
         body = add_body(child.name, parent, JointType::Fixed, "", X, axis, false);
         break;
       case urdf::Joint::PLANAR: {
-        // Two translations in the plane normal to the axis, then the rotation about it.
-        const Vec3 t1 = axis.unitOrthogonal(), t2 = axis.cross(t1);
+        // Two translations in the plane normal to the axis, then the rotation about it: t1
+        // along the first of the joint frame's x, y, z axes that is not parallel to the axis,
+        // t2 along the next one, both projected into the plane (axis y: t1 = x, t2 = z).
+        Vec3 t1 = Vec3::Zero(), t2 = Vec3::Zero();
+        for (int k = 0; k < 3; ++k) {
+          const Vec3 e = Vec3::Unit(k);
+          const Vec3 in_plane = e - axis * axis.dot(e);
+          if (in_plane.norm() < 1e-6) continue;
+          if (t1.isZero()) {
+            t1 = in_plane.normalized();
+          } else if (t2.isZero()) {
+            t2 = (in_plane - t1 * t1.dot(in_plane)).normalized();
+          }
+        }
         int b = add_body(n + "/t1", parent, JointType::Prismatic, n + ".t1", X, t1, true);
         b = add_body(n + "/t2", b, JointType::Prismatic, n + ".t2", {}, t2, true);
         body = add_body(child.name, b, JointType::Revolute, n + ".r", {}, axis, false);
@@ -542,6 +640,7 @@ class Builder {
 
   void read_point(const XMLElement* e) {
     Reader r(file_, e);
+    r.allow({"name", "link", "xyz"});
     core::Point p;
     p.name = r.str("name");
     if (vehicle_.model->find_point(p.name) >= 0) r.fail("point '" + p.name + "' is declared twice");
@@ -552,6 +651,7 @@ class Builder {
 
   void read_input(const XMLElement* e) {
     Reader r(file_, e);
+    r.allow({"name", "unit", "doc"});
     core::Input in{r.str("name"), r.str("unit", ""), r.str("doc", "")};
     if (vehicle_.model->find_input(in.name) >= 0) r.fail("input '" + in.name + "' is declared twice");
     vehicle_.model->inputs.push_back(in);
@@ -560,11 +660,13 @@ class Builder {
   void add_element(const Reader& r, std::unique_ptr<core::ForceElement> el) {
     (void)r;
     vehicle_.model->elements.push_back(std::move(el));
-    element_line_.push_back(r.line());
+    element_line_.push_back({r.line(), r.tag()});
   }
 
   void read_strut(const XMLElement* e) {
     Reader r(file_, e);
+    r.allow({"name", "point1", "point2", "stiffness", "damping", "free_length", "preload",
+             "actuator", "wn", "delta", "force_input"});
     core::Strut::Params p;
     const std::string name = element_name(r);
     p.point1 = point_ref(r, "point1");
@@ -585,6 +687,7 @@ class Builder {
 
   void read_spring(const XMLElement* e) {
     Reader r(file_, e);
+    r.allow({"name", "point", "direction", "stiffness", "damping", "preload", "road", "lift_off"});
     core::PointSpring::Params p;
     const std::string name = element_name(r);
     p.point = point_ref(r, "point");
@@ -605,6 +708,7 @@ class Builder {
 
   void read_line_force(const XMLElement* e) {
     Reader r(file_, e);
+    r.allow({"name", "point", "direction", "frame", "input", "gain", "constant"});
     core::LineForce::Params p;
     const std::string name = element_name(r);
     p.point = point_ref(r, "point");
@@ -619,6 +723,7 @@ class Builder {
 
   void read_moment(const XMLElement* e) {
     Reader r(file_, e);
+    r.allow({"name", "link", "reaction_link", "axis", "frame", "input", "gain", "constant"});
     core::Moment::Params p;
     const std::string name = element_name(r);
     p.body1 = link_body(r, "link");
@@ -637,6 +742,8 @@ class Builder {
   void read_output(const XMLElement* e) {
     using core::OutputKind;
     Reader r(file_, e);
+    r.allow({"name", "type", "unit", "gain", "joint", "point", "direction", "element", "quantity",
+             "input"});
     core::Model& m = *vehicle_.model;
     core::Output o;
     o.name = r.str("name");
@@ -696,9 +803,10 @@ class Builder {
   Vehicle vehicle_;
   std::map<std::string, double> values_;
   std::map<std::string, int> link_line_, joint_line_, body_of_;
+  std::map<std::string, std::pair<std::string, int>> child_of_;  // link -> joint, line
   std::vector<std::string> joint_order_;
   std::set<std::string> element_names_;
-  std::vector<int> element_line_;
+  std::vector<std::pair<int, std::string>> element_line_;  // line, tag
   std::string ground_;
 };
 

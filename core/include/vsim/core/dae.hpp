@@ -27,8 +27,9 @@ class MultibodyDae {
   void residual(const double* y, const double* yp, const Eigen::VectorXd& u, double* res);
 
   /// J = dF/dy + cj dF/dy' (column-major n x n, overwritten). The mass matrix and the element
-  /// stiffness/damping terms are exact; dM/dq v' and the velocity-product derivatives are
-  /// dropped (see docs/design.md: they vanish at rest and IDA needs only a Newton matrix).
+  /// stiffness/damping terms are exact; dropped are dM/dq v', the derivatives of the
+  /// velocity-product and gravity terms with respect to q and v, and the strut's f dG/dq (see
+  /// docs/decisions.md: IDA needs only a Newton matrix; the accuracy is set by the residual).
   void jacobian(const double* y, const Eigen::VectorXd& u, double cj, double* J);
 
   /// Consistent y' for y: q' = v, v' = M^-1 (Q - C), x' = f. Leaves data() evaluated at y.

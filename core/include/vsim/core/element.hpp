@@ -37,6 +37,11 @@ class ForceElement {
   /// Quantities this element can report as outputs, in the order evaluate() writes them.
   virtual std::vector<std::string> quantity_names() const { return {}; }
 
+  /// States at rest for constant inputs u (the initial state of a run); default zero.
+  virtual void rest_states(const Eigen::VectorXd& /*u*/, double* x) const {
+    for (int i = 0; i < num_states(); ++i) x[i] = 0.0;
+  }
+
   /// Called once by Model::finalize(): resolve and check indices, compute nominal geometry.
   virtual void finalize(const Model& model) = 0;
 

@@ -30,6 +30,8 @@ class Strut final : public ForceElement {
   int num_states() const override { return p_.actuator_input >= 0 ? 2 : 0; }
   std::vector<std::string> state_names() const override;
   std::vector<std::string> quantity_names() const override;
+  /// At rest the actuator extension equals its command.
+  void rest_states(const Eigen::VectorXd& u, double* x) const override;
   void finalize(const Model& model) override;
   void evaluate(const Model& model, Data& data, const double* x, const Eigen::VectorXd& u,
                 double* xdot, double* values) const override;

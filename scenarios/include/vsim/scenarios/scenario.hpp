@@ -34,13 +34,15 @@ struct Scenario {
   std::string name, description;
   std::string parameter_set;
   std::vector<std::pair<std::string, std::string>> parameters;  ///< overrides, in file order
+  std::vector<int> parameter_lines;  ///< line of each entry of `parameters`
   double duration = 0.0;
   double output_dt = 0.0;
   std::vector<std::string> signals;  ///< empty: every model output
   std::vector<InputSpec> inputs;
   std::map<std::string, double> initial_positions, initial_velocities;  ///< by coordinate
+  std::map<std::string, int> initial_position_lines, initial_velocity_lines;
   core::SolverOptions solver;
-  int signals_line = 0, inputs_line = 0, initial_line = 0;
+  int signals_line = 0, inputs_line = 0, initial_line = 0, model_line = 0;
 };
 
 Scenario load_scenario(const std::filesystem::path& file);

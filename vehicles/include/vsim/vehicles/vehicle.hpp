@@ -33,10 +33,17 @@ struct ParameterSet {
   std::vector<std::pair<std::string, std::string>> values;  ///< name, expression
 };
 
+/// A parameter override; `origin` says where it came from for messages (empty: "--set").
+struct Override {
+  std::string name, value;
+  std::string origin{};
+};
+
 struct LoadOptions {
   std::string parameter_set;  ///< empty: defaults only
-  /// name=value overrides applied after the parameter set; values may be expressions.
-  std::vector<std::pair<std::string, std::string>> overrides;
+  /// name=value overrides applied after the parameter set, in order (a later one wins);
+  /// values may be expressions of parameters declared before the one they set.
+  std::vector<Override> overrides;
 };
 
 struct Vehicle {

@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build-parsertests/tests/test_scenarios[1]_tests.cmake")
-  include("/work/main/build-parsertests/tests/test_scenarios[1]_tests.cmake")
-else()
-  add_test(test_scenarios_NOT_BUILT test_scenarios_NOT_BUILT)
-endif()
