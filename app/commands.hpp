@@ -1,0 +1,21 @@
+// The vsim subcommands. Each adds itself to the CLI11 app and runs from its callback; errors
+// are thrown (std::exception) and reported by main() as one line.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "vsim/vehicles/vehicle.hpp"
+
+namespace vsim::app {
+
+/// Parses repeated --set name=value options.
+std::vector<vehicles::Override> parse_sets(const std::vector<std::string>& sets);
+
+void add_info_command(CLI::App& app);
+void add_run_command(CLI::App& app);
+
+}  // namespace vsim::app
