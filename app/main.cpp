@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   vsim::app::add_info_command(app);
   vsim::app::add_run_command(app);
+  vsim::app::add_linearise_command(app);
+  vsim::app::add_modes_command(app);
+  vsim::app::add_freqresp_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

@@ -2,6 +2,7 @@ add_library(vsim_core
   src/algorithms.cpp
   src/dae.cpp
   src/elements.cpp
+  src/linearise.cpp
   src/model.cpp
   src/outputs.cpp
   src/signal.cpp

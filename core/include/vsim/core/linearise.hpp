@@ -1,0 +1,86 @@
+// Linear models about an operating point: x' = A x + B u, y = C x + D u, with named states,
+// inputs and outputs. Derivatives by central differences with Richardson extrapolation (error
+// O(h^4)); the step rule is h_j = eps^(1/5) max(|z_j|, 1) and is tested in tests/core.
+//
+// The states are the model's independent coordinates, their rates and the element states
+// (actuators, and controllers once they are elements of the same DAE), so a controller in the
+// loop is linearised together with the plant without any change here.
+#pragma once
+
+#include <complex>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "vsim/core/model.hpp"
+
+namespace vsim::core {
+
+struct LinearModel {
+  std::vector<std::string> states, inputs, outputs;
+  Eigen::MatrixXd A, B, C, D;
+};
+
+struct OperatingPoint {
+  Eigen::VectorXd y;  ///< DAE state [q, v, x] (size model.ny())
+  Eigen::VectorXd u;  ///< values of all model inputs (size model.inputs.size())
+};
+
+/// The nominal configuration at rest: q = 0, v = 0, element states at rest for inputs u.
+OperatingPoint nominal_point(const Model& model, const Eigen::VectorXd& u);
+
+/// Static equilibrium for constant inputs u: v = 0, element states at rest, q solving
+/// M(q) 0 = Q(q) - C(q, 0) by damped Newton from `start`. Throws Error if it does not converge.
+OperatingPoint static_equilibrium(const Model& model, const OperatingPoint& start,
+                                  double tolerance = 1e-10, int max_iterations = 50);
+
+/// |y'| at the operating point, to tell whether it is an equilibrium.
+double rate_norm(const Model& model, const OperatingPoint& op);
+
+/// Linearises about `op` for the chosen input and output indices.
+LinearModel linearise(const Model& model, const OperatingPoint& op, const std::vector<int>& inputs,
+                      const std::vector<int>& outputs);
+
+/// Names of the DAE states: coordinate names, then "<name>_dot", then element state names.
+std::vector<std::string> state_names(const Model& model);
+
+/// Central difference with Richardson extrapolation of a vector function at x along
+/// direction e_j with step h: (4 D(h/2) - D(h)) / 3.
+template <class F>
+Eigen::VectorXd richardson_derivative(F&& f, const Eigen::VectorXd& x, int j, double h) {
+  auto central = [&](double s) {
+    Eigen::VectorXd xp = x, xm = x;
+    xp[j] += s;
+    xm[j] -= s;
+    return Eigen::VectorXd((f(xp) - f(xm)) / (2 * s));
+  };
+  return (4.0 * central(h / 2) - central(h)) / 3.0;
+}
+
+/// The step of richardson_derivative for a variable of value x.
+double derivative_step(double x);
+
+}  // namespace vsim::core
+
+namespace vsim::core {
+
+/// One eigenvalue of A with its interpretation.
+struct Mode {
+  std::complex<double> eigenvalue;
+  double natural_frequency = 0.0;  ///< |lambda| (rad/s)
+  double damping_ratio = 1.0;      ///< -Re(lambda)/|lambda|; 1 for real negative eigenvalues
+  std::string dominant_state;      ///< the coordinate (or element state) that moves most
+};
+
+/// Eigenvalues of A, one entry per complex-conjugate pair (the one with Im >= 0) or real
+/// eigenvalue, sorted by natural frequency.
+std::vector<Mode> modes(const LinearModel& L);
+
+/// G(j omega) = C (j omega I - A)^-1 B + D.
+Eigen::MatrixXcd frequency_response(const LinearModel& L, double omega);
+
+/// D.c. gain D - C A^-1 B; throws Error if A is singular (a free integrator).
+Eigen::MatrixXd dc_gain(const LinearModel& L);
+
+}  // namespace vsim::core
