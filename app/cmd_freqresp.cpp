@@ -42,17 +42,22 @@ void add_freqresp_command(CLI::App& app) {
            << "_phase_deg";
     os << "\n";
     char buf[128];
+    // Phases are unwrapped along the frequency grid (continuous, as on a Bode plot).
+    Eigen::MatrixXd last_phase;
     for (int k = 0; k < opt->points; ++k) {
       const double w =
           opt->from * std::pow(opt->to / opt->from, static_cast<double>(k) / (opt->points - 1));
       const Eigen::MatrixXcd G = core::frequency_response(L, w);
       std::snprintf(buf, sizeof buf, "%.10g,%.10g", w, w / (2 * std::numbers::pi));
       os << buf;
+      if (k == 0) last_phase = Eigen::MatrixXd::Zero(G.rows(), G.cols());
       for (Eigen::Index r = 0; r < G.rows(); ++r)
         for (Eigen::Index c = 0; c < G.cols(); ++c) {
           const double mag = std::abs(G(r, c));
-          std::snprintf(buf, sizeof buf, ",%.10g,%.10g,%.10g", mag, 20 * std::log10(mag),
-                        std::arg(G(r, c)) * 180 / std::numbers::pi);
+          double phase = std::arg(G(r, c)) * 180 / std::numbers::pi;
+          if (k > 0) phase += 360.0 * std::round((last_phase(r, c) - phase) / 360.0);
+          last_phase(r, c) = phase;
+          std::snprintf(buf, sizeof buf, ",%.10g,%.10g,%.10g", mag, 20 * std::log10(mag), phase);
           os << buf;
         }
       os << "\n";

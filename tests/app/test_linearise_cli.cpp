@@ -276,8 +276,12 @@ TEST(FreqrespCli, CsvMatchesTheReferenceTransferFunction) {
   for (const auto& r : csv.rows) {
     const std::complex<double> G = reference::freq_response(ref, r[0])(o, i);
     EXPECT_NEAR(r[csv.column("zs/zr_mag")], std::abs(G), 1e-9 * std::abs(G));
-    EXPECT_NEAR(r[csv.column("zs/zr_phase_deg")], std::arg(G) * 180 / M_PI, 1e-7);
+    // Phase unwrapped along the grid: equal to arg(G) up to whole turns.
+    const double d = r[csv.column("zs/zr_phase_deg")] - std::arg(G) * 180 / M_PI;
+    EXPECT_NEAR(d - 360.0 * std::round(d / 360.0), 0.0, 1e-7);
   }
+  // zs/zr falls like kt cs s / (ms mu s^4): -270 degrees at high frequency once unwrapped.
+  EXPECT_LT(csv.rows.back()[csv.column("zs/zr_phase_deg")], -180.0);
 }
 
 TEST(LineariseCli, UnknownChannelIsOneClearError) {
