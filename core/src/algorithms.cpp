@@ -110,6 +110,13 @@ Vec3 point_position(const Model& model, const Data& data, int point) {
   return p.body >= 0 ? data.pose[p.body].apply(p.position) : p.position;
 }
 
+Vec3 nominal_point_position(const Model& model, int point) {
+  Data d(model);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.nv());
+  forward_kinematics(model, d, zero, zero);
+  return point_position(model, d, point);
+}
+
 Vec3 body_point_position(const Data& data, int body, const Vec3& local) {
   return body >= 0 ? data.pose[body].apply(local) : local;
 }

@@ -58,24 +58,29 @@ void Strut::finalize(const Model& model) {
     throw Error("strut '" + name() + "' has negative stiffness or damping");
   if (p_.actuator_input >= 0 && (!(p_.wn > 0) || !(p_.delta > 0)))
     throw Error("strut '" + name() + "': actuator wn and delta must be positive");
-  Data d(model);
-  const Eigen::VectorXd z = Eigen::VectorXd::Zero(model.nv());
-  forward_kinematics(model, d, z, z);
-  nominal_length_ = (point_position(model, d, p_.point2) - point_position(model, d, p_.point1)).norm();
+  nominal_length_ =
+      (nominal_point_position(model, p_.point2) - nominal_point_position(model, p_.point1)).norm();
   if (nominal_length_ < 1e-9)
     throw Error("strut '" + name() + "' has coincident end points at the nominal configuration");
   free_length_ = std::isnan(p_.free_length) ? nominal_length_ : p_.free_length;
+}
+
+Strut::Geometry Strut::geometry(const Model& model, const Data& data) const {
+  const Point& P1 = model.points[p_.point1];
+  const Point& P2 = model.points[p_.point2];
+  Geometry g;
+  g.r1 = body_point_position(data, P1.body, P1.position);
+  g.r2 = body_point_position(data, P2.body, P2.position);
+  g.length = (g.r2 - g.r1).norm();
+  g.n = (g.r2 - g.r1) / g.length;
+  return g;
 }
 
 void Strut::evaluate(const Model& model, Data& data, const double* x, const Eigen::VectorXd& u,
                      double* xdot, double* values) const {
   const Point& P1 = model.points[p_.point1];
   const Point& P2 = model.points[p_.point2];
-  const Vec3 r1 = body_point_position(data, P1.body, P1.position);
-  const Vec3 r2 = body_point_position(data, P2.body, P2.position);
-  const Vec3 d = r2 - r1;
-  const double len = d.norm();
-  const Vec3 n = d / len;
+  const auto [r1, r2, len, n] = geometry(model, data);
   const double rate =
       n.dot(body_point_velocity(data, P2.body, P2.position) -
             body_point_velocity(data, P1.body, P1.position));
@@ -106,11 +111,7 @@ void Strut::add_jacobian(const Model& model, const Data& data, const double* x,
   const int nv = jac.nv;
   const Point& P1 = model.points[p_.point1];
   const Point& P2 = model.points[p_.point2];
-  const Vec3 r1 = body_point_position(data, P1.body, P1.position);
-  const Vec3 r2 = body_point_position(data, P2.body, P2.position);
-  const Vec3 dvec = r2 - r1;
-  const double len = dvec.norm();
-  const Vec3 n = dvec / len;
+  const auto [r1, r2, len, n] = geometry(model, data);
   Mat3X J1(3, nv), J2(3, nv);
   point_jacobian(model, data, P1.body, r1, J1);
   point_jacobian(model, data, P2.body, r2, J2);
@@ -135,8 +136,7 @@ void Strut::add_jacobian(const Model& model, const Data& data, const double* x,
 }
 
 double Strut::potential_energy(const Model& model, const Data& data, const double* x) const {
-  const double len =
-      (point_position(model, data, p_.point2) - point_position(model, data, p_.point1)).norm();
+  const double len = geometry(model, data).length;
   const double e = p_.actuator_input >= 0 ? x[0] : 0.0;
   const double s = len - free_length_ - e;
   return 0.5 * p_.stiffness * s * s - p_.preload * len;
@@ -156,10 +156,7 @@ void PointSpring::finalize(const Model& model) {
   check_input(model, p_.road_input, name());
   if (p_.stiffness < 0 || p_.damping < 0)
     throw Error("spring '" + name() + "' has negative stiffness or damping");
-  Data d(model);
-  const Eigen::VectorXd z = Eigen::VectorXd::Zero(model.nv());
-  forward_kinematics(model, d, z, z);
-  nominal_ = point_position(model, d, p_.point);
+  nominal_ = nominal_point_position(model, p_.point);
 }
 
 void PointSpring::evaluate(const Model& model, Data& data, const double*, const Eigen::VectorXd& u,

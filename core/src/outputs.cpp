@@ -9,11 +9,8 @@ OutputEvaluator::OutputEvaluator(const Model& model, std::vector<int> selection)
   for (int s : selection_)
     if (s < 0 || s >= static_cast<int>(model.outputs.size()))
       throw Error("output index " + std::to_string(s) + " out of range");
-  Data d(model);
-  const Eigen::VectorXd z = Eigen::VectorXd::Zero(model.nv());
-  forward_kinematics(model, d, z, z);
   for (std::size_t p = 0; p < model.points.size(); ++p)
-    nominal_points_.push_back(point_position(model, d, static_cast<int>(p)));
+    nominal_points_.push_back(nominal_point_position(model, static_cast<int>(p)));
 }
 
 void OutputEvaluator::evaluate(MultibodyDae& dae, const Eigen::VectorXd& y,

@@ -26,6 +26,8 @@ void update_motion_subspaces(const Model& model, Data& data);
 
 /// World position of a model point. Needs forward_kinematics().
 Vec3 point_position(const Model& model, const Data& data, int point);
+/// World position of a model point at the nominal configuration (q = 0).
+Vec3 nominal_point_position(const Model& model, int point);
 /// World position of a body-fixed location.
 Vec3 body_point_position(const Data& data, int body, const Vec3& local);
 /// World velocity of a body-fixed location. Needs forward_kinematics().

@@ -41,6 +41,14 @@ class Strut final : public ForceElement {
   const Params& params() const { return p_; }
   double nominal_length() const { return nominal_length_; }
 
+  /// End points, length and unit direction (point1 -> point2) for the kinematics in `data`.
+  struct Geometry {
+    Vec3 r1, r2;
+    double length;
+    Vec3 n;
+  };
+  Geometry geometry(const Model& model, const Data& data) const;
+
  private:
   Params p_;
   double nominal_length_ = 0.0, free_length_ = 0.0;
