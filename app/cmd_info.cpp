@@ -72,7 +72,7 @@ void print_info(const vehicles::Vehicle& v) {
   std::cout << "\nparameters" << (v.active_set.empty() ? "" : " (set " + v.active_set + ")")
             << ":\n";
   for (const auto& p : v.parameters)
-    std::cout << "  " << std::left << std::setw(10) << p.name << " = " << std::setw(12)
+    std::cout << "  " << std::left << std::setw(10) << p.name << " = " << std::setprecision(10) << std::setw(12)
               << p.value << " " << std::setw(10) << p.unit << " " << std::setw(10) << p.source
               << " " << p.doc << "\n";
   std::cout << "\nparameter sets:";
@@ -90,8 +90,12 @@ void print_info(const vehicles::Vehicle& v) {
 std::vector<vehicles::Override> parse_sets(const std::vector<std::string>& sets) {
   std::vector<vehicles::Override> out;
   for (const auto& s : sets) {
-    auto [name, value] = vehicles::parse_assignment(s, "--set");
-    out.push_back({name, value});
+    try {
+      auto [name, value] = vehicles::parse_assignment(s, "--set");
+      out.push_back({name, value});
+    } catch (const vehicles::LoadError& e) {
+      throw CLI::ValidationError(e.what());  // a usage error: exit code 2
+    }
   }
   return out;
 }

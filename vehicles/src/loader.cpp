@@ -190,8 +190,10 @@ class Builder {
     vehicle_.model = std::make_unique<core::Model>();
     core::Model& m = *vehicle_.model;
     m.name = robot->Attribute("name") ? robot->Attribute("name") : "";
-    if (auto* d = robot->FirstChildElement("vsim:description"); d && d->GetText())
-      vehicle_.description = d->GetText();
+    if (auto* d = robot->FirstChildElement("vsim:description")) {
+      Reader(file_, d).allow({});
+      if (d->GetText()) vehicle_.description = d->GetText();
+    }
 
     check_placement(robot, true);
     for (const char* single : {"vsim:gravity", "vsim:description"}) {
@@ -288,6 +290,9 @@ class Builder {
         rs.allow({"name", "value"});
         const std::string n = rs.str("name");
         if (!names.count(n)) rs.fail_name("name", "parameter", names);
+        if (set_lines.count(set.name + "/" + n))
+          rs.fail("parameter '" + n + "' is set twice in parameter set '" + set.name +
+                  "' (first on line " + std::to_string(set_lines[set.name + "/" + n]) + ")");
         set.values.push_back({n, rs.str("value")});
         set_lines[set.name + "/" + n] = rs.line();
       }
@@ -351,6 +356,13 @@ class Builder {
         r.fail(std::string(p.source == "default" ? "attribute 'value'" : "value (from " + p.source + ")") +
                ": " + err.what());
       }
+      if (set_line > 0 && ((r.has("min") && p.value < r.number("min")) ||
+                           (r.has("max") && p.value > r.number("max"))))
+        throw LoadError(file_ + ":" + std::to_string(set_line) + ": <vsim:set name=\"" + p.name +
+                        "\"> (from " + p.source + "): value " + format_number(p.value) +
+                        " is outside the range [" + r.str("min", "-inf") + ", " +
+                        r.str("max", "inf") + "] of the parameter declared on line " +
+                        std::to_string(r.line()));
       if (r.has("min") && p.value < r.number("min"))
         r.fail("value " + format_number(p.value) + (p.source == "default" ? "" : " (from " + p.source + ")") +
                " is below the minimum " + r.str("min"));
@@ -441,7 +453,7 @@ class Builder {
         if (auto it = child_of_.find(ln); it != child_of_.end())
           rp.fail("link '" + ln + "' is already the child of joint '" + it->second.first +
                   "' (line " + std::to_string(it->second.second) +
-                  "); a link has one parent joint (use a loop constraint for closed chains)");
+                  "); a link has one parent joint");
         child_of_[ln] = {n, r.line()};
       }
       if (auto* ax = j->FirstChildElement("axis")) Reader(file_, ax).unit_vector("xyz");
@@ -565,7 +577,8 @@ class Builder {
           if (t1.isZero()) {
             t1 = in_plane.normalized();
           } else if (t2.isZero()) {
-            t2 = (in_plane - t1 * t1.dot(in_plane)).normalized();
+            const Vec3 rest = in_plane - t1 * t1.dot(in_plane);
+            if (rest.norm() > 1e-6) t2 = rest.normalized();  // else only rounding is left
           }
         }
         int b = add_body(n + "/t1", parent, JointType::Prismatic, n + ".t1", X, t1, true);
@@ -680,6 +693,9 @@ class Builder {
     if (p.actuator_input >= 0) {
       p.wn = r.positive("wn");
       p.delta = r.positive("delta");
+    } else if (r.has("wn") || r.has("delta")) {
+      r.fail("'wn' and 'delta' belong to the Sharp actuator; give 'actuator' (its command "
+             "input) or remove them");
     }
     p.force_input = input_ref(r, "force_input");
     add_element(r, std::make_unique<core::Strut>(name, p));
@@ -760,6 +776,12 @@ class Builder {
       }
       return d;
     };
+    // Attributes of the other output types would be silently ignored.
+    if (type.rfind("joint_", 0) == 0) r.allow({"name", "type", "unit", "gain", "joint"});
+    else if (type.rfind("point_", 0) == 0)
+      r.allow({"name", "type", "unit", "gain", "point", "direction"});
+    else if (type == "element") r.allow({"name", "type", "unit", "gain", "element", "quantity"});
+    else if (type == "input") r.allow({"name", "type", "unit", "gain", "input"});
     if (type == "joint_position" || type == "joint_velocity" || type == "joint_acceleration") {
       o.kind = type == "joint_position"   ? OutputKind::JointPosition
                : type == "joint_velocity" ? OutputKind::JointVelocity

@@ -28,7 +28,8 @@ class MultibodyDae {
 
   /// J = dF/dy + cj dF/dy' (column-major n x n, overwritten). The mass matrix and the element
   /// stiffness/damping terms are exact; dropped are dM/dq v', the derivatives of the
-  /// velocity-product and gravity terms with respect to q and v, and the strut's f dG/dq (see
+  /// velocity-product and gravity terms with respect to q and v, the strut's f dG/dq and the
+  /// lever-arm terms of point springs, line forces and moments (see
   /// docs/decisions.md: IDA needs only a Newton matrix; the accuracy is set by the residual).
   void jacobian(const double* y, const Eigen::VectorXd& u, double cj, double* J);
 

@@ -24,7 +24,7 @@ class LoadError : public std::runtime_error {
 struct Parameter {
   std::string name, unit, doc;
   double value = 0.0;
-  std::string source;  ///< "default", "set <name>" or "override"
+  std::string source;  ///< "default", "set <name>", or the override's origin (e.g. "--set ks=1")
   int line = 0;
 };
 
