@@ -716,7 +716,7 @@ TEST(LoaderErrors, ParameterBelowMinFromSet) {
   o.parameter_set = "bad";
   const std::string msg = load_error(xml, o);
   EXPECT_THAT(msg, HasSubstr("value -3 (from set bad) is below the minimum 0"));
-  EXPECT_THAT(msg, StartsWith(kFile + ":"));
+  EXPECT_THAT(msg, StartsWith(at(xml, "<vsim:set name=\"k\" value=\"-3\"")));
 }
 
 TEST(LoaderErrors, ParameterAboveMax) {

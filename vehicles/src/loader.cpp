@@ -285,6 +285,8 @@ class Builder {
       Reader r(file_, e);
       r.allow({"name", "doc"});
       ParameterSet set{r.str("name"), r.str("doc", ""), {}};
+      for (auto& other : vehicle_.parameter_sets)
+        if (other.name == set.name) r.fail("parameter set '" + set.name + "' is declared twice");
       for (auto* s : children(e, "vsim:set")) {
         Reader rs(file_, s);
         rs.allow({"name", "value"});
@@ -296,8 +298,6 @@ class Builder {
         set.values.push_back({n, rs.str("value")});
         set_lines[set.name + "/" + n] = rs.line();
       }
-      for (auto& other : vehicle_.parameter_sets)
-        if (other.name == set.name) r.fail("parameter set '" + set.name + "' is declared twice");
       vehicle_.parameter_sets.push_back(std::move(set));
     }
     struct Choice {
@@ -356,13 +356,16 @@ class Builder {
         r.fail(std::string(p.source == "default" ? "attribute 'value'" : "value (from " + p.source + ")") +
                ": " + err.what());
       }
-      if (set_line > 0 && ((r.has("min") && p.value < r.number("min")) ||
-                           (r.has("max") && p.value > r.number("max"))))
-        throw LoadError(file_ + ":" + std::to_string(set_line) + ": <vsim:set name=\"" + p.name +
-                        "\"> (from " + p.source + "): value " + format_number(p.value) +
-                        " is outside the range [" + r.str("min", "-inf") + ", " +
-                        r.str("max", "inf") + "] of the parameter declared on line " +
-                        std::to_string(r.line()));
+      if (set_line > 0) {  // a set value out of range is reported where it is written
+        const std::string at = file_ + ":" + std::to_string(set_line) + ": <vsim:set name=\"" +
+                               p.name + "\">: value " + format_number(p.value) + " (from " +
+                               p.source + ") is ";
+        const std::string decl = " of the parameter declared on line " + std::to_string(r.line());
+        if (r.has("min") && p.value < r.number("min"))
+          throw LoadError(at + "below the minimum " + r.str("min") + decl);
+        if (r.has("max") && p.value > r.number("max"))
+          throw LoadError(at + "above the maximum " + r.str("max") + decl);
+      }
       if (r.has("min") && p.value < r.number("min"))
         r.fail("value " + format_number(p.value) + (p.source == "default" ? "" : " (from " + p.source + ")") +
                " is below the minimum " + r.str("min"));
