@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   vsim::app::add_linearise_command(app);
   vsim::app::add_modes_command(app);
   vsim::app::add_freqresp_command(app);
+  vsim::app::add_passivity_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version
