@@ -1,5 +1,6 @@
 add_library(vsim_core
   src/algorithms.cpp
+  src/constraints.cpp
   src/dae.cpp
   src/elements.cpp
   src/model.cpp

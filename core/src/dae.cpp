@@ -1,5 +1,11 @@
 #include "vsim/core/dae.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/QR>
+
 #include "vsim/core/algorithms.hpp"
 #include "vsim/core/element.hpp"
 
@@ -39,6 +45,23 @@ void MultibodyDae::residual(const double* y, const double* yp, const Eigen::Vect
     res[nv + i] = data_.tau[i];
   }
   for (int i = 0; i < nx; ++i) res[2 * nv + i] = yp[2 * nv + i] - xdot_[i];
+  if (!model_.constrained()) return;
+  const int ng = model_.num_position_constraints(), na = model_.num_speed_constraints();
+  evaluate_constraint_terms(false);
+  const Eigen::Map<const Eigen::VectorXd> lambda(y + model_.lambda_offset(), ng);
+  const Eigen::Map<const Eigen::VectorXd> mu(y + model_.mu_offset(), ng);
+  const Eigen::Map<const Eigen::VectorXd> lambda_a(y + model_.lambda_a_offset(), na);
+  Eigen::Map<Eigen::VectorXd> rq(res, nv), rv(res + nv, nv);
+  rq.noalias() += ct_.G.transpose() * mu;
+  rv.noalias() += ct_.G.transpose() * lambda + ct_.A.transpose() * lambda_a;
+  Eigen::Map<Eigen::VectorXd>(res + model_.lambda_offset(), ng) = ct_.g;
+  Eigen::Map<Eigen::VectorXd>(res + model_.mu_offset(), ng).noalias() = ct_.G * v_;
+  Eigen::Map<Eigen::VectorXd>(res + model_.lambda_a_offset(), na).noalias() = ct_.A * v_;
+}
+
+void MultibodyDae::evaluate_constraint_terms(bool with_bias) {
+  update_motion_subspaces(model_, data_);
+  evaluate_constraints(model_, data_, ct_, with_bias);
 }
 
 void MultibodyDae::jacobian(const double* y, const Eigen::VectorXd& u, double cj, double* Jp) {
@@ -53,13 +76,26 @@ void MultibodyDae::jacobian(const double* y, const Eigen::VectorXd& u, double cj
     J(i, nv + i) = -1.0;
   }
   J.block(nv, nv, nv, nv) = cj * data_.M;
-  for (int i = 2 * nv; i < n; ++i) J(i, i) = cj;
+  for (int i = 2 * nv; i < model_.lambda_offset(); ++i) J(i, i) = cj;
   const double* x = y + 2 * nv;
   for (std::size_t e = 0; e < model_.elements.size(); ++e) {
     const int off = model_.state_offset(static_cast<int>(e));
     JacobianView view{J, nv, 2 * nv + off};
     model_.elements[e]->add_jacobian(model_, data_, x + off, u, view);
   }
+  if (!model_.constrained()) return;
+  // Exact first-derivative blocks of the GGL rows; dropped are the second-derivative terms
+  // d(G^T mu)/dq, d(G^T lambda + A^T lambda_A)/dq and d(G v)/dq, d(A v)/dq, which vanish with
+  // the multipliers and G v, A v on the solution (the Newton matrix need not be exact).
+  const int ng = model_.num_position_constraints(), na = model_.num_speed_constraints();
+  evaluate_constraint_terms(false);
+  const int lo = model_.lambda_offset(), mo = model_.mu_offset(), ao = model_.lambda_a_offset();
+  J.block(0, mo, nv, ng) = ct_.G.transpose();
+  J.block(nv, lo, nv, ng) = ct_.G.transpose();
+  J.block(nv, ao, nv, na) = ct_.A.transpose();
+  J.block(lo, 0, ng, nv) = ct_.G;
+  J.block(mo, nv, ng, nv) = ct_.G;
+  J.block(ao, nv, na, nv) = ct_.A;
 }
 
 void MultibodyDae::consistent_rates(const double* y, const Eigen::VectorXd& u, double* yp) {
@@ -68,6 +104,17 @@ void MultibodyDae::consistent_rates(const double* y, const Eigen::VectorXd& u, d
   a_.setZero();
   rnea(model_, data_, a_);  // tau = C - Q
   crba(model_, data_);
+  if (model_.constrained()) {
+    solve_kkt(u);
+    const int ng = model_.num_position_constraints();
+    const Eigen::Map<const Eigen::VectorXd> mu(y + model_.mu_offset(), ng);
+    Eigen::Map<Eigen::VectorXd> qd(yp, nv);
+    qd = v_ - ct_.G.transpose() * mu;
+    for (int i = 0; i < nv; ++i) yp[nv + i] = a_[i];
+    for (int i = 0; i < nx; ++i) yp[2 * nv + i] = xdot_[i];
+    for (int i = model_.lambda_offset(); i < model_.ny(); ++i) yp[i] = 0.0;
+    return;
+  }
   llt_.compute(data_.M);
   if (llt_.info() != Eigen::Success)
     throw Error("the mass matrix of model '" + model_.name + "' is not positive definite here");
@@ -77,6 +124,139 @@ void MultibodyDae::consistent_rates(const double* y, const Eigen::VectorXd& u, d
     yp[nv + i] = a_[i];
   }
   for (int i = 0; i < nx; ++i) yp[2 * nv + i] = xdot_[i];
+}
+
+void MultibodyDae::solve_kkt(const Eigen::VectorXd& /*u*/) {
+  // [M  G^T A^T] [v'      ]   [-(C - Q)   ]
+  // [G   0   0 ] [lambda  ] = [-Gdot v    ]   (g'' = G v' + Gdot v = 0)
+  // [A   0   0 ] [lambda_A]   [-Adot v    ]   ((A v)' = A v' + Adot v = 0)
+  // Needs data_.tau = C - Q (rnea with v' = 0) and data_.M.
+  const int nv = model_.nv(), ng = model_.num_position_constraints(),
+            na = model_.num_speed_constraints(), nc = ng + na;
+  evaluate_constraint_terms(true);
+  kkt_.setZero(nv + nc, nv + nc);
+  kkt_.topLeftCorner(nv, nv) = data_.M;
+  kkt_.block(nv, 0, ng, nv) = ct_.G;
+  kkt_.block(nv + ng, 0, na, nv) = ct_.A;
+  kkt_.block(0, nv, nv, nc) = kkt_.block(nv, 0, nc, nv).transpose();
+  kkt_rhs_.resize(nv + nc);
+  kkt_rhs_ << -data_.tau, -ct_.Gdot_v, -ct_.Adot_v;
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(kkt_);
+  if (!lu.isInvertible())
+    throw Error("the constrained equations of motion of model '" + model_.name +
+                "' are singular here: the constraints are redundant or a permitted motion moves "
+                "no mass");
+  kkt_sol_ = lu.solve(kkt_rhs_);
+  a_ = kkt_sol_.head(nv);
+}
+
+std::vector<int> MultibodyDae::dependent_coordinates(const Eigen::MatrixXd& C,
+                                                     const std::vector<int>& preferred,
+                                                     const std::vector<bool>& keep,
+                                                     const char* what) const {
+  // Column-pivoted Householder QR (Golub & Van Loan, Matrix Computations, 4th ed., 5.4.2) of C
+  // with weighted columns: the pivots are the dependent coordinates. Preferred coordinates
+  // are weighted up, coordinates the user gave values for are weighted down.
+  const int nv = model_.nv();
+  Eigen::MatrixXd W = C;
+  for (int d = 0; d < nv; ++d) {
+    double w = 1.0;
+    if (std::find(preferred.begin(), preferred.end(), d) != preferred.end()) w = 1e3;
+    if (!keep.empty() && keep[d]) w = 1e-3;
+    W.col(d) *= w;
+  }
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(W);
+  qr.setThreshold(1e-10);
+  if (qr.rank() < C.rows()) {
+    std::ostringstream os;
+    os << "the " << what << " constraints of model '" << model_.name
+       << "' are not independent at this configuration (" << C.rows() << " constraints, rank "
+       << qr.rank() << ")";
+    throw Error(os.str());
+  }
+  std::vector<int> dep;
+  for (Eigen::Index k = 0; k < C.rows(); ++k) dep.push_back(qr.colsPermutation().indices()[k]);
+  return dep;
+}
+
+void MultibodyDae::make_consistent(double* y, const Eigen::VectorXd& u, double* yp,
+                                   const std::vector<bool>& keep_q,
+                                   const std::vector<bool>& keep_v) {
+  if (!model_.constrained()) {
+    consistent_rates(y, u, yp);
+    return;
+  }
+  const int nv = model_.nv(), ng = model_.num_position_constraints(),
+            na = model_.num_speed_constraints();
+  // 1. Positions: Newton on g(q) = 0 in the dependent coordinates.
+  if (ng > 0) {
+    std::vector<int> preferred;
+    for (const auto& c : model_.position_constraints)
+      preferred.insert(preferred.end(), c.preferred_dependent.begin(), c.preferred_dependent.end());
+    evaluate(y, u);
+    evaluate_constraint_terms(false);
+    const std::vector<int> dep = dependent_coordinates(ct_.G, preferred, keep_q, "position");
+    const double tol = 1e-13;
+    double err = ct_.g.cwiseAbs().maxCoeff();
+    for (int it = 0; it < 50 && err > tol; ++it) {
+      Eigen::MatrixXd Gd(ng, ng);
+      for (int k = 0; k < ng; ++k) Gd.col(k) = ct_.G.col(dep[static_cast<std::size_t>(k)]);
+      Eigen::FullPivLU<Eigen::MatrixXd> lu(Gd);
+      if (!lu.isInvertible()) break;
+      const Eigen::VectorXd dq = lu.solve(-ct_.g);
+      for (int k = 0; k < ng; ++k) y[dep[static_cast<std::size_t>(k)]] += dq[k];
+      evaluate(y, u);
+      evaluate_constraint_terms(false);
+      err = ct_.g.cwiseAbs().maxCoeff();
+    }
+    if (!(err <= 1e-10)) {
+      std::ostringstream os;
+      os << "cannot close the position constraints of model '" << model_.name
+         << "' near the given configuration (largest |g| = " << err
+         << " m after Newton): the loops do not close there";
+      throw Error(os.str());
+    }
+  }
+  // 2. Velocities: solve for the dependent components of v.
+  evaluate(y, u);
+  evaluate_constraint_terms(false);
+  Eigen::MatrixXd C(ng + na, nv);
+  C << ct_.G, ct_.A;
+  {
+    std::vector<int> preferred;
+    for (const auto& c : model_.position_constraints)
+      preferred.insert(preferred.end(), c.preferred_dependent.begin(), c.preferred_dependent.end());
+    for (const auto& c : model_.speed_constraints)
+      preferred.insert(preferred.end(), c.preferred_dependent.begin(), c.preferred_dependent.end());
+    const std::vector<int> dep = dependent_coordinates(C, preferred, keep_v, "position and speed");
+    Eigen::Map<Eigen::VectorXd> v(y + nv, nv);
+    Eigen::MatrixXd Cd(ng + na, ng + na);
+    for (int k = 0; k < ng + na; ++k) Cd.col(k) = C.col(dep[static_cast<std::size_t>(k)]);
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(Cd);
+    const Eigen::VectorXd dv = lu.solve(-(C * v));
+    for (int k = 0; k < ng + na; ++k) v[dep[static_cast<std::size_t>(k)]] += dv[k];
+  }
+  // 3. Accelerations and multipliers.
+  for (int i = model_.mu_offset(); i < model_.lambda_a_offset(); ++i) y[i] = 0.0;
+  consistent_rates(y, u, yp);
+  for (int k = 0; k < ng; ++k) y[model_.lambda_offset() + k] = kkt_sol_[nv + k];
+  for (int k = 0; k < na; ++k) y[model_.lambda_a_offset() + k] = kkt_sol_[nv + ng + k];
+}
+
+std::pair<double, double> MultibodyDae::constraint_violation(const double* y) {
+  if (!model_.constrained()) return {0.0, 0.0};
+  const int nv = model_.nv();
+  q_ = Eigen::Map<const Eigen::VectorXd>(y, nv);
+  v_ = Eigen::Map<const Eigen::VectorXd>(y + nv, nv);
+  forward_kinematics(model_, data_, q_, v_);
+  evaluate_constraint_terms(false);
+  double pos = 0.0, vel = 0.0;
+  if (ct_.g.size() > 0) {
+    pos = ct_.g.cwiseAbs().maxCoeff();
+    vel = (ct_.G * v_).cwiseAbs().maxCoeff();
+  }
+  if (ct_.A.rows() > 0) vel = std::max(vel, (ct_.A * v_).cwiseAbs().maxCoeff());
+  return {pos, vel};
 }
 
 double MultibodyDae::energy(const double* y, const Eigen::VectorXd& u) {

@@ -1,8 +1,12 @@
 #include "vsim/core/model.hpp"
 
+#include <cmath>
+
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 #include "vsim/core/algorithms.hpp"
+#include "vsim/core/constraints.hpp"
 #include "vsim/core/data.hpp"
 #include "vsim/core/element.hpp"
 
@@ -71,24 +75,72 @@ void Model::finalize() {
   finalized_ = true;
   for (auto& e : elements) e->finalize(*this);
 
-  // Every coordinate must move some mass, or M(q) is singular (MuJoCo's compiler checks the
-  // same at load). Test at the nominal configuration.
+  const int nb = static_cast<int>(bodies.size()), np = static_cast<int>(points.size());
+  auto check_constraint = [&](const std::string& cname, std::initializer_list<int> pts, int frame,
+                              const Vec3& dir, const std::vector<int>& dep) {
+    for (int p : pts)
+      if (p < 0 || p >= np) throw Error("constraint '" + cname + "' refers to a missing point");
+    if (frame >= nb) throw Error("constraint '" + cname + "' refers to a missing body");
+    if (std::abs(dir.norm() - 1.0) > 1e-9)
+      throw Error("constraint '" + cname + "' needs a unit direction");
+    for (int d : dep)
+      if (d < 0 || d >= nv_) throw Error("constraint '" + cname + "' names a missing coordinate");
+  };
+  for (auto& c : position_constraints) {
+    check_constraint(c.name, {c.point1, c.point2}, c.frame_body, c.direction,
+                     c.preferred_dependent);
+    c.nominal = position_constraint_nominal(*this, c);
+  }
+  for (const auto& c : speed_constraints)
+    check_constraint(c.name, {c.point}, c.frame_body, c.direction, c.preferred_dependent);
+
   if (nv_ > 0) {
     Data data(*this);
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nv_);
     forward_kinematics(*this, data, zero, zero);
     crba(*this, data);
-    for (int d = 0; d < nv_; ++d)
-      if (!(data.M(d, d) > 0.0))
-        throw Error("coordinate '" + dof_name(d) +
-                    "' moves no mass or inertia (a prismatic joint needs mass below it, a "
-                    "revolute joint a moment of inertia about its axis); give a body below it "
-                    "mass or inertia");
-    Eigen::LLT<Eigen::MatrixXd> llt(data.M);
-    if (llt.info() != Eigen::Success)
-      throw Error("the mass matrix of model '" + name +
-                  "' is singular at the nominal configuration: two coordinates describe the "
-                  "same motion");
+    if (!constrained()) {
+      // Every coordinate must move some mass, or M(q) is singular (MuJoCo's compiler checks
+      // the same at load). Test at the nominal configuration.
+      for (int d = 0; d < nv_; ++d)
+        if (!(data.M(d, d) > 0.0))
+          throw Error("coordinate '" + dof_name(d) +
+                      "' moves no mass or inertia (a prismatic joint needs mass below it, a "
+                      "revolute joint a moment of inertia about its axis); give a body below it "
+                      "mass or inertia");
+      Eigen::LLT<Eigen::MatrixXd> llt(data.M);
+      if (llt.info() != Eigen::Success)
+        throw Error("the mass matrix of model '" + name +
+                    "' is singular at the nominal configuration: two coordinates describe the "
+                    "same motion");
+    } else {
+      // With constraints M may be singular (massless links closing a loop); what must hold is
+      // that the constraint rows are independent and M is positive definite on their null
+      // space, so that the KKT matrix [M C^T; C 0] of the accelerations is regular.
+      update_motion_subspaces(*this, data);
+      ConstraintTerms ct;
+      evaluate_constraints(*this, data, ct, false);
+      Eigen::MatrixXd C(ct.G.rows() + ct.A.rows(), nv_);
+      C << ct.G, ct.A;
+      Eigen::FullPivLU<Eigen::MatrixXd> lu(C);
+      lu.setThreshold(1e-9);
+      if (lu.rank() < C.rows())
+        throw Error("the constraints of model '" + name +
+                    "' are not independent at the nominal configuration (" +
+                    std::to_string(C.rows()) + " constraints, rank " + std::to_string(lu.rank()) +
+                    "): remove redundant ones");
+      if (lu.rank() < nv_) {
+        const Eigen::MatrixXd Z = lu.kernel();
+        const Eigen::MatrixXd Mz = Z.transpose() * data.M * Z;
+        Eigen::LLT<Eigen::MatrixXd> llt(Mz);
+        const double scale = std::max(1.0, data.M.diagonal().cwiseAbs().maxCoeff());
+        if (llt.info() != Eigen::Success ||
+            Mz.ldlt().vectorD().minCoeff() < 1e-12 * scale)
+          throw Error("model '" + name +
+                      "' has a motion allowed by its constraints that moves no mass or inertia; "
+                      "give the bodies involved mass or inertia, or constrain the motion");
+      }
+    }
   }
 }
 

@@ -16,7 +16,7 @@ namespace vsim::core {
 struct Simulator::Ida {
   SUNContext ctx = nullptr;
   void* mem = nullptr;
-  N_Vector y = nullptr, yp = nullptr;
+  N_Vector y = nullptr, yp = nullptr, id = nullptr;
   SUNMatrix A = nullptr;
   SUNLinearSolver LS = nullptr;
   ~Ida() {
@@ -25,6 +25,7 @@ struct Simulator::Ida {
     if (A) SUNMatDestroy(A);
     if (y) N_VDestroy(y);
     if (yp) N_VDestroy(yp);
+    if (id) N_VDestroy(id);
     if (ctx) SUNContext_Free(&ctx);
   }
 };
@@ -102,14 +103,15 @@ void Simulator::start_segment(double t) {
   schedule_.values(t, u_);
 }
 
-void Simulator::initialize(double t0, const Eigen::VectorXd& y0) {
+void Simulator::initialize(double t0, const Eigen::VectorXd& y0, const std::vector<bool>& keep_q,
+                           const std::vector<bool>& keep_v) {
   if (y0.size() != dae_.size())
     throw Error("initial state has " + std::to_string(y0.size()) + " entries, the model needs " +
                 std::to_string(dae_.size()));
   t_ = t0;
   y_ = y0;
   start_segment(t0);
-  dae_.consistent_rates(y_.data(), u_, yp_.data());
+  dae_.make_consistent(y_.data(), u_, yp_.data(), keep_q, keep_v);
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->y), y_.size()) = y_;
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->yp), y_.size()) = yp_;
   void* mem = ida_->mem;
@@ -128,6 +130,16 @@ void Simulator::initialize(double t0, const Eigen::VectorXd& y0) {
   if (options_.max_step > 0) check(IDASetMaxStep(mem, options_.max_step), "IDASetMaxStep");
   if (options_.initial_step > 0) check(IDASetInitStep(mem, options_.initial_step), "IDASetInitStep");
   if (std::isfinite(segment_end_)) check(IDASetStopTime(mem, segment_end_), "IDASetStopTime");
+  if (dae_.model().constrained()) {
+    // The multipliers are algebraic: marked for IDA and left out of its error test (their
+    // accuracy follows from that of q and v; Brenan, Campbell & Petzold 1996, sec. 5.4).
+    if (!ida_->id) ida_->id = N_VNew_Serial(n, ida_->ctx);
+    if (!ida_->id) throw Error("IDA: out of memory");
+    double* id = N_VGetArrayPointer(ida_->id);
+    for (int i = 0; i < dae_.size(); ++i) id[i] = dae_.is_algebraic(i) ? 0.0 : 1.0;
+    check(IDASetId(mem, ida_->id), "IDASetId");
+    check(IDASetSuppressAlg(mem, SUNTRUE), "IDASetSuppressAlg");
+  }
 }
 
 void Simulator::advance_to(double t_out) {
@@ -149,7 +161,9 @@ void Simulator::advance_to(double t_out) {
       // Restart on the next input segment with rates consistent with the new inputs.
       t_ = segment_end_;
       start_segment(t_);
-      dae_.consistent_rates(y_.data(), u_, yp_.data());
+      // With constraints this also re-solves the multipliers for the new inputs.
+      dae_.make_consistent(y_.data(), u_, yp_.data());
+      Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->y), y_.size()) = y_;
       Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->yp), y_.size()) = yp_;
       totals_ = stats();
       check(IDAReInit(mem, t_, ida_->y, ida_->yp), "IDAReInit");

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -147,6 +148,12 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   };
   set_coords(sc.initial_positions, sc.initial_position_lines, "positions", 0);
   set_coords(sc.initial_velocities, sc.initial_velocity_lines, "velocities", model.nv());
+  // Coordinates given in the file are kept when the constraints are made consistent.
+  std::vector<bool> keep_q(static_cast<std::size_t>(model.nv()), false), keep_v = keep_q;
+  for (const auto& [name, value] : sc.initial_positions)
+    keep_q[static_cast<std::size_t>(model.find_dof(name))] = true;
+  for (const auto& [name, value] : sc.initial_velocities)
+    keep_v[static_cast<std::size_t>(model.find_dof(name))] = true;
   // Actuators and other element states start at rest for the initial inputs.
   {
     Eigen::VectorXd u0(static_cast<Eigen::Index>(model.inputs.size()));
@@ -185,7 +192,11 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   std::vector<SignalStats> stats(signals.size());
   std::vector<double> outs;
   char buf[32];
+  double max_pos_violation = 0.0, max_vel_violation = 0.0;
   auto write_row = [&]() {
+    const auto [gpos, gvel] = sim.constraint_violation();
+    max_pos_violation = std::max(max_pos_violation, gpos);
+    max_vel_violation = std::max(max_vel_violation, gvel);
     const Eigen::VectorXd& yp = sim.rates();  // also evaluates the elements at y
     evaluator.evaluate(sim.dae(), sim.y(), yp, outs);
     std::snprintf(buf, sizeof buf, "%.12g", sim.time());
@@ -205,7 +216,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
 
   const std::string context = "scenario '" + sc.name + "' (" + file + ")";
   try {
-    sim.initialize(0.0, y0);
+    sim.initialize(0.0, y0, keep_q, keep_v);
     write_row();
     const long n_out = static_cast<long>(std::floor(sc.duration / sc.output_dt + 1e-9));
     for (long k = 1; k <= n_out; ++k) {
@@ -267,6 +278,9 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
                  {"nonlinear_convergence_failures", s.nonlinear_failures},
                  {"error_test_failures", s.error_test_failures},
                  {"breakpoint_restarts", s.reinitialisations}};
+  // Sampled at the output rows (m and m/s); zero for models without constraints.
+  j["max_position_constraint_violation"] = max_pos_violation;
+  j["max_velocity_constraint_violation"] = max_vel_violation;
   j["wall_time_s"] = result.wall_time;
   j["real_time_factor"] = result.wall_time > 0 ? sc.duration / result.wall_time : 0.0;
   j["status"] = "ok";

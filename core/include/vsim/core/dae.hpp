@@ -5,10 +5,25 @@
 //   x' - f(q, v, x, u)     = 0                       (nx rows)
 // Every component is differential, so consistent initial values follow from one forward
 // dynamics solve (consistent_rates) without IDACalcIC.
+//
+// With constraints (position g(q) = 0 with G = dg/dq, speed A(q) v = 0) y is extended by the
+// multipliers to y = [q, v, x, lambda, mu, lambda_A] and the residual is the stabilised index-2
+// form of Gear, Leimkuhler and Gupta (J. Comput. Appl. Math. 12, 1985, "GGL"):
+//   q' - v + G^T mu                                  = 0   (nv rows)
+//   M v' + C - Q + G^T lambda + A^T lambda_A         = 0   (nv rows, RNEA for M v' + C - Q)
+//   x' - f                                            = 0   (nx rows)
+//   g(q) = 0 (ng rows);  G v = 0 (ng rows);  A v = 0 (na rows).
+// lambda, mu, lambda_A are algebraic (no derivative appears); mu is zero on the exact solution.
+// -G^T lambda and -A^T lambda_A are the generalised constraint forces.
 #pragma once
+
+#include <vector>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/LU>
+
+#include "vsim/core/constraints.hpp"
 
 #include "vsim/core/data.hpp"
 #include "vsim/core/model.hpp"
@@ -33,7 +48,28 @@ class MultibodyDae {
   void jacobian(const double* y, const Eigen::VectorXd& u, double cj, double* J);
 
   /// Consistent y' for y: q' = v, v' = M^-1 (Q - C), x' = f. Leaves data() evaluated at y.
+  /// With constraints v' comes from the KKT system (see make_consistent), q' = v - G^T mu and
+  /// the multipliers' rates are zero.
   void consistent_rates(const double* y, const Eigen::VectorXd& u, double* yp);
+
+  /// Makes y consistent with the constraints and computes y' (vsim's replacement for
+  /// IDACalcIC, which does not handle index 2):
+  ///  1. Newton on g(q) = 0 in the dependent coordinates (chosen by a column-pivoted QR of G,
+  ///     preferring the constraints' preferred_dependent and avoiding coordinates in keep_q);
+  ///  2. v projected onto G v = 0, A v = 0 by solving for its dependent components (partition
+  ///     of [G; A] the same way, avoiding keep_v);
+  ///  3. the KKT system [M C^T; C 0][v'; lambda] = [Q - C; -Cdot v] for v' and the multipliers,
+  ///     mu = 0.
+  /// keep_q / keep_v: size nv or empty. Throws Error when the constraints cannot be met.
+  /// Without constraints this is consistent_rates().
+  void make_consistent(double* y, const Eigen::VectorXd& u, double* yp,
+                       const std::vector<bool>& keep_q = {}, const std::vector<bool>& keep_v = {});
+
+  /// Largest |g_k| (m) and largest of |G v|, |A v| (m/s) at y; zeros without constraints.
+  std::pair<double, double> constraint_violation(const double* y);
+
+  /// True for the components of y that are algebraic (the multipliers).
+  bool is_algebraic(int i) const { return i >= model_.lambda_offset(); }
 
   /// Evaluates kinematics and elements at y (no dynamics). data().element_values current after.
   void evaluate(const double* y, const Eigen::VectorXd& u);
@@ -46,6 +82,16 @@ class MultibodyDae {
   Data data_;
   Eigen::VectorXd q_, v_, a_, xdot_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
+  ConstraintTerms ct_;
+  Eigen::MatrixXd kkt_;
+  Eigen::VectorXd kkt_rhs_, kkt_sol_;
+
+  void evaluate_constraint_terms(bool with_bias);
+  /// Solves the KKT system at the current data_ (evaluated) into a_ and the multipliers.
+  void solve_kkt(const Eigen::VectorXd& u);
+  std::vector<int> dependent_coordinates(const Eigen::MatrixXd& C,
+                                         const std::vector<int>& preferred,
+                                         const std::vector<bool>& keep, const char* what) const;
 };
 
 }  // namespace vsim::core

@@ -74,6 +74,32 @@ struct Output {
   double gain = 1.0;
 };
 
+/// Holonomic "no-movement" constraint (AutoSim): the points do not separate along a direction,
+///   g(q) = d.(p2 - p1) - g_nominal = 0,
+/// with d a unit vector fixed in the world (frame_body = -1) or in body frame_body.
+struct PositionConstraint {
+  std::string name;
+  int point1 = -1, point2 = -1;
+  Vec3 direction = Vec3::UnitX();  ///< unit, in world axes or frame_body axes
+  int frame_body = -1;
+  double nominal = 0.0;            ///< d.(p2 - p1) at q = 0 (derived by finalize)
+  std::vector<int> preferred_dependent;  ///< dofs to make dependent first (may be empty)
+};
+
+/// Nonholonomic speed constraint: the velocity of the material point of `point`'s body at
+/// p + offset (offset fixed in the world) along the unit direction d is zero,
+///   d.(v_p + w x offset) = 0.
+/// Rolling without slip of a wheel of radius r on ground with up direction n is point = wheel
+/// centre, offset = -r n, d = the ground's forward direction.
+struct SpeedConstraint {
+  std::string name;
+  int point = -1;
+  Vec3 offset = Vec3::Zero();      ///< world axes
+  Vec3 direction = Vec3::UnitX();  ///< unit, world axes or frame_body axes
+  int frame_body = -1;
+  std::vector<int> preferred_dependent;
+};
+
 class Model {
  public:
   Model() = default;
@@ -90,13 +116,25 @@ class Model {
   std::vector<Output> outputs;
   std::vector<std::unique_ptr<ForceElement>> elements;
   Vec3 gravity = Vec3::Zero(); ///< world-frame gravitational acceleration
+  std::vector<PositionConstraint> position_constraints;
+  std::vector<SpeedConstraint> speed_constraints;
 
   int nv() const { return nv_; }
   int nq() const { return nv_; }
   /// Number of continuous states owned by force elements.
   int nx() const { return nx_; }
-  /// Size of the DAE state y = [q, v, x].
-  int ny() const { return 2 * nv_ + nx_; }
+  int num_position_constraints() const { return static_cast<int>(position_constraints.size()); }
+  int num_speed_constraints() const { return static_cast<int>(speed_constraints.size()); }
+  bool constrained() const { return !position_constraints.empty() || !speed_constraints.empty(); }
+  /// Size of the DAE state y = [q, v, x, lambda, mu, lambda_A] (the multipliers only with
+  /// constraints: ng position multipliers, ng GGL stabilisation multipliers, na speed ones).
+  int ny() const {
+    return 2 * nv_ + nx_ + 2 * num_position_constraints() + num_speed_constraints();
+  }
+  /// Offset of lambda, mu and lambda_A in y.
+  int lambda_offset() const { return 2 * nv_ + nx_; }
+  int mu_offset() const { return lambda_offset() + num_position_constraints(); }
+  int lambda_a_offset() const { return mu_offset() + num_position_constraints(); }
   /// Offset of element e's states in x.
   int state_offset(int e) const { return state_offset_[e]; }
   /// Body index of each coordinate.

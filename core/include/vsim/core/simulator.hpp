@@ -5,6 +5,8 @@
 
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -36,8 +38,11 @@ class Simulator {
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
 
-  /// Starts at t0 from y0 = [q, v, x]; the rates are computed, not guessed.
-  void initialize(double t0, const Eigen::VectorXd& y0);
+  /// Starts at t0 from y0 = [q, v, x] (and multipliers, ignored); the rates are computed, not
+  /// guessed. With constraints y0 is first made consistent (MultibodyDae::make_consistent),
+  /// changing preferably coordinates not marked in keep_q / keep_v (size nv or empty).
+  void initialize(double t0, const Eigen::VectorXd& y0, const std::vector<bool>& keep_q = {},
+                  const std::vector<bool>& keep_v = {});
   /// Integrates to t_out >= time(), through any breakpoints in between.
   void advance_to(double t_out);
 
@@ -48,6 +53,8 @@ class Simulator {
   /// Input values at the current time.
   const Eigen::VectorXd& inputs() const { return u_; }
   MultibodyDae& dae() { return dae_; }
+  /// Largest |g| (m) and largest |G v|, |A v| (m/s) at the current state.
+  std::pair<double, double> constraint_violation() { return dae_.constraint_violation(y_.data()); }
   const Model& model() const { return dae_.model(); }
   SolverStats stats() const;
 

@@ -1,0 +1,35 @@
+// Kinematic constraints closing loops and rolling wheels: holonomic position constraints
+// g(q) = 0 (AutoSim no-movement) and nonholonomic speed constraints A(q) v = 0 (rolling without
+// slip, a point's velocity along a direction). Jacobians are exact (no differencing).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "vsim/core/data.hpp"
+#include "vsim/core/model.hpp"
+
+namespace vsim::core {
+
+/// The evaluated constraints at one (q, v): values, Jacobians and the velocity-product terms
+/// of their second time derivatives. Sizes ng = model.num_position_constraints(),
+/// na = model.num_speed_constraints().
+struct ConstraintTerms {
+  Eigen::VectorXd g;      ///< g(q), ng
+  Eigen::MatrixXd G;      ///< dg/dq, ng x nv
+  Eigen::MatrixXd A;      ///< speed-constraint matrix, na x nv
+  Eigen::VectorXd Gdot_v; ///< d(G v)/dt at v' = 0 (so G v' + Gdot_v = gddot), ng
+  Eigen::VectorXd Adot_v; ///< d(A v)/dt at v' = 0, na
+};
+
+/// Evaluates all constraints. Needs forward_kinematics() and update_motion_subspaces() on data.
+/// With `with_bias` false, Gdot_v and Adot_v are not computed (cheaper, for residuals).
+void evaluate_constraints(const Model& model, const Data& data, ConstraintTerms& out,
+                          bool with_bias);
+
+/// Nominal value d.(p2 - p1) of a position constraint at q = 0 (what g measures from).
+double position_constraint_nominal(const Model& model, const PositionConstraint& c);
+
+}  // namespace vsim::core

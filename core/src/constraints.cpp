@@ -1,0 +1,136 @@
+#include "vsim/core/constraints.hpp"
+
+#include "vsim/core/algorithms.hpp"
+
+namespace vsim::core {
+namespace {
+
+using Mat3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
+
+// Spatial accelerations of all bodies for v' = 0 and no gravity (the velocity-product part,
+// RBDA eq. 5.7 with qdd = 0), body coordinates.
+std::vector<Vec6> bias_accelerations(const Model& model, const Data& data) {
+  std::vector<Vec6> a(model.bodies.size(), Vec6::Zero());
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+    const Body& b = model.bodies[i];
+    const Vec6 ap = b.parent >= 0 ? a[b.parent] : Vec6::Zero();
+    a[i] = data.X_up[i].motion_to_child(ap);
+    if (b.dof >= 0) a[i] += cross_motion(data.v[i], data.vJ[i]);
+  }
+  return a;
+}
+
+struct BodyMotion {
+  Vec3 w = Vec3::Zero(), alpha0 = Vec3::Zero();  // world angular velocity, bias angular accel
+};
+
+BodyMotion body_motion(const Data& data, const std::vector<Vec6>& a0, int body) {
+  BodyMotion m;
+  if (body < 0) return m;
+  m.w = data.pose[body].R * data.v[body].head<3>();
+  m.alpha0 = data.pose[body].R * a0[body].head<3>();
+  return m;
+}
+
+// Classical world acceleration of a body-fixed point for v' = 0 (RBDA eq. 2.11 form).
+Vec3 point_bias_acceleration(const Data& data, const std::vector<Vec6>& a0, int body,
+                             const Vec3& local) {
+  if (body < 0) return Vec3::Zero();
+  const Vec3 w = data.v[body].head<3>(), vO = data.v[body].tail<3>();
+  const Vec3 wd = a0[body].head<3>(), aO = a0[body].tail<3>();
+  return data.pose[body].R * (aO + w.cross(vO) + wd.cross(local) + w.cross(w.cross(local)));
+}
+
+// 3 x nv angular-velocity Jacobian of a body (world axes).
+void angular_jacobian(const Model& model, const Data& data, int body, Mat3X& J) {
+  J.setZero();
+  if (body < 0) return;
+  for (int dof : model.support(body)) J.col(dof) = data.S_world[dof].head<3>();
+}
+
+Vec3 world_direction(const Data& data, int frame_body, const Vec3& d) {
+  return frame_body >= 0 ? Vec3(data.pose[frame_body].R * d) : d;
+}
+
+}  // namespace
+
+double position_constraint_nominal(const Model& model, const PositionConstraint& c) {
+  Data d(model);
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(model.nv());
+  forward_kinematics(model, d, z, z);
+  const Vec3 dir = world_direction(d, c.frame_body, c.direction);
+  return dir.dot(point_position(model, d, c.point2) - point_position(model, d, c.point1));
+}
+
+void evaluate_constraints(const Model& model, const Data& data, ConstraintTerms& out,
+                          bool with_bias) {
+  const int nv = model.nv(), ng = model.num_position_constraints(),
+            na = model.num_speed_constraints();
+  out.g.resize(ng);
+  out.G.resize(ng, nv);
+  out.A.resize(na, nv);
+  out.Gdot_v.setZero(ng);
+  out.Adot_v.setZero(na);
+  std::vector<Vec6> a0;
+  if (with_bias) a0 = bias_accelerations(model, data);
+  Mat3X J1(3, nv), J2(3, nv), Jw(3, nv);
+
+  // g = d.(p2 - p1) - g0. With d = R_f d_f: gdot = d.(v2 - v1) + (w_f x d).(p2 - p1), so
+  // G = d^T (J2 - J1) + (d x (p2 - p1))^T Jw_f, and at v' = 0
+  // gddot = d.(a2 - a1) + 2 (w_f x d).(v2 - v1) + (alpha_f x d + w_f x (w_f x d)).(p2 - p1).
+  for (int k = 0; k < ng; ++k) {
+    const PositionConstraint& c = model.position_constraints[k];
+    const Point& P1 = model.points[c.point1];
+    const Point& P2 = model.points[c.point2];
+    const Vec3 p1 = body_point_position(data, P1.body, P1.position);
+    const Vec3 p2 = body_point_position(data, P2.body, P2.position);
+    const Vec3 dp = p2 - p1;
+    const Vec3 d = world_direction(data, c.frame_body, c.direction);
+    out.g[k] = d.dot(dp) - c.nominal;
+    point_jacobian(model, data, P1.body, p1, J1);
+    point_jacobian(model, data, P2.body, p2, J2);
+    out.G.row(k) = d.transpose() * (J2 - J1);
+    if (c.frame_body >= 0) {
+      angular_jacobian(model, data, c.frame_body, Jw);
+      out.G.row(k) += d.cross(dp).transpose() * Jw;
+    }
+    if (with_bias) {
+      const Vec3 da = point_bias_acceleration(data, a0, P2.body, P2.position) -
+                      point_bias_acceleration(data, a0, P1.body, P1.position);
+      double gdd = d.dot(da);
+      if (c.frame_body >= 0) {
+        const Vec3 dv = body_point_velocity(data, P2.body, P2.position) -
+                        body_point_velocity(data, P1.body, P1.position);
+        const BodyMotion f = body_motion(data, a0, c.frame_body);
+        const Vec3 dd = f.w.cross(d);
+        gdd += 2.0 * dd.dot(dv) + (f.alpha0.cross(d) + f.w.cross(dd)).dot(dp);
+      }
+      out.Gdot_v[k] = gdd;
+    }
+  }
+
+  // s = d.(v_p + w x o) = A v with A = d^T Jp + (o x d)^T Jw (o fixed in the world); at v' = 0
+  // sdot = d.(a_p + alpha x o) + (w_f x d).(v_p + w x o).
+  for (int k = 0; k < na; ++k) {
+    const SpeedConstraint& c = model.speed_constraints[k];
+    const Point& P = model.points[c.point];
+    const Vec3 p = body_point_position(data, P.body, P.position);
+    const Vec3 d = world_direction(data, c.frame_body, c.direction);
+    point_jacobian(model, data, P.body, p, J1);
+    angular_jacobian(model, data, P.body, Jw);
+    out.A.row(k) = d.transpose() * J1 + c.offset.cross(d).transpose() * Jw;
+    if (with_bias) {
+      const BodyMotion b = body_motion(data, a0, P.body);
+      double sd = d.dot(point_bias_acceleration(data, a0, P.body, P.position) +
+                        b.alpha0.cross(c.offset));
+      if (c.frame_body >= 0) {
+        const BodyMotion f = body_motion(data, a0, c.frame_body);
+        sd += f.w.cross(d).dot(body_point_velocity(data, P.body, P.position) +
+                               b.w.cross(c.offset));
+      }
+      out.Adot_v[k] = sd;
+    }
+  }
+}
+
+}  // namespace vsim::core
