@@ -139,6 +139,12 @@ void Simulator::initialize(double t0, const Eigen::VectorXd& y0, const std::vect
     for (int i = 0; i < dae_.size(); ++i) id[i] = dae_.is_algebraic(i) ? 0.0 : 1.0;
     check(IDASetId(mem, ida_->id), "IDASetId");
     check(IDASetSuppressAlg(mem, SUNTRUE), "IDASetSuppressAlg");
+    N_Vector atol = N_VNew_Serial(n, ida_->ctx);
+    double* at = N_VGetArrayPointer(atol);
+    for (int i = 0; i < dae_.size(); ++i) at[i] = dae_.is_algebraic(i) ? 1e6 : options_.atol;
+    const int flag = IDASVtolerances(mem, options_.rtol, atol);
+    N_VDestroy(atol);
+    check(flag, "IDASVtolerances");
   }
 }
 
