@@ -24,6 +24,7 @@ const char* output_kind(core::OutputKind k) {
     case OutputKind::JointPosition: return "joint_position";
     case OutputKind::JointVelocity: return "joint_velocity";
     case OutputKind::JointAcceleration: return "joint_acceleration";
+    case OutputKind::JointSum: return "joint_sum";
     case OutputKind::PointPosition: return "point_position";
     case OutputKind::PointVelocity: return "point_velocity";
     case OutputKind::PointAcceleration: return "point_acceleration";

@@ -29,6 +29,9 @@ void OutputEvaluator::evaluate(MultibodyDae& dae, const Eigen::VectorXd& y,
       case OutputKind::JointPosition: v = y[o.index]; break;
       case OutputKind::JointVelocity: v = y[nv + o.index]; break;
       case OutputKind::JointAcceleration: v = yp[nv + o.index]; break;
+      case OutputKind::JointSum:
+        for (int d : o.indices) v += y[d];
+        break;
       case OutputKind::PointPosition:
         v = o.direction.dot(point_position(model_, data, o.index) - nominal_points_[o.index]);
         break;

@@ -211,6 +211,9 @@ class Builder {
       else if (is_vsim(e, "spring")) read_spring(e);
       else if (is_vsim(e, "line_force")) read_line_force(e);
       else if (is_vsim(e, "moment")) read_moment(e);
+      else if (is_vsim(e, "loop")) read_loop(e);
+      else if (is_vsim(e, "rolling")) read_rolling(e);
+      else if (is_vsim(e, "speed_constraint")) read_speed_constraint(e);
       else if (is_vsim(e, "gravity")) {
         Reader r(file_, e);
         r.allow({"xyz"});
@@ -223,7 +226,8 @@ class Builder {
         Reader(file_, e).fail(
             "unknown vsim element; expected one of vsim:parameter, vsim:parameter_set, "
             "vsim:point, vsim:input, vsim:strut, vsim:spring, vsim:line_force, vsim:moment, "
-            "vsim:gravity, vsim:output, vsim:description");
+            "vsim:loop, vsim:rolling, vsim:speed_constraint, vsim:gravity, vsim:output, "
+            "vsim:description");
     }
     try {
       m.finalize();
@@ -235,12 +239,17 @@ class Builder {
         if (msg.find("'" + m.elements[i]->name() + "'") != std::string::npos)
           where = ":" + std::to_string(element_line_[i].first) + ": <" + element_line_[i].second +
                   " name=\"" + m.elements[i]->name() + "\">";
+      for (auto& [name, where_c] : constraint_line_)
+        if (where.empty() && msg.find("'" + name + "'") != std::string::npos)
+          where = ":" + std::to_string(where_c.first) + ": <" + where_c.second + " name=\"" +
+                  name + "\">";
       for (auto& [name, l] : joint_line_)
         if (where.empty() && (msg.find("'" + name + "'") != std::string::npos ||
                               msg.find("'" + name + ".") != std::string::npos))
           where = ":" + std::to_string(l) + ": <joint name=\"" + name + "\">";
       throw LoadError(file_ + where + ": " + msg);
     }
+    resolve_dependents();
     for (auto* e : children(robot, "vsim:output")) read_output(e);
     return std::move(vehicle_);
   }
@@ -739,11 +748,130 @@ class Builder {
     add_element(r, std::make_unique<core::Moment>(name, p));
   }
 
+  // --- constraints ---------------------------------------------------------------------
+  std::string constraint_name(const Reader& r) {
+    const std::string n = r.str("name");
+    if (!element_names_.insert(n).second) r.fail("an element named '" + n + "' already exists");
+    constraint_line_[n] = {r.line(), r.tag()};
+    return n;
+  }
+  // frame="world" (default) or frame="link NAME": the body whose axes carry the direction.
+  int direction_frame(const Reader& r) const {
+    const std::string f = r.str("frame", "world");
+    if (f == "world") return -1;
+    if (f.rfind("link ", 0) == 0) {
+      const std::string ln = f.substr(5);
+      auto it = body_of_.find(ln);
+      if (it == body_of_.end())
+        r.fail_attr("frame", "world or \"link NAME\" with NAME a declared link (links: " +
+                                 [&] {
+                                   std::string l;
+                                   for (auto& n : names_of_links()) l += (l.empty() ? "" : ", ") + n;
+                                   return l;
+                                 }() +
+                                 ")");
+      return it->second;
+    }
+    r.fail_attr("frame", "world or \"link NAME\"");
+  }
+  // dependent="joint_a joint_b": coordinates to make dependent first; resolved after finalize.
+  void read_dependents(const Reader& r, bool position, int index) {
+    if (!r.has("dependent")) return;
+    std::istringstream is(r.str("dependent"));
+    std::vector<std::string> names_list;
+    for (std::string w; is >> w;) names_list.push_back(w);
+    pending_dependents_.push_back({position, index, names_list, r.line(), r.tag(), r.str("name")});
+  }
+  void resolve_dependents() {
+    core::Model& m = *vehicle_.model;
+    for (const auto& pd : pending_dependents_) {
+      std::vector<int> dofs;
+      for (const auto& n : pd.names) {
+        const int d = m.find_dof(n);
+        if (d < 0) {
+          std::string coords;
+          for (int i = 0; i < m.nv(); ++i) coords += (coords.empty() ? "" : ", ") + m.dof_name(i);
+          throw LoadError(file_ + ":" + std::to_string(pd.line) + ": <" + pd.tag + " name=\"" +
+                          pd.element + "\">: attribute 'dependent': '" + n +
+                          "' is not a joint coordinate (coordinates: " + coords + ")");
+        }
+        dofs.push_back(d);
+      }
+      if (pd.position) m.position_constraints[static_cast<std::size_t>(pd.index)].preferred_dependent = dofs;
+      else m.speed_constraints[static_cast<std::size_t>(pd.index)].preferred_dependent = dofs;
+    }
+  }
+
+  void read_loop(const XMLElement* e) {
+    Reader r(file_, e);
+    r.allow({"name", "point1", "point2", "direction", "frame", "dependent"});
+    core::PositionConstraint c;
+    c.name = constraint_name(r);
+    c.point1 = point_ref(r, "point1");
+    c.point2 = point_ref(r, "point2");
+    if (c.point1 == c.point2) r.fail_attr("point2", "a point different from point1");
+    const auto& pts = vehicle_.model->points;
+    if (pts[c.point1].body == pts[c.point2].body)
+      r.fail("point1 and point2 are on the same link; a loop joins points of two links");
+    c.direction = r.unit_vector("direction");
+    c.frame_body = direction_frame(r);
+    auto& list = vehicle_.model->position_constraints;
+    read_dependents(r, true, static_cast<int>(list.size()));
+    list.push_back(c);
+  }
+
+  void read_rolling(const XMLElement* e) {
+    Reader r(file_, e);
+    r.allow({"name", "wheel_link", "centre_point", "radius", "forward", "up", "dependent"});
+    core::SpeedConstraint c;
+    c.name = constraint_name(r);
+    const int wheel = link_body(r, "wheel_link");
+    if (wheel < 0) r.fail_attr("wheel_link", "a moving link (not the ground)");
+    c.point = point_ref(r, "centre_point");
+    if (vehicle_.model->points[c.point].body != wheel)
+      r.fail_attr("centre_point", "a point on link '" + r.str("wheel_link") + "'");
+    const double radius = r.positive("radius");
+    const Vec3 forward = r.unit_vector("forward", Vec3::UnitX());
+    const Vec3 up = r.unit_vector("up", Vec3::UnitZ());
+    if (std::fabs(forward.dot(up)) > 1e-9)
+      r.fail_attr("up", "a direction perpendicular to 'forward'");
+    c.direction = forward;
+    c.offset = -radius * up;
+    auto& list = vehicle_.model->speed_constraints;
+    if (r.has("dependent")) {
+      read_dependents(r, false, static_cast<int>(list.size()));
+    } else {
+      // The wheel's own spin coordinate, as AutoSim's rolling constraints make rq(wheel)
+      // dependent; resolved after finalize like an explicit dependent="...".
+      const auto& b = vehicle_.model->bodies[static_cast<std::size_t>(wheel)];
+      if (b.joint != core::JointType::Fixed)
+        pending_dependents_.push_back({false, static_cast<int>(list.size()), {b.joint_name},
+                                       r.line(), r.tag(), c.name});
+    }
+    list.push_back(c);
+  }
+
+  void read_speed_constraint(const XMLElement* e) {
+    Reader r(file_, e);
+    r.allow({"name", "point", "direction", "frame", "offset", "dependent"});
+    core::SpeedConstraint c;
+    c.name = constraint_name(r);
+    c.point = point_ref(r, "point");
+    if (vehicle_.model->points[c.point].body < 0)
+      r.fail_attr("point", "a point on a moving link (a ground point has no velocity)");
+    c.direction = r.unit_vector("direction");
+    c.frame_body = direction_frame(r);
+    c.offset = r.vec3("offset", Vec3::Zero());
+    auto& list = vehicle_.model->speed_constraints;
+    read_dependents(r, false, static_cast<int>(list.size()));
+    list.push_back(c);
+  }
+
   void read_output(const XMLElement* e) {
     using core::OutputKind;
     Reader r(file_, e);
-    r.allow({"name", "type", "unit", "gain", "joint", "point", "direction", "element", "quantity",
-             "input"});
+    r.allow({"name", "type", "unit", "gain", "joint", "joints", "point", "direction", "element",
+             "quantity", "input"});
     core::Model& m = *vehicle_.model;
     core::Output o;
     o.name = r.str("name");
@@ -765,6 +893,16 @@ class Builder {
                : type == "joint_velocity" ? OutputKind::JointVelocity
                                           : OutputKind::JointAcceleration;
       o.index = dof_ref();
+    } else if (type == "joint_sum") {
+      o.kind = OutputKind::JointSum;
+      std::istringstream is(r.str("joints"));
+      std::vector<std::string> coords;
+      for (int i = 0; i < m.nv(); ++i) coords.push_back(m.dof_name(i));
+      for (std::string w; is >> w;) {
+        const int d = m.find_dof(w);
+        if (d < 0) r.fail_name("joints", "joint coordinate (space-separated list)", coords);
+        o.indices.push_back(d);
+      }
     } else if (type == "point_position" || type == "point_velocity" ||
                type == "point_acceleration") {
       o.kind = type == "point_position"   ? OutputKind::PointPosition
@@ -792,7 +930,8 @@ class Builder {
       if (o.index < 0) r.fail_attr("input", "the name of a declared input");
     } else {
       r.fail_attr("type",
-                  "one of joint_position, joint_velocity, joint_acceleration, point_position, "
+                  "one of joint_position, joint_velocity, joint_acceleration, joint_sum, "
+                  "point_position, "
                   "point_velocity, point_acceleration, element, input");
     }
     m.outputs.push_back(o);
@@ -807,6 +946,15 @@ class Builder {
   std::vector<std::string> joint_order_;
   std::set<std::string> element_names_;
   std::vector<std::pair<int, std::string>> element_line_;  // line, tag
+  std::map<std::string, std::pair<int, std::string>> constraint_line_;  // name -> line, tag
+  struct PendingDependent {
+    bool position;
+    int index;
+    std::vector<std::string> names;
+    int line;
+    std::string tag, element;
+  };
+  std::vector<PendingDependent> pending_dependents_;
   std::string ground_;
 };
 

@@ -57,6 +57,7 @@ enum class OutputKind {
   JointPosition,      ///< q of a coordinate (m or rad)
   JointVelocity,      ///< v of a coordinate
   JointAcceleration,  ///< v' of a coordinate, exact from the equations of motion
+  JointSum,           ///< sum of the q of several coordinates (an absolute angle down a chain)
   PointPosition,      ///< displacement of a point from its nominal position, along `direction`
   PointVelocity,      ///< velocity of a point along `direction` (world axes)
   PointAcceleration,  ///< acceleration of a point along `direction` (world axes)
@@ -69,6 +70,7 @@ struct Output {
   std::string unit;
   OutputKind kind = OutputKind::JointPosition;
   int index = -1;              ///< dof, point, element or input index
+  std::vector<int> indices;    ///< dofs of a JointSum
   int quantity = 0;            ///< element quantity index for ElementQuantity
   Vec3 direction = Vec3::UnitZ();
   double gain = 1.0;
