@@ -59,7 +59,14 @@ struct Pendulum {
     lf.direction = -Vec3::UnitX();
     lf.input = 1;
     model.elements.push_back(std::make_unique<LineForce>("push", lf));
-    model.outputs = {{"theta", "rad", OutputKind::JointPosition, 0}, {"theta_ddot", "rad/s^2", OutputKind::JointAcceleration, 0}};
+    Output th, thdd;
+    th.name = "theta";
+    th.kind = OutputKind::JointPosition;
+    th.index = 0;
+    thdd.name = "theta_ddot";
+    thdd.kind = OutputKind::JointAcceleration;
+    thdd.index = 0;
+    model.outputs = {th, thdd};
     model.finalize();
   }
   double Ip() const { return Ic + m * l * l; }
