@@ -179,6 +179,89 @@ std::vector<int> MultibodyDae::dependent_coordinates(const Eigen::MatrixXd& C,
   return dep;
 }
 
+std::vector<int> MultibodyDae::preferred_dependents(bool with_speed) const {
+  std::vector<int> preferred;
+  for (const auto& c : model_.position_constraints)
+    preferred.insert(preferred.end(), c.preferred_dependent.begin(), c.preferred_dependent.end());
+  if (with_speed)
+    for (const auto& c : model_.speed_constraints)
+      preferred.insert(preferred.end(), c.preferred_dependent.begin(), c.preferred_dependent.end());
+  return preferred;
+}
+
+void MultibodyDae::close_positions(double* y, const Eigen::VectorXd& u,
+                                   const std::vector<int>& dep) {
+  // Newton on g(q) = 0 in the dependent coordinates.
+  const int ng = model_.num_position_constraints();
+  if (ng == 0) return;
+  evaluate(y, u);
+  evaluate_constraint_terms(false);
+  const double tol = 1e-13;
+  double err = ct_.g.cwiseAbs().maxCoeff();
+  for (int it = 0; it < 50 && err > tol; ++it) {
+    Eigen::MatrixXd Gd(ng, ng);
+    for (int k = 0; k < ng; ++k) Gd.col(k) = ct_.G.col(dep[static_cast<std::size_t>(k)]);
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(Gd);
+    if (!lu.isInvertible()) break;
+    const Eigen::VectorXd dq = lu.solve(-ct_.g);
+    for (int k = 0; k < ng; ++k) y[dep[static_cast<std::size_t>(k)]] += dq[k];
+    evaluate(y, u);
+    evaluate_constraint_terms(false);
+    err = ct_.g.cwiseAbs().maxCoeff();
+  }
+  if (!(err <= 1e-10)) {
+    std::ostringstream os;
+    os << "cannot close the position constraints of model '" << model_.name
+       << "' near the given configuration (largest |g| = " << err
+       << " m after Newton): the loops do not close there";
+    throw Error(os.str());
+  }
+}
+
+void MultibodyDae::project_velocities(double* y, const Eigen::VectorXd& u,
+                                      const std::vector<int>& dep) {
+  // Solve [G; A] v = 0 for the dependent components of v.
+  const int nv = model_.nv(), nc = model_.num_position_constraints() + model_.num_speed_constraints();
+  evaluate(y, u);
+  evaluate_constraint_terms(false);
+  Eigen::MatrixXd C(nc, nv);
+  C << ct_.G, ct_.A;
+  Eigen::Map<Eigen::VectorXd> v(y + nv, nv);
+  Eigen::MatrixXd Cd(nc, nc);
+  for (int k = 0; k < nc; ++k) Cd.col(k) = C.col(dep[static_cast<std::size_t>(k)]);
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(Cd);
+  const Eigen::VectorXd dv = lu.solve(-(C * v));
+  for (int k = 0; k < nc; ++k) v[dep[static_cast<std::size_t>(k)]] += dv[k];
+}
+
+void MultibodyDae::finish_consistent(double* y, const Eigen::VectorXd& u, double* yp) {
+  // Accelerations and multipliers from the KKT system; mu = 0.
+  const int nv = model_.nv(), ng = model_.num_position_constraints(),
+            na = model_.num_speed_constraints();
+  for (int i = model_.mu_offset(); i < model_.lambda_a_offset(); ++i) y[i] = 0.0;
+  consistent_rates(y, u, yp);
+  for (int k = 0; k < ng; ++k) y[model_.lambda_offset() + k] = kkt_sol_[nv + k];
+  for (int k = 0; k < na; ++k) y[model_.lambda_a_offset() + k] = kkt_sol_[nv + ng + k];
+}
+
+CoordinatePartition MultibodyDae::partition(const double* y, const Eigen::VectorXd& u,
+                                            const std::vector<bool>& keep_q,
+                                            const std::vector<bool>& keep_v) {
+  CoordinatePartition p;
+  evaluate(y, u);
+  evaluate_constraint_terms(false);
+  if (model_.num_position_constraints() > 0)
+    p.dependent_q = dependent_coordinates(ct_.G, preferred_dependents(false), keep_q, "position");
+  if (model_.constrained()) {
+    Eigen::MatrixXd C(model_.num_position_constraints() + model_.num_speed_constraints(),
+                      model_.nv());
+    C << ct_.G, ct_.A;
+    p.dependent_v = dependent_coordinates(C, preferred_dependents(true), keep_v,
+                                          "position and speed");
+  }
+  return p;
+}
+
 void MultibodyDae::make_consistent(double* y, const Eigen::VectorXd& u, double* yp,
                                    const std::vector<bool>& keep_q,
                                    const std::vector<bool>& keep_v) {
@@ -186,61 +269,21 @@ void MultibodyDae::make_consistent(double* y, const Eigen::VectorXd& u, double* 
     consistent_rates(y, u, yp);
     return;
   }
-  const int nv = model_.nv(), ng = model_.num_position_constraints(),
-            na = model_.num_speed_constraints();
-  // 1. Positions: Newton on g(q) = 0 in the dependent coordinates.
-  if (ng > 0) {
-    std::vector<int> preferred;
-    for (const auto& c : model_.position_constraints)
-      preferred.insert(preferred.end(), c.preferred_dependent.begin(), c.preferred_dependent.end());
-    evaluate(y, u);
-    evaluate_constraint_terms(false);
-    const std::vector<int> dep = dependent_coordinates(ct_.G, preferred, keep_q, "position");
-    const double tol = 1e-13;
-    double err = ct_.g.cwiseAbs().maxCoeff();
-    for (int it = 0; it < 50 && err > tol; ++it) {
-      Eigen::MatrixXd Gd(ng, ng);
-      for (int k = 0; k < ng; ++k) Gd.col(k) = ct_.G.col(dep[static_cast<std::size_t>(k)]);
-      Eigen::FullPivLU<Eigen::MatrixXd> lu(Gd);
-      if (!lu.isInvertible()) break;
-      const Eigen::VectorXd dq = lu.solve(-ct_.g);
-      for (int k = 0; k < ng; ++k) y[dep[static_cast<std::size_t>(k)]] += dq[k];
-      evaluate(y, u);
-      evaluate_constraint_terms(false);
-      err = ct_.g.cwiseAbs().maxCoeff();
-    }
-    if (!(err <= 1e-10)) {
-      std::ostringstream os;
-      os << "cannot close the position constraints of model '" << model_.name
-         << "' near the given configuration (largest |g| = " << err
-         << " m after Newton): the loops do not close there";
-      throw Error(os.str());
-    }
+  // The velocity partition is chosen after the positions are closed, at the new configuration.
+  close_positions(y, u, partition(y, u, keep_q, keep_v).dependent_q);
+  project_velocities(y, u, partition(y, u, keep_q, keep_v).dependent_v);
+  finish_consistent(y, u, yp);
+}
+
+void MultibodyDae::complete(double* y, const Eigen::VectorXd& u, double* yp,
+                            const CoordinatePartition& p) {
+  if (!model_.constrained()) {
+    consistent_rates(y, u, yp);
+    return;
   }
-  // 2. Velocities: solve for the dependent components of v.
-  evaluate(y, u);
-  evaluate_constraint_terms(false);
-  Eigen::MatrixXd C(ng + na, nv);
-  C << ct_.G, ct_.A;
-  {
-    std::vector<int> preferred;
-    for (const auto& c : model_.position_constraints)
-      preferred.insert(preferred.end(), c.preferred_dependent.begin(), c.preferred_dependent.end());
-    for (const auto& c : model_.speed_constraints)
-      preferred.insert(preferred.end(), c.preferred_dependent.begin(), c.preferred_dependent.end());
-    const std::vector<int> dep = dependent_coordinates(C, preferred, keep_v, "position and speed");
-    Eigen::Map<Eigen::VectorXd> v(y + nv, nv);
-    Eigen::MatrixXd Cd(ng + na, ng + na);
-    for (int k = 0; k < ng + na; ++k) Cd.col(k) = C.col(dep[static_cast<std::size_t>(k)]);
-    Eigen::FullPivLU<Eigen::MatrixXd> lu(Cd);
-    const Eigen::VectorXd dv = lu.solve(-(C * v));
-    for (int k = 0; k < ng + na; ++k) v[dep[static_cast<std::size_t>(k)]] += dv[k];
-  }
-  // 3. Accelerations and multipliers.
-  for (int i = model_.mu_offset(); i < model_.lambda_a_offset(); ++i) y[i] = 0.0;
-  consistent_rates(y, u, yp);
-  for (int k = 0; k < ng; ++k) y[model_.lambda_offset() + k] = kkt_sol_[nv + k];
-  for (int k = 0; k < na; ++k) y[model_.lambda_a_offset() + k] = kkt_sol_[nv + ng + k];
+  close_positions(y, u, p.dependent_q);
+  project_velocities(y, u, p.dependent_v);
+  finish_consistent(y, u, yp);
 }
 
 std::pair<double, double> MultibodyDae::constraint_violation(const double* y) {

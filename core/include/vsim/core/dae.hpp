@@ -30,6 +30,13 @@
 
 namespace vsim::core {
 
+/// A choice of dependent coordinates: `dependent_q` (one per position constraint) are solved
+/// from g(q) = 0, `dependent_v` (one per position and speed constraint) from [G; A] v = 0.
+/// The others are independent: the minimal coordinates of linearisation.
+struct CoordinatePartition {
+  std::vector<int> dependent_q, dependent_v;
+};
+
 class MultibodyDae {
  public:
   explicit MultibodyDae(const Model& model);
@@ -66,6 +73,14 @@ class MultibodyDae {
   void make_consistent(double* y, const Eigen::VectorXd& u, double* yp,
                        const std::vector<bool>& keep_q = {}, const std::vector<bool>& keep_v = {});
 
+  /// The dependent coordinates make_consistent() would choose at y (column-pivoted QR of G and
+  /// of [G; A], preferring the constraints' preferred_dependent, avoiding keep_q / keep_v).
+  CoordinatePartition partition(const double* y, const Eigen::VectorXd& u,
+                                const std::vector<bool>& keep_q = {},
+                                const std::vector<bool>& keep_v = {});
+  /// As make_consistent(), with the dependent coordinates given.
+  void complete(double* y, const Eigen::VectorXd& u, double* yp, const CoordinatePartition& p);
+
   /// Largest |g_k| (m) and largest of |G v|, |A v| (m/s) at y; zeros without constraints.
   std::pair<double, double> constraint_violation(const double* y);
 
@@ -90,6 +105,10 @@ class MultibodyDae {
   void evaluate_constraint_terms(bool with_bias);
   /// Solves the KKT system at the current data_ (evaluated) into a_ and the multipliers.
   void solve_kkt(const Eigen::VectorXd& u);
+  std::vector<int> preferred_dependents(bool with_speed) const;
+  void close_positions(double* y, const Eigen::VectorXd& u, const std::vector<int>& dep);
+  void project_velocities(double* y, const Eigen::VectorXd& u, const std::vector<int>& dep);
+  void finish_consistent(double* y, const Eigen::VectorXd& u, double* yp);
   std::vector<int> dependent_coordinates(const Eigen::MatrixXd& C,
                                          const std::vector<int>& preferred,
                                          const std::vector<bool>& keep, const char* what) const;
