@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "render_common.hpp"
 #include "vsim/scenarios/scenario.hpp"
 
 namespace vsim::app {
@@ -13,8 +14,9 @@ void add_run_command(CLI::App& app) {
     std::vector<std::string> sets;
   };
   auto opt = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand("run", "Run a scenario; writes DIR/timeseries.csv and "
-                                        "DIR/summary.json");
+  auto* cmd = app.add_subcommand("run", "Run a scenario; writes DIR/timeseries.csv, "
+                                        "DIR/states.csv and DIR/summary.json, and the plots and "
+                                        "video its plots:/render: sections ask for");
   cmd->add_option("SCENARIO", opt->scenario, "scenario file (.yaml)")->required();
   cmd->add_option("--out,-o", opt->out, "output directory (default: runs/<scenario name>)");
   cmd->add_option("--params", opt->params, "parameter set, replacing the scenario's parameter_set");
@@ -27,16 +29,23 @@ void add_run_command(CLI::App& app) {
     ro.out_dir = opt->out;
     ro.parameter_set = opt->params;
     for (const auto& o : parse_sets(opt->sets)) ro.overrides.emplace_back(o.name, o.value);
-    const auto r = scenarios::run_scenario(sc, ro);
-    std::printf("%s: %.6g s simulated in %.3f s wall (%ld steps, %ld rows)\n", sc.name.c_str(),
-                sc.duration, r.wall_time, r.stats.steps, r.rows);
-    std::printf("  %-14s %-8s %13s %9s %13s %9s %13s\n", "signal", "unit", "min", "at [s]",
-                "max", "at [s]", "final");
-    for (const auto& s : r.signals)
-      std::printf("  %-14s %-8s %13.6g %9.4g %13.6g %9.4g %13.6g\n", s.name.c_str(),
-                  s.unit.c_str(), s.min, s.t_min, s.max, s.t_max, s.final);
-    std::printf("written: %s\n         %s\n", r.timeseries.string().c_str(),
-                r.summary.string().c_str());
+    std::vector<scenarios::RunResult> results;
+    const auto dirs = run_with_compare(sc, ro, &results);
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      const auto& r = results[i];
+      std::printf("%s%s: %.6g s simulated in %.3f s wall (%ld steps, %ld rows)\n",
+                  sc.name.c_str(), i ? (" (compare: " + sc.compare.label + ")").c_str() : "",
+                  sc.duration, r.wall_time, r.stats.steps, r.rows);
+      std::printf("  %-14s %-8s %13s %9s %13s %9s %13s\n", "signal", "unit", "min", "at [s]",
+                  "max", "at [s]", "final");
+      for (const auto& s : r.signals)
+        std::printf("  %-14s %-8s %13.6g %9.4g %13.6g %9.4g %13.6g\n", s.name.c_str(),
+                    s.unit.c_str(), s.min, s.t_min, s.max, s.t_max, s.final);
+      std::printf("written: %s\n         %s\n         %s\n", r.timeseries.string().c_str(),
+                  r.states.string().c_str(), r.summary.string().c_str());
+    }
+    for (const auto& f : write_scenario_outputs(sc, dirs))
+      std::printf("written: %s\n", f.string().c_str());
   });
 }
 

@@ -20,5 +20,7 @@ void add_run_command(CLI::App& app);
 void add_linearise_command(CLI::App& app);
 void add_modes_command(CLI::App& app);
 void add_freqresp_command(CLI::App& app);
+void add_render_command(CLI::App& app);
+void add_plot_command(CLI::App& app);
 
 }  // namespace vsim::app

@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   vsim::app::add_linearise_command(app);
   vsim::app::add_modes_command(app);
   vsim::app::add_freqresp_command(app);
+  vsim::app::add_render_command(app);
+  vsim::app::add_plot_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

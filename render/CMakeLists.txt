@@ -1,5 +1,19 @@
-# The OSMesa renderer arrives with the rendering issue.
-add_library(vsim_render INTERFACE)
+# The offscreen renderer: OSMesa (software OpenGL, no display or GPU), assimp meshes, PNG
+# frames (libpng), MP4 through the ffmpeg program, plots through the gnuplot program.
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)
+find_library(OSMESA_LIBRARY OSMesa)
+if(NOT OSMESA_INCLUDE_DIR OR NOT OSMESA_LIBRARY)
+  message(FATAL_ERROR "vsim render: OSMesa not found (GL/osmesa.h, libOSMesa). On Debian: "
+                      "apt-get install libosmesa6-dev (scripts/install-deps.sh does it)")
+endif()
+find_package(PNG REQUIRED)
+find_package(assimp REQUIRED)
+
+add_library(vsim_render src/image.cpp src/table.cpp src/process.cpp src/video.cpp
+                        src/overlay.cpp src/renderer.cpp src/movie.cpp src/plot.cpp)
 add_library(vsim::render ALIAS vsim_render)
-target_include_directories(vsim_render INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vsim_render INTERFACE vsim::core)
+target_include_directories(vsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(vsim_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
+# Only libOSMesa: it carries the GL entry points itself, so nothing needs GLX or a display.
+target_link_libraries(vsim_render PUBLIC vsim::core vsim::vehicles
+                      PRIVATE ${OSMESA_LIBRARY} PNG::PNG assimp::assimp vsim_warnings)

@@ -175,11 +175,19 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   result.out_dir = out_dir;
   result.timeseries = out_dir / "timeseries.csv";
   result.summary = out_dir / "summary.json";
+  result.states = out_dir / "states.csv";
   AtomicFile csv(result.timeseries);
   auto& os = csv.stream();
   os << "time";
   for (const auto& s : signals) os << "," << s;
   os << "\n";
+  // The full configuration and the inputs at the same rows, so a run can be rendered later.
+  AtomicFile states_csv(result.states);
+  auto& ss = states_csv.stream();
+  ss << "time";
+  for (int d = 0; d < model.nq(); ++d) ss << ",q:" << model.dof_name(d);
+  for (const auto& in : model.inputs) ss << ",u:" << in.name;
+  ss << "\n";
 
   core::Simulator sim(model, schedule, sc.solver);
   std::vector<SignalStats> stats(signals.size());
@@ -200,6 +208,17 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
       stats[c].add(t, v);
     }
     os << "\n";
+    std::snprintf(buf, sizeof buf, "%.12g", t);
+    ss << buf;
+    for (int d = 0; d < model.nq(); ++d) {
+      std::snprintf(buf, sizeof buf, ",%.12g", sim.y()[d] + 0.0);
+      ss << buf;
+    }
+    for (Eigen::Index i = 0; i < sim.inputs().size(); ++i) {
+      std::snprintf(buf, sizeof buf, ",%.12g", sim.inputs()[i] + 0.0);
+      ss << buf;
+    }
+    ss << "\n";
     ++result.rows;
   };
 
@@ -220,6 +239,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     throw ScenarioError(context + ": " + e.what());
   }
   if (!os) throw ScenarioError(result.timeseries.string() + ": write failed");
+  if (!ss) throw ScenarioError(result.states.string() + ": write failed");
 
   result.stats = sim.stats();
   result.wall_time =
@@ -232,6 +252,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   j["model"] = model.name;
   j["model_file"] = sc.model.string();
   j["parameter_set"] = vehicle.active_set;
+  j["label"] = sc.label;
   nlohmann::ordered_json params;
   for (const auto& p : vehicle.parameters) params[p.name] = p.value;
   j["parameters"] = params;
@@ -274,6 +295,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   AtomicFile summary(result.summary);
   summary.stream() << j.dump(2) << "\n";
   csv.commit();
+  states_csv.commit();
   summary.commit();
   dir_guard.keep = true;
   return result;

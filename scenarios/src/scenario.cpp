@@ -1,6 +1,8 @@
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <set>
@@ -140,6 +142,64 @@ core::PiecewiseLinear read_signal(const Reader& r, const YAML::Node& spec, const
   }
 }
 
+void read_parameters(const Reader& r, const YAML::Node& p, const std::string& key,
+                     std::vector<std::pair<std::string, std::string>>& out,
+                     std::vector<int>& lines) {
+  if (!p.IsMap()) r.expected(p, key, "a mapping of parameter names to values");
+  r.unique_keys(p, key);
+  for (const auto& kv : p) {
+    const std::string k = kv.first.Scalar();
+    if (!kv.second.IsScalar()) r.expected(kv.second, key + "." + k, "a number or expression");
+    out.emplace_back(k, kv.second.Scalar());
+    lines.push_back(kv.first.Mark().line + 1);
+  }
+}
+
+std::vector<std::string> string_list(const Reader& r, const YAML::Node& n, const std::string& key) {
+  if (!n.IsSequence() || n.size() == 0) r.expected(n, key, "a non-empty list of signal names");
+  std::vector<std::string> v;
+  for (std::size_t i = 0; i < n.size(); ++i)
+    v.push_back(r.string(n[i], key + "[" + std::to_string(i) + "]"));
+  return v;
+}
+
+int positive_int(const Reader& r, const YAML::Node& n, const std::string& key, int max) {
+  const double v = r.number(n, key);
+  if (v != std::floor(v) || v < 1 || v > max)
+    r.expected(n, key, "an integer from 1 to " + std::to_string(max));
+  return static_cast<int>(v);
+}
+
+// "WxH", e.g. 1280x720; both even (H.264 with 4:2:0 chroma needs even sizes).
+void read_size(const Reader& r, const YAML::Node& n, const std::string& key, int& w, int& h) {
+  const std::string t = r.string(n, key);
+  int a = 0, b = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(t.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || x != 'x' || a < 16 ||
+      b < 16 || a > 8192 || b > 8192 || a % 2 || b % 2)
+    r.expected(n, key, "WIDTHxHEIGHT with even numbers from 16 to 8192, e.g. 1280x720");
+  w = a;
+  h = b;
+}
+
+void read_render(const Reader& r, const YAML::Node& n, RenderSpec& spec) {
+  r.mapping(n, "render", {"camera", "fps", "size", "exaggerate", "signals", "video", "frames"});
+  spec.present = true;
+  spec.line = n.Mark().line + 1;
+  if (n["camera"]) {
+    spec.camera = r.string(n["camera"], "render.camera");
+    const auto& names = camera_names();
+    if (std::find(names.begin(), names.end(), spec.camera) == names.end())
+      r.expected(n["camera"], "render.camera", "one of side, rear, three-quarter, follow");
+  }
+  if (n["fps"]) spec.fps = positive_int(r, n["fps"], "render.fps", 240);
+  if (n["size"]) read_size(r, n["size"], "render.size", spec.width, spec.height);
+  if (n["exaggerate"]) spec.exaggerate = r.positive(n["exaggerate"], "render.exaggerate");
+  if (n["signals"]) spec.signals = string_list(r, n["signals"], "render.signals");
+  if (n["video"]) spec.video = r.string(n["video"], "render.video");
+  if (n["frames"]) spec.frames = r.string(n["frames"], "render.frames");
+}
+
 }  // namespace
 
 Scenario load_scenario_from_string(const std::string& text, const std::string& display_name,
@@ -156,7 +216,7 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
     throw ScenarioError(display_name + ":1: expected a mapping of scenario keys");
   r.mapping(root, "",
             {"name", "description", "model", "parameter_set", "parameters", "duration", "output",
-             "inputs", "solver", "initial"},
+             "inputs", "solver", "initial", "label", "render", "plots", "compare"},
             {"model", "duration"});
   Scenario s;
   s.file = display_name;
@@ -167,14 +227,36 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
   s.model_line = root["model"].Mark().line + 1;
   s.model = model.is_absolute() ? model : base_dir / model;
   if (root["parameter_set"]) s.parameter_set = r.string(root["parameter_set"], "parameter_set");
-  if (auto p = root["parameters"]) {
-    if (!p.IsMap()) r.expected(p, "parameters", "a mapping of parameter names to values");
-    r.unique_keys(p, "parameters");
-    for (const auto& kv : p) {
-      const std::string k = kv.first.Scalar();
-      if (!kv.second.IsScalar()) r.expected(kv.second, "parameters." + k, "a number or expression");
-      s.parameters.emplace_back(k, kv.second.Scalar());
-      s.parameter_lines.push_back(kv.first.Mark().line + 1);
+  if (auto p = root["parameters"]) read_parameters(r, p, "parameters", s.parameters, s.parameter_lines);
+  s.label = root["label"] ? r.string(root["label"], "label")
+                          : (s.parameter_set.empty() ? "default" : s.parameter_set);
+  if (auto c = root["compare"]) {
+    r.mapping(c, "compare", {"label", "parameter_set", "parameters"}, {"label"});
+    s.compare.present = true;
+    s.compare.line = c.Mark().line + 1;
+    s.compare.label = r.string(c["label"], "compare.label");
+    const auto& l = s.compare.label;
+    if (l == "." || l == ".." || l.find_first_of("/\\") != std::string::npos)
+      r.expected(c["label"], "compare.label", "a name usable as a directory name");
+    if (c["parameter_set"])
+      s.compare.parameter_set = r.string(c["parameter_set"], "compare.parameter_set");
+    if (auto p = c["parameters"])
+      read_parameters(r, p, "compare.parameters", s.compare.parameters, s.compare.parameter_lines);
+  }
+  if (auto rn = root["render"]) read_render(r, rn, s.render);
+  if (auto pl = root["plots"]) {
+    if (!pl.IsSequence()) r.expected(pl, "plots", "a list of plots");
+    for (std::size_t i = 0; i < pl.size(); ++i) {
+      const std::string k = "plots[" + std::to_string(i) + "]";
+      const YAML::Node& n = pl[i];
+      r.mapping(n, k, {"file", "signals", "title", "size"}, {"file", "signals"});
+      PlotSpec ps;
+      ps.line = n.Mark().line + 1;
+      ps.file = r.string(n["file"], k + ".file");
+      ps.signals = string_list(r, n["signals"], k + ".signals");
+      if (n["title"]) ps.title = r.string(n["title"], k + ".title");
+      if (n["size"]) read_size(r, n["size"], k + ".size", ps.width, ps.height);
+      s.plots.push_back(std::move(ps));
     }
   }
   s.duration = r.positive(root["duration"], "duration");

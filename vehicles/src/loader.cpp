@@ -509,7 +509,62 @@ class Builder {
       if (name != ground_ && !body_of_.count(name))
         throw LoadError(file_ + ":" + std::to_string(link_line_[name]) + ": link '" + name +
                         "' is not connected to the tree");
+    for (auto& [name, link] : urdf->links_) read_visuals(*link);
     (void)m;
+  }
+
+  // URDF <visual> elements, kept for the renderer. Mesh files are relative to the model file.
+  void read_visuals(const urdf::Link& link) {
+    for (const auto& v : link.visual_array) {
+      if (!v || !v->geometry) continue;
+      Visual vis;
+      vis.link = link.name;
+      vis.body = link.name == ground_ ? -1 : body_of_.at(link.name);
+      vis.origin = pose_of(v->origin);
+      switch (v->geometry->type) {
+        case urdf::Geometry::BOX: {
+          const auto& b = static_cast<const urdf::Box&>(*v->geometry);
+          vis.shape = Visual::Shape::Box;
+          vis.size = {b.dim.x, b.dim.y, b.dim.z};
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          const auto& c = static_cast<const urdf::Cylinder&>(*v->geometry);
+          vis.shape = Visual::Shape::Cylinder;
+          vis.radius = c.radius;
+          vis.length = c.length;
+          break;
+        }
+        case urdf::Geometry::SPHERE:
+          vis.shape = Visual::Shape::Sphere;
+          vis.radius = static_cast<const urdf::Sphere&>(*v->geometry).radius;
+          break;
+        case urdf::Geometry::MESH: {
+          const auto& m = static_cast<const urdf::Mesh&>(*v->geometry);
+          vis.shape = Visual::Shape::Mesh;
+          std::string f = m.filename;
+          if (f.rfind("file://", 0) == 0) f = f.substr(7);
+          if (f.find("://") != std::string::npos)
+            throw LoadError(file_ + ":" + std::to_string(link_line_[link.name]) + ": <link name=\"" +
+                            link.name + "\">: mesh filename \"" + m.filename +
+                            "\": expected a path relative to the model file or file://PATH "
+                            "(package:// URLs are not resolved)");
+          std::filesystem::path mp(f);
+          vis.mesh = mp.is_absolute() ? mp : std::filesystem::path(file_).parent_path() / mp;
+          vis.scale = {m.scale.x, m.scale.y, m.scale.z};
+          break;
+        }
+      }
+      if (v->material && (v->material->color.r != 0 || v->material->color.g != 0 ||
+                          v->material->color.b != 0 || v->material->color.a != 0)) {
+        vis.has_color = true;
+        vis.rgba[0] = v->material->color.r;
+        vis.rgba[1] = v->material->color.g;
+        vis.rgba[2] = v->material->color.b;
+        vis.rgba[3] = v->material->color.a;
+      }
+      vehicle_.visuals.push_back(std::move(vis));
+    }
   }
 
   static core::Transform pose_of(const urdf::Pose& p) {

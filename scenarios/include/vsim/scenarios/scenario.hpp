@@ -28,6 +28,40 @@ struct InputSpec {
   int line = 0;
 };
 
+/// The `render:` section: a video of the run (and of the `compare` run beside it). The
+/// renderer itself lives in render/; these are the settings as written in the file.
+struct RenderSpec {
+  bool present = false;
+  std::string camera = "side";       ///< side, rear, three-quarter or follow
+  int fps = 30;
+  int width = 1280, height = 720;
+  double exaggerate = 1.0;           ///< motion exaggeration about the nominal pose
+  std::vector<std::string> signals;  ///< shown in the overlay; empty: none
+  std::string video = "video.mp4";   ///< relative to the run directory
+  std::string frames;                ///< PNG frame directory (relative to the run dir), or none
+  int line = 0;
+};
+
+/// One entry of `plots:`: signals over time, one panel each, every run overlaid.
+struct PlotSpec {
+  std::string file;                  ///< PNG, relative to the run directory
+  std::vector<std::string> signals;
+  std::string title;
+  int width = 1000, height = 0;      ///< height 0: 300 px per panel
+  int line = 0;
+};
+
+/// The `compare:` section: the same scenario run again with other parameters, shown beside
+/// (video) and over (plots, dashed) the main run.
+struct CompareSpec {
+  bool present = false;
+  std::string label;                 ///< also the subdirectory of the run directory
+  std::string parameter_set;
+  std::vector<std::pair<std::string, std::string>> parameters;
+  std::vector<int> parameter_lines;
+  int line = 0;
+};
+
 struct Scenario {
   std::filesystem::path file;        ///< the scenario file
   std::filesystem::path model;       ///< resolved model path
@@ -42,6 +76,10 @@ struct Scenario {
   std::map<std::string, double> initial_positions, initial_velocities;  ///< by coordinate
   std::map<std::string, int> initial_position_lines, initial_velocity_lines;
   core::SolverOptions solver;
+  std::string label;                 ///< the main run's name in videos and plots
+  RenderSpec render;
+  std::vector<PlotSpec> plots;
+  CompareSpec compare;
   int signals_line = 0, inputs_line = 0, initial_line = 0, model_line = 0;
 };
 
@@ -57,20 +95,27 @@ struct RunOptions {
   bool quiet = false;
 };
 
+/// Names of the camera presets a `render:` section may choose.
+inline const std::vector<std::string>& camera_names() {
+  static const std::vector<std::string> names = {"side", "rear", "three-quarter", "follow"};
+  return names;
+}
+
 struct SignalSummary {
   std::string name, unit;
   double min = 0, t_min = 0, max = 0, t_max = 0, final = 0;
 };
 
 struct RunResult {
-  std::filesystem::path out_dir, timeseries, summary;
+  std::filesystem::path out_dir, timeseries, summary, states;
   std::vector<SignalSummary> signals;
   long rows = 0;
   double wall_time = 0.0;
   core::SolverStats stats;
 };
 
-/// Runs the scenario and writes out_dir/timeseries.csv and out_dir/summary.json. Rows are
+/// Runs the scenario and writes out_dir/timeseries.csv, out_dir/states.csv (time, every joint
+/// coordinate and every input, for the renderer) and out_dir/summary.json. Rows are
 /// streamed; files appear only when the run succeeded (written under temporary names first).
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
 

@@ -46,6 +46,21 @@ struct LoadOptions {
   std::vector<Override> overrides;
 };
 
+/// A URDF <visual> of a link: what the renderer draws for it (not used by the dynamics).
+struct Visual {
+  enum class Shape { Box, Cylinder, Sphere, Mesh };
+  int body = -1;                    ///< body index in the model, -1 for the ground link
+  std::string link;                 ///< the URDF link name
+  Shape shape = Shape::Box;
+  core::Vec3 size = core::Vec3::Zero();  ///< box edge lengths (m)
+  double radius = 0.0, length = 0.0;     ///< cylinder (axis along z of `origin`) and sphere
+  std::filesystem::path mesh;       ///< resolved mesh file (relative to the model file)
+  core::Vec3 scale = core::Vec3::Ones();  ///< mesh scale
+  core::Transform origin;           ///< pose of the visual in the link frame
+  bool has_color = false;
+  double rgba[4] = {0.6, 0.6, 0.6, 1.0};
+};
+
 struct Vehicle {
   std::string file;  ///< as given, for messages
   std::unique_ptr<core::Model> model;
@@ -53,6 +68,7 @@ struct Vehicle {
   std::vector<ParameterSet> parameter_sets;
   std::string active_set;
   std::string description;
+  std::vector<Visual> visuals;  ///< URDF <visual> elements, in file order
 
   const Parameter* find_parameter(const std::string& name) const;
 };

@@ -1,0 +1,197 @@
+#include "render_common.hpp"
+
+#include <cstdio>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+namespace vsim::app {
+
+namespace fs = std::filesystem;
+
+render::RunView LoadedRun::view() const {
+  render::RunView v;
+  v.scene = scene.get();
+  v.states = &states;
+  v.signals = &signals;
+  v.units = units;
+  v.label = label;
+  return v;
+}
+
+namespace {
+
+nlohmann::json read_summary(const fs::path& dir) {
+  if (!fs::is_directory(dir))
+    throw std::runtime_error(dir.string() + ": expected a run directory written by vsim run "
+                             "(with summary.json, timeseries.csv and states.csv)");
+  const fs::path f = dir / "summary.json";
+  std::ifstream in(f);
+  if (!in) throw std::runtime_error(f.string() + ": cannot open (expected the summary.json of a run)");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(f.string() + ": malformed JSON: " + e.what());
+  }
+}
+
+void read_units(const nlohmann::json& j, std::map<std::string, std::string>& units) {
+  if (!j.contains("signals") || !j["signals"].is_object()) return;
+  for (const auto& [name, s] : j["signals"].items())
+    if (s.is_object() && s.contains("unit") && s["unit"].is_string()) units[name] = s["unit"];
+}
+
+std::string label_of(const nlohmann::json& j, const fs::path& dir) {
+  if (j.contains("label") && j["label"].is_string()) return j["label"];
+  const fs::path d = dir.has_filename() ? dir : dir.parent_path();
+  return d.filename().string();
+}
+
+}  // namespace
+
+render::PlotRun plot_run(const fs::path& dir, std::map<std::string, std::string>* units) {
+  const nlohmann::json j = read_summary(dir);
+  if (units) read_units(j, *units);
+  return {dir / "timeseries.csv", label_of(j, dir)};
+}
+
+LoadedRun load_run(const fs::path& dir) {
+  const nlohmann::json j = read_summary(dir);
+  const std::string sf = (dir / "summary.json").string();
+  LoadedRun run;
+  run.dir = dir;
+  if (!j.contains("model_file") || !j["model_file"].is_string())
+    throw std::runtime_error(sf + ": expected a string 'model_file'");
+  const fs::path model = j["model_file"].get<std::string>();
+  if (!fs::exists(model))
+    throw std::runtime_error(sf + ": model_file '" + model.string() +
+                             "' does not exist (it is relative to the directory vsim run was "
+                             "started in)");
+  vehicles::LoadOptions lo;
+  if (j.contains("parameter_set") && j["parameter_set"].is_string())
+    lo.parameter_set = j["parameter_set"];
+  if (j.contains("parameters") && j["parameters"].is_object())
+    for (const auto& [name, v] : j["parameters"].items()) {
+      if (!v.is_number()) throw std::runtime_error(sf + ": parameters." + name + ": expected a number");
+      char buf[40];
+      std::snprintf(buf, sizeof buf, "%.17g", v.get<double>());
+      lo.overrides.push_back({name, buf, sf + ": parameters." + name});
+    }
+  run.vehicle = vehicles::load_vehicle(model, lo);
+  render::SceneOptions so;
+  so.model_file = model.string();
+  so.wheel_radius = wheel_radius(run.vehicle);
+  run.scene = std::make_unique<render::Scene>(*run.vehicle.model, run.vehicle.visuals, so);
+  run.signals = render::read_table(dir / "timeseries.csv");
+  run.states = render::read_table(dir / "states.csv");
+  read_units(j, run.units);
+  run.label = label_of(j, dir);
+  return run;
+}
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t a = 0;
+  while (a <= s.size()) {
+    const auto b = s.find(',', a);
+    const std::string item = s.substr(a, b == std::string::npos ? std::string::npos : b - a);
+    if (!item.empty()) out.push_back(item);
+    if (b == std::string::npos) break;
+    a = b + 1;
+  }
+  return out;
+}
+
+void parse_size(const std::string& s, const std::string& what, int& width, int& height) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 16 ||
+      h < 16 || w > 8192 || h > 8192 || w % 2 || h % 2)
+    throw std::runtime_error(what + " \"" + s +
+                             "\": expected WIDTHxHEIGHT with even numbers from 16 to 8192, e.g. 1280x720");
+  width = w;
+  height = h;
+}
+
+double wheel_radius(const vehicles::Vehicle& v) {
+  const auto* r = v.find_parameter("r");
+  return r && r->value > 0 ? r->value : 0.3;
+}
+
+std::vector<fs::path> run_with_compare(const scenarios::Scenario& sc,
+                                       const scenarios::RunOptions& ro,
+                                       std::vector<scenarios::RunResult>* results) {
+  std::vector<fs::path> dirs;
+  const auto r = scenarios::run_scenario(sc, ro);
+  dirs.push_back(r.out_dir);
+  if (results) results->push_back(r);
+  if (sc.compare.present) {
+    scenarios::Scenario c = sc;
+    c.label = sc.compare.label;
+    if (!sc.compare.parameter_set.empty()) c.parameter_set = sc.compare.parameter_set;
+    else if (!ro.parameter_set.empty()) c.parameter_set = ro.parameter_set;
+    c.parameters.insert(c.parameters.end(), sc.compare.parameters.begin(), sc.compare.parameters.end());
+    c.parameter_lines.insert(c.parameter_lines.end(), sc.compare.parameter_lines.begin(),
+                             sc.compare.parameter_lines.end());
+    scenarios::RunOptions cro = ro;
+    cro.parameter_set.clear();
+    cro.out_dir = r.out_dir / sc.compare.label;
+    const auto rc = scenarios::run_scenario(c, cro);
+    dirs.push_back(rc.out_dir);
+    if (results) results->push_back(rc);
+  }
+  return dirs;
+}
+
+std::vector<fs::path> write_scenario_outputs(const scenarios::Scenario& sc,
+                                             const std::vector<fs::path>& run_dirs) {
+  std::vector<fs::path> written;
+  const std::string file = sc.file.string();
+  for (std::size_t i = 0; i < sc.plots.size(); ++i) {
+    const auto& p = sc.plots[i];
+    render::PlotOptions po;
+    po.file = run_dirs.front() / p.file;
+    po.signals = p.signals;
+    po.title = p.title;
+    po.width = p.width;
+    po.height = p.height;
+    std::vector<render::PlotRun> runs;
+    for (const auto& d : run_dirs) runs.push_back(plot_run(d, runs.empty() ? &po.units : nullptr));
+    try {
+      render::write_plot(runs, po);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(file + ":" + std::to_string(p.line) + ": key 'plots[" +
+                               std::to_string(i) + "]': " + e.what());
+    }
+    written.push_back(po.file);
+  }
+  if (sc.render.present) {
+    const auto& rs = sc.render;
+    try {
+      std::vector<LoadedRun> runs;
+      for (const auto& d : run_dirs) runs.push_back(load_run(d));
+      for (const auto& s : rs.signals)
+        if (runs.front().signals.find(s) < 1)
+          throw std::runtime_error("render.signals: '" + s + "' is not a recorded signal of the run");
+      render::MovieOptions mo;
+      mo.width = rs.width;
+      mo.height = rs.height;
+      mo.fps = rs.fps;
+      mo.view.camera = render::parse_camera(rs.camera);
+      mo.view.exaggeration = rs.exaggerate;
+      mo.overlay_signals = rs.signals;
+      mo.video = run_dirs.front() / rs.video;
+      if (!rs.frames.empty()) mo.frames_dir = run_dirs.front() / rs.frames;
+      std::vector<render::RunView> views;
+      for (const auto& r : runs) views.push_back(r.view());
+      render::make_movie(views, mo);
+      written.push_back(mo.video);
+      if (!rs.frames.empty()) written.push_back(mo.frames_dir);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(file + ":" + std::to_string(rs.line) + ": key 'render': " + e.what());
+    }
+  }
+  return written;
+}
+
+}  // namespace vsim::app

@@ -1,0 +1,32 @@
+// PNG plots of recorded signals over time through the gnuplot program: one panel per signal,
+// every run overlaid (the first solid, the second dashed, ..., as in the thesis's figures).
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace vsim::render {
+
+struct PlotRun {
+  std::filesystem::path csv;  ///< a timeseries.csv
+  std::string label;
+};
+
+struct PlotOptions {
+  std::filesystem::path file;  ///< PNG, written as FILE.partial and renamed
+  std::vector<std::string> signals;
+  std::map<std::string, std::string> units;  ///< for the axis labels
+  std::string title;
+  int width = 1000, height = 0;  ///< height 0: 300 px per panel
+};
+
+/// Line colours of the runs, in order (also what the tests look for).
+const std::vector<std::array<unsigned char, 3>>& plot_colors();
+
+/// Throws RenderError naming the CSV and the missing signal, or gnuplot's message.
+void write_plot(const std::vector<PlotRun>& runs, const PlotOptions& options);
+
+}  // namespace vsim::render

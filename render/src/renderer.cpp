@@ -1,0 +1,566 @@
+#include "vsim/render/renderer.hpp"
+
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "vsim/core/algorithms.hpp"
+#include "vsim/core/data.hpp"
+#include "vsim/core/elements.hpp"
+
+namespace vsim::render {
+
+using core::Vec3;
+using Mat4 = Eigen::Matrix4d;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+// --- cameras ------------------------------------------------------------------------------
+
+CameraPreset parse_camera(const std::string& name) {
+  if (name == "side") return CameraPreset::Side;
+  if (name == "rear") return CameraPreset::Rear;
+  if (name == "three-quarter") return CameraPreset::ThreeQuarter;
+  if (name == "follow") return CameraPreset::Follow;
+  throw RenderError("camera \"" + name + "\": expected one of side, rear, three-quarter, follow");
+}
+
+const char* camera_name(CameraPreset c) {
+  switch (c) {
+    case CameraPreset::Side: return "side";
+    case CameraPreset::Rear: return "rear";
+    case CameraPreset::ThreeQuarter: return "three-quarter";
+    case CameraPreset::Follow: return "follow";
+  }
+  return "?";
+}
+
+Mat4 Camera::view() const {
+  const Vec3 f = (target - eye).normalized();
+  const Vec3 s = f.cross(up).normalized();
+  const Vec3 u = s.cross(f);
+  Mat4 m = Mat4::Identity();
+  m.block<1, 3>(0, 0) = s.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -s.dot(eye);
+  m(1, 3) = -u.dot(eye);
+  m(2, 3) = f.dot(eye);
+  return m;
+}
+
+Mat4 Camera::projection(double aspect) const {
+  const double dist = (target - eye).norm();
+  const double n = std::max(0.05, dist / 50), fa = dist * 20;
+  const double t = 1.0 / std::tan(fov_y_deg * kPi / 360.0);
+  Mat4 p = Mat4::Zero();
+  p(0, 0) = t / aspect;
+  p(1, 1) = t;
+  p(2, 2) = (fa + n) / (n - fa);
+  p(2, 3) = 2 * fa * n / (n - fa);
+  p(3, 2) = -1;
+  return p;
+}
+
+Eigen::Vector2d Camera::project(const Vec3& p, int width, int height) const {
+  const Eigen::Vector4d c = projection(double(width) / height) * view() * p.homogeneous();
+  return {(c.x() / c.w() + 1) * 0.5 * width, (1 - c.y() / c.w()) * 0.5 * height};
+}
+
+// --- scene --------------------------------------------------------------------------------
+
+struct Triangle {
+  Vec3 p[3];
+  Vec3 n[3];
+};
+
+struct Scene::Impl {
+  SceneOptions options;
+  std::vector<vehicles::Visual> visuals;
+  std::vector<std::vector<Triangle>> meshes;  // per visual (empty unless a mesh)
+  std::vector<bool> has_visual;               // per body
+  std::vector<std::pair<Vec3, Vec3>> boxes;   // default body box per body (body coordinates)
+  std::vector<const core::Strut*> struts;
+  std::vector<const core::PointSpring*> tyres;
+  double ground_z = 0.0;
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // nominal bounds of everything drawn
+};
+
+namespace {
+
+std::vector<Triangle> load_mesh(const vehicles::Visual& v, const std::string& model_file) {
+  Assimp::Importer importer;
+  const aiScene* s = importer.ReadFile(
+      v.mesh.string(), aiProcess_Triangulate | aiProcess_GenSmoothNormals |
+                           aiProcess_PreTransformVertices | aiProcess_JoinIdenticalVertices);
+  const std::string where = model_file + ": link '" + v.link + "': mesh '" + v.mesh.string() + "'";
+  if (!s || !s->mRootNode) throw RenderError(where + ": assimp: " + importer.GetErrorString());
+  std::vector<Triangle> tris;
+  for (unsigned m = 0; m < s->mNumMeshes; ++m) {
+    const aiMesh* mesh = s->mMeshes[m];
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines
+      Triangle t;
+      for (int k = 0; k < 3; ++k) {
+        const aiVector3D& p = mesh->mVertices[face.mIndices[k]];
+        t.p[k] = Vec3(p.x, p.y, p.z).cwiseProduct(v.scale);
+        if (mesh->mNormals) {
+          const aiVector3D& n = mesh->mNormals[face.mIndices[k]];
+          t.n[k] = Vec3(n.x, n.y, n.z).cwiseQuotient(v.scale).normalized();
+        } else {
+          t.n[k] = Vec3::UnitZ();
+        }
+      }
+      tris.push_back(t);
+    }
+  }
+  if (tris.empty()) throw RenderError(where + ": assimp found no triangles in it");
+  return tris;
+}
+
+}  // namespace
+
+Scene::Scene(const core::Model& model, std::vector<vehicles::Visual> visuals, SceneOptions options)
+    : model_(&model), impl_(std::make_unique<Impl>()) {
+  Impl& d = *impl_;
+  d.options = std::move(options);
+  d.visuals = std::move(visuals);
+  const int nb = static_cast<int>(model.bodies.size());
+  d.has_visual.assign(static_cast<std::size_t>(nb), false);
+  for (const auto& v : d.visuals) {
+    d.meshes.push_back(v.shape == vehicles::Visual::Shape::Mesh ? load_mesh(v, d.options.model_file)
+                                                                 : std::vector<Triangle>{});
+    if (v.body >= 0) d.has_visual[static_cast<std::size_t>(v.body)] = true;
+  }
+  for (const auto& e : model.elements) {
+    if (const auto* s = dynamic_cast<const core::Strut*>(e.get())) d.struts.push_back(s);
+    if (const auto* t = dynamic_cast<const core::PointSpring*>(e.get())) d.tyres.push_back(t);
+  }
+  // Wheels: bodies with a tyre contact point. The sprung body: the heaviest of the others.
+  for (const auto* t : d.tyres) {
+    const int b = model.points[static_cast<std::size_t>(t->params().point)].body;
+    if (b >= 0 && std::find(wheels_.begin(), wheels_.end(), b) == wheels_.end()) wheels_.push_back(b);
+  }
+  double heaviest = 0;
+  for (int b = 0; b < nb; ++b) {
+    const double m = model.bodies[static_cast<std::size_t>(b)].mass;
+    if (m > heaviest && std::find(wheels_.begin(), wheels_.end(), b) == wheels_.end())
+      heaviest = m, sprung_ = b;
+  }
+  // Default body boxes: the bounding box of the body's points, at least 0.6 m x 0.5 m in plan,
+  // from just below its lowest point to 0.28 m above its highest.
+  d.boxes.assign(static_cast<std::size_t>(nb), {Vec3::Zero(), Vec3::Zero()});
+  for (int b = 0; b < nb; ++b) {
+    Vec3 lo = model.bodies[static_cast<std::size_t>(b)].com, hi = lo;
+    for (const auto& p : model.points)
+      if (p.body == b) lo = lo.cwiseMin(p.position), hi = hi.cwiseMax(p.position);
+    for (int k = 0; k < 2; ++k) {
+      const double half = k == 0 ? 0.3 : 0.25, mid = 0.5 * (lo[k] + hi[k]);
+      lo[k] = std::min(lo[k], mid - half);
+      hi[k] = std::max(hi[k], mid + half);
+    }
+    const double r = d.options.wheel_radius;
+    // Overhang past the outermost points (the axles) by a wheel radius, as a car body has.
+    if (hi.x() - lo.x() > 1.0) lo.x() -= r + 0.1, hi.x() += r + 0.1;
+    lo.z() -= 0.02;
+    hi.z() += 0.28;
+    d.boxes[static_cast<std::size_t>(b)] = {lo, hi};
+  }
+  // Nominal bounds and the ground height (the lowest tyre contact, else the lowest point).
+  core::Data data(model);
+  const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(model.nq());
+  core::forward_kinematics(model, data, q0, q0);
+  bool first = true;
+  auto grow = [&](const Vec3& p) {
+    if (first) d.lo = d.hi = p, first = false;
+    d.lo = d.lo.cwiseMin(p), d.hi = d.hi.cwiseMax(p);
+  };
+  for (std::size_t p = 0; p < model.points.size(); ++p)
+    grow(core::point_position(model, data, static_cast<int>(p)));
+  if (sprung_ >= 0) {
+    const auto& [lo, hi] = d.boxes[static_cast<std::size_t>(sprung_)];
+    for (int c = 0; c < 8; ++c)
+      grow(core::body_point_position(data, sprung_, Vec3(c & 1 ? hi.x() : lo.x(),
+                                                         c & 2 ? hi.y() : lo.y(),
+                                                         c & 4 ? hi.z() : lo.z())));
+  }
+  if (first) grow(Vec3::Zero());
+  d.ground_z = d.lo.z();
+  if (!d.tyres.empty()) {
+    d.ground_z = 1e300;
+    for (const auto* t : d.tyres)
+      d.ground_z = std::min(d.ground_z, core::point_position(model, data, t->params().point).z());
+  }
+  grow(Vec3(d.lo.x(), d.lo.y(), d.ground_z));
+}
+
+Scene::~Scene() = default;
+Scene::Scene(Scene&&) noexcept = default;
+
+std::pair<Vec3, Vec3> Scene::body_box(int body) const {
+  return impl_->boxes.at(static_cast<std::size_t>(body));
+}
+
+Eigen::VectorXd Scene::rendered_q(const Eigen::VectorXd& q, double k) const {
+  const Eigen::VectorXd q_nominal = Eigen::VectorXd::Zero(model_->nq());
+  return q_nominal + k * (q - q_nominal);
+}
+
+Camera Scene::camera(const Eigen::VectorXd& q, const View& view, double aspect) const {
+  const Impl& d = *impl_;
+  const Vec3 c = 0.5 * (d.lo + d.hi), half = 0.5 * (d.hi - d.lo);
+  Camera cam;
+  const double t = std::tan(cam.fov_y_deg * kPi / 360.0);
+  auto distance = [&](double horizontal, double vertical, double depth) {
+    return std::max(1.2 * horizontal / (t * aspect), 1.3 * vertical / t) + depth;
+  };
+  Vec3 target = c, dir;
+  double dist = 0;
+  const double radius = half.norm();
+  switch (view.camera) {
+    case CameraPreset::Side:  // from the right (-y): the nose points right, pitch is in plane
+      dir = Vec3(0, -1, 0.12);
+      dist = distance(half.x() + 0.2, half.z() + 0.2, half.y());
+      break;
+    case CameraPreset::Rear:  // from behind (-x): roll and warp; the right side is on the right
+      dir = Vec3(-1, 0, 0.15);
+      dist = distance(half.y() + 0.3, half.z() + 0.2, half.x());
+      break;
+    case CameraPreset::ThreeQuarter:
+      dir = Vec3(-0.75, -0.65, 0.45);
+      dist = distance(radius, radius * 0.7, 0);
+      break;
+    case CameraPreset::Follow: {
+      // Tracks the sprung body's (exaggerated) position from behind, left and above.
+      dir = Vec3(-0.9, 0.4, 0.4);
+      dist = 0.9 * distance(radius, radius * 0.7, 0);
+      if (sprung_ >= 0) {
+        core::Data data(*model_);
+        const Eigen::VectorXd qr = rendered_q(q, view.exaggeration);
+        core::forward_kinematics(*model_, data, qr, Eigen::VectorXd::Zero(model_->nv()));
+        core::Data data0(*model_);
+        const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(model_->nq());
+        core::forward_kinematics(*model_, data0, q0, q0);
+        target = c + (data.pose[static_cast<std::size_t>(sprung_)].p -
+                      data0.pose[static_cast<std::size_t>(sprung_)].p);
+      }
+      break;
+    }
+  }
+  cam.target = target;
+  cam.eye = target + dist * dir.normalized();
+  return cam;
+}
+
+// --- drawing ------------------------------------------------------------------------------
+
+namespace {
+
+void color(const double rgb[3], double a = 1.0) { glColor4d(rgb[0], rgb[1], rgb[2], a); }
+
+void push(const core::Transform& T) {
+  double m[16] = {T.R(0, 0), T.R(1, 0), T.R(2, 0), 0, T.R(0, 1), T.R(1, 1), T.R(2, 1), 0,
+                  T.R(0, 2), T.R(1, 2), T.R(2, 2), 0, T.p.x(),   T.p.y(),   T.p.z(),   1};
+  glPushMatrix();
+  glMultMatrixd(m);
+}
+
+void box(const Vec3& lo, const Vec3& hi) {
+  const Vec3 c[8] = {{lo.x(), lo.y(), lo.z()}, {hi.x(), lo.y(), lo.z()}, {hi.x(), hi.y(), lo.z()},
+                     {lo.x(), hi.y(), lo.z()}, {lo.x(), lo.y(), hi.z()}, {hi.x(), lo.y(), hi.z()},
+                     {hi.x(), hi.y(), hi.z()}, {lo.x(), hi.y(), hi.z()}};
+  const int f[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {3, 0, 4, 7}};
+  const Vec3 n[6] = {-Vec3::UnitZ(), Vec3::UnitZ(), -Vec3::UnitY(), Vec3::UnitY(), Vec3::UnitX(), -Vec3::UnitX()};
+  glBegin(GL_QUADS);
+  for (int i = 0; i < 6; ++i) {
+    glNormal3d(n[i].x(), n[i].y(), n[i].z());
+    for (int k = 0; k < 4; ++k) glVertex3d(c[f[i][k]].x(), c[f[i][k]].y(), c[f[i][k]].z());
+  }
+  glEnd();
+}
+
+// A tube about z from z0 to z1 with outer radius ro and, when ri > 0, a hole of radius ri
+// (tyres); closed at both ends.
+void tube(double ro, double ri, double z0, double z1, int segments = 40) {
+  auto ring = [&](double r, double sign) {
+    glBegin(GL_QUAD_STRIP);
+    for (int i = 0; i <= segments; ++i) {
+      const double a = 2 * kPi * i / segments, ca = std::cos(a), sa = std::sin(a);
+      glNormal3d(sign * ca, sign * sa, 0);
+      glVertex3d(r * ca, r * sa, z0);
+      glVertex3d(r * ca, r * sa, z1);
+    }
+    glEnd();
+  };
+  ring(ro, 1);
+  if (ri > 0) ring(ri, -1);
+  for (const double z : {z0, z1}) {
+    const double nz = z == z1 ? 1 : -1;
+    glBegin(GL_QUAD_STRIP);
+    glNormal3d(0, 0, nz);
+    for (int i = 0; i <= segments; ++i) {
+      const double a = 2 * kPi * i / segments, ca = std::cos(a), sa = std::sin(a);
+      glVertex3d(ri * ca, ri * sa, z);
+      glVertex3d(ro * ca, ro * sa, z);
+    }
+    glEnd();
+  }
+}
+
+void sphere(double r, int n = 20) {
+  for (int i = 0; i < n; ++i) {
+    const double a0 = kPi * (double(i) / n - 0.5), a1 = kPi * (double(i + 1) / n - 0.5);
+    glBegin(GL_QUAD_STRIP);
+    for (int j = 0; j <= 2 * n; ++j) {
+      const double b = kPi * j / n;
+      for (const double a : {a0, a1}) {
+        const Vec3 p(std::cos(a) * std::cos(b), std::cos(a) * std::sin(b), std::sin(a));
+        glNormal3d(p.x(), p.y(), p.z());
+        glVertex3d(r * p.x(), r * p.y(), r * p.z());
+      }
+    }
+    glEnd();
+  }
+}
+
+// A frame whose z axis runs from a to b.
+core::Transform frame_along(const Vec3& a, const Vec3& b) {
+  const Vec3 z = (b - a).normalized();
+  const Vec3 x = z.unitOrthogonal(), y = z.cross(x);
+  core::Transform T;
+  T.R.col(0) = x, T.R.col(1) = y, T.R.col(2) = z;
+  T.p = a;
+  return T;
+}
+
+// A strut: a damper body on the lower half, a rod on the upper half, a coil spring around both.
+void strut(const Vec3& a, const Vec3& b, double scale) {
+  const double len = (b - a).norm();
+  if (len < 1e-9) return;
+  push(frame_along(a, b));
+  const double dark[3] = {0.22, 0.22, 0.24}, rod[3] = {0.8, 0.8, 0.82}, coil[3] = {0.95, 0.5, 0.08};
+  color(dark);
+  tube(0.03 * scale, 0, 0, 0.55 * len, 16);
+  color(rod);
+  tube(0.012 * scale, 0, 0.5 * len, len, 12);
+  // The coil as a tube of small segments (lines would not light or scale with the image).
+  color(coil);
+  const int turns = 6, per_turn = 14;
+  const double rc = 0.055 * scale, wire = 0.009 * scale;
+  Vec3 prev(rc, 0, 0.06 * len);
+  for (int i = 1; i <= turns * per_turn; ++i) {
+    const double s = double(i) / (turns * per_turn), a2 = 2 * kPi * turns * s;
+    const Vec3 p(rc * std::cos(a2), rc * std::sin(a2), (0.06 + 0.88 * s) * len);
+    push(frame_along(prev, p));
+    tube(wire, 0, 0, (p - prev).norm(), 6);
+    glPopMatrix();
+    prev = p;
+  }
+  glPopMatrix();
+}
+
+void check_gl(const char* what) {
+  if (const GLenum e = glGetError(); e != GL_NO_ERROR)
+    throw RenderError(std::string("OpenGL error ") + std::to_string(e) + " while " + what);
+}
+
+}  // namespace
+
+Renderer::Renderer(int width, int height) : width_(width), height_(height) {
+  if (width < 1 || height < 1 || width > 16384 || height > 16384)
+    throw RenderError("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                      ": expected 1 to 16384 pixels each way");
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  if (!ctx)
+    throw RenderError("OSMesa: cannot create an offscreen OpenGL context (is libosmesa6 "
+                      "installed and working? scripts/install-deps.sh installs it)");
+  context_ = ctx;
+  buffer_.assign(static_cast<std::size_t>(width) * height * 4, 0);
+  if (!OSMesaMakeCurrent(ctx, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
+    OSMesaDestroyContext(ctx);
+    throw RenderError("OSMesa: cannot bind a " + std::to_string(width) + "x" +
+                      std::to_string(height) + " colour buffer to the context");
+  }
+  OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 at the top, as images are stored
+  if (!glGetString(GL_VERSION)) {
+    OSMesaDestroyContext(ctx);
+    throw RenderError("OSMesa: the context gives no OpenGL version; it is not usable");
+  }
+}
+
+Renderer::~Renderer() {
+  if (context_) OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+}
+
+Image Renderer::render(const Scene& scene, const Eigen::VectorXd& q, const Eigen::VectorXd& u,
+                       const View& view) {
+  const core::Model& model = scene.model();
+  const Scene::Impl& d = scene.impl();
+  if (q.size() != model.nq() || u.size() != static_cast<Eigen::Index>(model.inputs.size()))
+    throw RenderError("render: expected " + std::to_string(model.nq()) + " coordinates and " +
+                      std::to_string(model.inputs.size()) + " inputs");
+  if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), buffer_.data(), GL_UNSIGNED_BYTE,
+                         width_, height_))
+    throw RenderError("OSMesa: cannot make the context current");
+  OSMesaPixelStore(OSMESA_Y_UP, 0);
+
+  const double K = view.exaggeration;
+  const Eigen::VectorXd qr = scene.rendered_q(q, K);
+  core::Data data(model);
+  core::forward_kinematics(model, data, qr, Eigen::VectorXd::Zero(model.nv()));
+  const Camera cam = scene.camera(q, view, double(width_) / height_);
+
+  glViewport(0, 0, width_, height_);
+  glClearColor(0.93f, 0.94f, 0.95f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glShadeModel(GL_SMOOTH);
+  glMatrixMode(GL_PROJECTION);
+  const Mat4 P = cam.projection(double(width_) / height_), V = cam.view();
+  glLoadMatrixd(P.data());
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixd(V.data());
+
+  // One directional light from above, front right, and an ambient term; both sides lit so
+  // the inside of a tyre is not black.
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glEnable(GL_NORMALIZE);
+  glEnable(GL_COLOR_MATERIAL);
+  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  const GLfloat ambient[4] = {0.38f, 0.38f, 0.38f, 1}, diffuse[4] = {0.7f, 0.7f, 0.7f, 1},
+                light_dir[4] = {0.35f, -0.55f, 1.0f, 0};
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
+  glLightfv(GL_LIGHT0, GL_POSITION, light_dir);
+  check_gl("setting up the camera and lights");
+
+  const double size = std::max(1.0, (d.hi - d.lo).head<2>().norm());
+  const double gz = d.ground_z;
+
+  // Ground plane, pushed back in depth so the road pads and grid on it win.
+  {
+    const double ext = 4 * size;
+    const Vec3 c = cam.target;
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(2.0f, 2.0f);
+    glColor3d(0.80, 0.81, 0.78);
+    glBegin(GL_QUADS);
+    glNormal3d(0, 0, 1);
+    glVertex3d(c.x() - ext, c.y() - ext, gz);
+    glVertex3d(c.x() + ext, c.y() - ext, gz);
+    glVertex3d(c.x() + ext, c.y() + ext, gz);
+    glVertex3d(c.x() - ext, c.y() + ext, gz);
+    glEnd();
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    // A 0.5 m grid.
+    glDisable(GL_LIGHTING);
+    glColor3d(0.62, 0.63, 0.60);
+    glLineWidth(1.0f);
+    const double step = 0.5;
+    const double x0 = std::floor((c.x() - ext) / step) * step, y0 = std::floor((c.y() - ext) / step) * step;
+    glBegin(GL_LINES);
+    for (double x = x0; x <= c.x() + ext; x += step) {
+      glVertex3d(x, c.y() - ext, gz + 1e-4);
+      glVertex3d(x, c.y() + ext, gz + 1e-4);
+    }
+    for (double y = y0; y <= c.y() + ext; y += step) {
+      glVertex3d(c.x() - ext, y, gz + 1e-4);
+      glVertex3d(c.x() + ext, y, gz + 1e-4);
+    }
+    glEnd();
+    glEnable(GL_LIGHTING);
+  }
+
+  // The road under each tyre: a pad whose top is the (exaggerated) road height.
+  const double r = d.options.wheel_radius, w = d.options.tyre_width;
+  for (const auto* t : d.tyres) {
+    const auto& tp = t->params();
+    const auto& pt = model.points[static_cast<std::size_t>(tp.point)];
+    const Vec3 nominal = pt.body >= 0 ? core::body_point_position(data, pt.body, pt.position) : pt.position;
+    const double road = tp.road_input >= 0 ? u[tp.road_input] : 0.0;
+    const double top = gz + K * road;
+    glColor3d(0.33, 0.33, 0.35);
+    box(Vec3(nominal.x() - 1.2 * r, nominal.y() - 0.75 * w, std::min(top, gz) - 0.06),
+        Vec3(nominal.x() + 1.2 * r, nominal.y() + 0.75 * w, top));
+  }
+
+  // Bodies: URDF visuals where given, else default shapes.
+  for (std::size_t i = 0; i < d.visuals.size(); ++i) {
+    const auto& v = d.visuals[i];
+    const core::Transform X = v.body >= 0 ? data.pose[static_cast<std::size_t>(v.body)] * v.origin : v.origin;
+    push(X);
+    glColor4d(v.rgba[0], v.rgba[1], v.rgba[2], 1.0);
+    switch (v.shape) {
+      case vehicles::Visual::Shape::Box: box(-0.5 * v.size, 0.5 * v.size); break;
+      case vehicles::Visual::Shape::Cylinder: tube(v.radius, 0, -0.5 * v.length, 0.5 * v.length); break;
+      case vehicles::Visual::Shape::Sphere: sphere(v.radius); break;
+      case vehicles::Visual::Shape::Mesh:
+        glBegin(GL_TRIANGLES);
+        for (const auto& tri : d.meshes[i])
+          for (int k = 0; k < 3; ++k) {
+            glNormal3d(tri.n[k].x(), tri.n[k].y(), tri.n[k].z());
+            glVertex3d(tri.p[k].x(), tri.p[k].y(), tri.p[k].z());
+          }
+        glEnd();
+        break;
+    }
+    glPopMatrix();
+  }
+  const std::vector<int>& wheels = scene.wheel_bodies();
+  for (const auto* t : d.tyres) {  // default tyres, about the body's lateral axis
+    const auto& pt = model.points[static_cast<std::size_t>(t->params().point)];
+    if (pt.body < 0 || d.has_visual[static_cast<std::size_t>(pt.body)]) continue;
+    const core::Transform& X = data.pose[static_cast<std::size_t>(pt.body)];
+    const Vec3 up = X.R.transpose() * t->params().direction;  // body coordinates
+    core::Transform W;
+    W.p = pt.position + r * up;
+    W.R = core::axis_rotation(Vec3::UnitX(), -kPi / 2);  // tube z -> body y
+    push(X * W);
+    glColor3d(0.13, 0.13, 0.14);
+    tube(r, 0.62 * r, -0.5 * w, 0.5 * w);
+    glColor3d(0.70, 0.71, 0.74);
+    tube(0.62 * r, 0.25 * r, -0.3 * w, 0.3 * w, 24);
+    glPopMatrix();
+  }
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    const auto& body = model.bodies[b];
+    const int bi = static_cast<int>(b);
+    if (d.has_visual[b] || body.mass <= 0 ||
+        std::find(wheels.begin(), wheels.end(), bi) != wheels.end())
+      continue;
+    push(data.pose[b]);
+    glColor3d(0.20, 0.35, 0.80);
+    box(d.boxes[b].first, d.boxes[b].second);
+    glPopMatrix();
+  }
+  for (const auto* s : d.struts) {
+    const Vec3 a = core::point_position(model, data, s->params().point1);
+    const Vec3 b = core::point_position(model, data, s->params().point2);
+    strut(a, b, std::clamp(size / 3.0, 0.6, 1.5));
+  }
+  check_gl("drawing the scene");
+  glFinish();
+  check_gl("finishing the frame");
+
+  Image img(width_, height_);
+  for (std::size_t i = 0, n = static_cast<std::size_t>(width_) * height_; i < n; ++i) {
+    img.rgb[3 * i] = buffer_[4 * i];
+    img.rgb[3 * i + 1] = buffer_[4 * i + 1];
+    img.rgb[3 * i + 2] = buffer_[4 * i + 2];
+  }
+  return img;
+}
+
+}  // namespace vsim::render

@@ -1,0 +1,59 @@
+#include "vsim/render/video.hpp"
+
+#include <string>
+#include <vector>
+
+#include "process.hpp"
+
+namespace vsim::render {
+
+namespace fs = std::filesystem;
+
+VideoWriter::VideoWriter(fs::path file, int width, int height, int fps)
+    : file_(std::move(file)), partial_(file_.string() + ".partial"), width_(width), height_(height) {
+  if (width < 16 || height < 16 || width % 2 || height % 2)
+    throw RenderError(file_.string() + ": video size " + std::to_string(width) + "x" +
+                      std::to_string(height) + ": expected even width and height of at least 16 "
+                      "(H.264 with 4:2:0 chroma)");
+  if (fps < 1) throw RenderError(file_.string() + ": expected a frame rate of at least 1 fps");
+  const std::vector<std::string> argv = {
+      "ffmpeg", "-nostdin", "-hide_banner", "-loglevel", "error", "-y",
+      "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", std::to_string(width) + "x" + std::to_string(height),
+      "-r", std::to_string(fps), "-i", "pipe:0",
+      "-c:v", "libx264", "-preset", "veryfast", "-crf", "20", "-pix_fmt", "yuv420p",
+      "-movflags", "+faststart", "-f", "mp4", partial_.string()};
+  ffmpeg_ = std::make_unique<detail::PipedProcess>(argv, "ffmpeg");
+}
+
+VideoWriter::~VideoWriter() {
+  if (!finished_) {
+    try {
+      ffmpeg_.reset();  // closes the pipe and waits
+    } catch (...) {
+    }
+    std::error_code ec;
+    fs::remove(partial_, ec);
+  }
+}
+
+void VideoWriter::add(const Image& frame) {
+  if (frame.width != width_ || frame.height != height_)
+    throw RenderError(file_.string() + ": frame of " + std::to_string(frame.width) + "x" +
+                      std::to_string(frame.height) + " in a " + std::to_string(width_) + "x" +
+                      std::to_string(height_) + " video");
+  if (!ffmpeg_->write(frame.rgb.data(), frame.rgb.size())) {
+    ffmpeg_->finish();  // throws with ffmpeg's message
+    throw RenderError(file_.string() + ": ffmpeg stopped reading frames");
+  }
+  ++frames_;
+}
+
+void VideoWriter::finish() {
+  ffmpeg_->finish();
+  std::error_code ec;
+  fs::rename(partial_, file_, ec);
+  if (ec) throw RenderError(file_.string() + ": cannot rename the finished video into place");
+  finished_ = true;
+}
+
+}  // namespace vsim::render
