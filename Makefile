@@ -22,7 +22,11 @@ build: configure
 
 run: build
 	@$(BUILD)/bin/vsim run $(DEFAULT_SCENARIO) --out $(RUN_DIR)
-	@echo "Results: $(RUN_DIR)/timeseries.csv (one row per output step) and $(RUN_DIR)/summary.json"
+	@$(BUILD)/bin/vsim render $(RUN_DIR) --exaggerate 5 --size 960x540 --fps 25 \
+	  --signals ztheta,zs -o $(RUN_DIR)/video_default_x5.mp4
+	@echo "Results in $(RUN_DIR)/: timeseries.csv, states.csv, summary.json (and soft/ for the"
+	@echo "  parameter set soft), pitch_heave.png, roll_warp.png, video.mp4 (default | soft,"
+	@echo "  true scale), video_default_x5.mp4 (default car, motion x5)"
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

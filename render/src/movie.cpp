@@ -40,12 +40,13 @@ Columns columns_of(const RunView& run) {
 
 std::string format_value(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v + 0.0);
+  // Round-off (1e-17 rad of roll in a pitch-plane manoeuvre) reads as 0.
+  std::snprintf(buf, sizeof buf, "%.4g", std::fabs(v) < 1e-12 ? 0.0 : v + 0.0);
   return buf;
 }
 
 void annotate(Image& img, const RunView& run, const MovieOptions& opt, double t, bool labelled) {
-  const int scale = std::max(1, img.height / 300);
+  const int scale = std::max(1, (img.height + 120) / 240);
   std::vector<std::string> lines;
   if (labelled) lines.push_back(run.label);
   char buf[64];
