@@ -122,7 +122,10 @@ std::vector<fs::path> run_with_compare(const scenarios::Scenario& sc,
                                        const scenarios::RunOptions& ro,
                                        std::vector<scenarios::RunResult>* results) {
   std::vector<fs::path> dirs;
-  const auto r = scenarios::run_scenario(sc, ro);
+  // --params replaces the parameter set, so the file's label would mislabel the run.
+  scenarios::Scenario main = sc;
+  if (!ro.parameter_set.empty()) main.label = ro.parameter_set;
+  const auto r = scenarios::run_scenario(main, ro);
   dirs.push_back(r.out_dir);
   if (results) results->push_back(r);
   if (sc.compare.present) {
