@@ -24,9 +24,9 @@ run: build
 	@$(BUILD)/bin/vsim run $(DEFAULT_SCENARIO) --out $(RUN_DIR)
 	@$(BUILD)/bin/vsim render $(RUN_DIR) --exaggerate 5 --size 960x540 --fps 25 \
 	  --signals ztheta,zs -o $(RUN_DIR)/video_default_x5.mp4
-	@echo "Results in $(RUN_DIR)/: timeseries.csv, states.csv, summary.json (and soft/ for the"
-	@echo "  parameter set soft), pitch_heave.png, roll_warp.png, video.mp4 (default | soft,"
-	@echo "  true scale), video_default_x5.mp4 (default car, motion x5)"
+	@echo "Results in $(RUN_DIR)/: timeseries.csv, states.csv, summary.json (and soft_springs/"
+	@echo "  for the comparison run), pitch_heave.png, roll_warp.png, video.mp4 (default |"
+	@echo "  soft springs, motion x5), video_default_x5.mp4 (default car alone, motion x5)"
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -19,13 +19,13 @@ output:
             zs_ddot, ztheta_ddot, zphi_ddot, Ttheta]
 solver: {rtol: 1.0e-6, atol: 1.0e-9}
 # What `make run` shows. There is no active controller yet: the comparison run is the same
-# car with the model's parameter set `soft` (Ch. 2.4); an active run will take its place.
+# car with springs half as stiff (kf = kr = 10 kN/m), which dives twice as far; an active run
+# will take its place.
 label: default (Ch. 7)
-compare: {label: soft, parameter_set: soft}
+compare: {label: soft_springs, parameters: {kf: 10000, kr: 10000}}
 plots:
   - {file: pitch_heave.png, signals: [ztheta, zs], title: "Full car braking: pitch and heave"}
   - {file: roll_warp.png, signals: [zphi, D1, D3]}
-# True scale (exaggerate 1): the soft car's 0.66 rad dive is far outside the linear model's
-# small-motion range and would leave the picture if exaggerated. `make run` also renders the
-# default car alone at 5x (video_default_x5.mp4), where its 0.034 rad dive is plain to see.
-render: {camera: side, fps: 25, size: 1280x480, exaggerate: 1, signals: [ztheta, zs, zphi]}
+# Motion exaggerated 5 times about the nominal pose: 0.03-0.07 rad of pitch is invisible at
+# true scale. The factor is shown on every frame.
+render: {camera: side, fps: 25, size: 1280x480, exaggerate: 5, signals: [ztheta, zs, zphi]}
