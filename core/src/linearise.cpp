@@ -5,6 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <algorithm>
 
 #include "vsim/core/dae.hpp"
@@ -44,32 +45,103 @@ double rate_norm(const Model& model, const OperatingPoint& op) {
   return yp.norm();
 }
 
+MinimalCoordinates minimal_coordinates(const Model& model, const OperatingPoint& op) {
+  MinimalCoordinates mc;
+  const int nv = model.nv();
+  mc.y0 = op.y;
+  Eigen::VectorXd yp(model.ny());
+  MultibodyDae dae(model);
+  if (model.constrained()) {
+    dae.make_consistent(mc.y0.data(), op.u, yp.data());
+    mc.partition = dae.partition(mc.y0.data(), op.u);
+  }
+  auto complement = [nv](const std::vector<int>& dep) {
+    std::vector<int> ind;
+    for (int d = 0; d < nv; ++d)
+      if (std::find(dep.begin(), dep.end(), d) == dep.end()) ind.push_back(d);
+    return ind;
+  };
+  mc.independent_q = complement(mc.partition.dependent_q);
+  mc.independent_v = complement(mc.partition.dependent_v);
+  return mc;
+}
+
+namespace {
+
+// y from the minimal state z = [q_i, v_i, x] about mc.y0: the dependent coordinates and speeds
+// are solved from the constraints, the multipliers and all rates from the KKT system.
+void expand(MultibodyDae& dae, const MinimalCoordinates& mc, const Eigen::VectorXd& z,
+            const Eigen::VectorXd& u, Eigen::VectorXd& y, Eigen::VectorXd& yp) {
+  const Model& m = dae.model();
+  const int nv = m.nv(), nx = m.nx();
+  const auto niq = mc.independent_q.size(), niv = mc.independent_v.size();
+  y = mc.y0;
+  for (std::size_t k = 0; k < niq; ++k) y[mc.independent_q[k]] = z[static_cast<Eigen::Index>(k)];
+  for (std::size_t k = 0; k < niv; ++k)
+    y[nv + mc.independent_v[k]] = z[static_cast<Eigen::Index>(niq + k)];
+  y.segment(2 * nv, nx) = z.tail(nx);
+  yp.resize(m.ny());
+  dae.complete(y.data(), u, yp.data(), mc.partition);
+}
+
+Eigen::VectorXd minimal_state(const Model& m, const MinimalCoordinates& mc, const Eigen::VectorXd& y) {
+  const int nv = m.nv(), nx = m.nx();
+  const auto niq = mc.independent_q.size(), niv = mc.independent_v.size();
+  Eigen::VectorXd z(static_cast<Eigen::Index>(niq + niv) + nx);
+  for (std::size_t k = 0; k < niq; ++k) z[static_cast<Eigen::Index>(k)] = y[mc.independent_q[k]];
+  for (std::size_t k = 0; k < niv; ++k)
+    z[static_cast<Eigen::Index>(niq + k)] = y[nv + mc.independent_v[k]];
+  z.tail(nx) = y.segment(2 * nv, nx);
+  return z;
+}
+
+// dz/dt from y and its rates: the rates of the independent coordinates are components of v
+// (q' = v on the solution, mu = 0), then the independent accelerations and the element rates.
+Eigen::VectorXd minimal_rates(const Model& m, const MinimalCoordinates& mc,
+                              const Eigen::VectorXd& y, const Eigen::VectorXd& yp) {
+  const int nv = m.nv(), nx = m.nx();
+  const auto niq = mc.independent_q.size(), niv = mc.independent_v.size();
+  Eigen::VectorXd f(static_cast<Eigen::Index>(niq + niv) + nx);
+  for (std::size_t k = 0; k < niq; ++k) f[static_cast<Eigen::Index>(k)] = y[nv + mc.independent_q[k]];
+  for (std::size_t k = 0; k < niv; ++k)
+    f[static_cast<Eigen::Index>(niq + k)] = yp[nv + mc.independent_v[k]];
+  f.tail(nx) = yp.segment(2 * nv, nx);
+  return f;
+}
+
+}  // namespace
+
 OperatingPoint static_equilibrium(const Model& model, const OperatingPoint& start,
                                   double tolerance, int max_iterations) {
+  // Unknowns: the independent coordinates q_i; residual: the independent accelerations at rest
+  // (v = 0, element states at rest). With rolling constraints there are fewer residuals than
+  // unknowns (a car may stand anywhere on the road): Newton steps are then the minimum-norm
+  // least-squares solutions (complete orthogonal decomposition), which leave the neutral
+  // directions where they were.
   const int nv = model.nv();
-  MultibodyDae dae(model);
   OperatingPoint op = nominal_point(model, start.u);
   op.y.head(nv) = start.y.head(nv);
-  Eigen::VectorXd yp(model.ny());
-  // Residual: generalised accelerations at rest, M^-1 (Q - C): zero exactly at equilibrium,
-  // and scaled like the dynamics (a stiff and a soft coordinate weigh alike).
-  auto accel = [&](const Eigen::VectorXd& q) {
-    Eigen::VectorXd y = op.y;
-    y.head(nv) = q;
-    dae.consistent_rates(y.data(), op.u, yp.data());
-    return Eigen::VectorXd(yp.segment(nv, nv));
+  const MinimalCoordinates mc = minimal_coordinates(model, op);
+  MultibodyDae dae(model);
+  const auto niq = static_cast<Eigen::Index>(mc.independent_q.size());
+  const auto niv = static_cast<Eigen::Index>(mc.independent_v.size());
+  Eigen::VectorXd y, yp;
+  Eigen::VectorXd z0 = minimal_state(model, mc, mc.y0);
+  z0.segment(niq, niv).setZero();
+  auto accel = [&](const Eigen::VectorXd& qi) {
+    Eigen::VectorXd z = z0;
+    z.head(niq) = qi;
+    expand(dae, mc, z, op.u, y, yp);
+    return Eigen::VectorXd(minimal_rates(model, mc, y, yp).segment(niq, niv));
   };
-  Eigen::VectorXd q = op.y.head(nv);
+  Eigen::VectorXd q = z0.head(niq);
   Eigen::VectorXd r = accel(q);
   for (int it = 0; it < max_iterations && r.norm() > tolerance; ++it) {
-    Eigen::MatrixXd J(nv, nv);
-    for (int j = 0; j < nv; ++j) J.col(j) = richardson_derivative(accel, q, j, 1e-6 * std::max(std::fabs(q[j]), 1.0));
-    Eigen::FullPivLU<Eigen::MatrixXd> lu(J);
-    if (lu.rank() < nv)
-      throw Error("static equilibrium of model '" + model.name +
-                  "': the static stiffness is singular (a coordinate has no restoring force; "
-                  "free rigid-body motion has no equilibrium)");
-    const Eigen::VectorXd step = lu.solve(-r);
+    Eigen::MatrixXd J(niv, niq);
+    for (Eigen::Index j = 0; j < niq; ++j)
+      J.col(j) = richardson_derivative(accel, q, static_cast<int>(j),
+                                       1e-6 * std::max(std::fabs(q[j]), 1.0));
+    const Eigen::VectorXd step = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(J).solve(-r);
     double alpha = 1.0;
     Eigen::VectorXd q_new = q + step, r_new = accel(q_new);
     while (r_new.norm() > r.norm() && alpha > 1e-4) {  // backtracking keeps Newton from diverging
@@ -81,43 +153,52 @@ OperatingPoint static_equilibrium(const Model& model, const OperatingPoint& star
     r = r_new;
   }
   if (!(r.norm() <= tolerance))
-    throw Error("static equilibrium of model '" + model.name + "' not found: residual " +
-                std::to_string(r.norm()) + " after " + std::to_string(max_iterations) +
-                " Newton iterations");
-  op.y.head(nv) = q;
+    throw Error("static equilibrium of model '" + model.name + "' not found: the accelerations at "
+                "rest stay at " + std::to_string(r.norm()) + " after " +
+                std::to_string(max_iterations) +
+                " Newton iterations (a free coordinate under a load has no equilibrium)");
+  Eigen::VectorXd z = z0;
+  z.head(niq) = q;
+  expand(dae, mc, z, op.u, y, yp);
+  op.y = y;
   return op;
 }
 
 LinearModel linearise(const Model& model, const OperatingPoint& op, const std::vector<int>& inputs,
                       const std::vector<int>& outputs) {
-  const int n = model.ny();
-  const int ni = static_cast<int>(inputs.size()), no = static_cast<int>(outputs.size());
-  if (op.y.size() != n || op.u.size() != static_cast<Eigen::Index>(model.inputs.size()))
+  const int no = static_cast<int>(outputs.size()), ni = static_cast<int>(inputs.size());
+  if (op.y.size() != model.ny() || op.u.size() != static_cast<Eigen::Index>(model.inputs.size()))
     throw Error("operating point does not match model '" + model.name + "'");
+  const MinimalCoordinates mc = minimal_coordinates(model, op);
   MultibodyDae dae(model);
   OutputEvaluator ev(model, outputs);
-  Eigen::VectorXd yp(n);
+  Eigen::VectorXd y, yp;
   std::vector<double> out;
-  // g(y, u) = [y'; outputs]: one evaluation gives both the dynamics and the outputs.
-  auto g = [&](const Eigen::VectorXd& y, const Eigen::VectorXd& u) {
-    dae.consistent_rates(y.data(), u, yp.data());
+  const Eigen::VectorXd z0 = minimal_state(model, mc, mc.y0);
+  const auto n = static_cast<int>(z0.size());
+  // g(z, u) = [z'; outputs]: one evaluation gives both the dynamics and the outputs.
+  auto g = [&](const Eigen::VectorXd& z, const Eigen::VectorXd& u) {
+    expand(dae, mc, z, u, y, yp);
     ev.evaluate(dae, y, yp, out);
     Eigen::VectorXd r(n + no);
-    r.head(n) = yp;
+    r.head(n) = minimal_rates(model, mc, y, yp);
     r.tail(no) = Eigen::Map<const Eigen::VectorXd>(out.data(), no);
     return r;
   };
   LinearModel L;
-  L.states = state_names(model);
+  const auto all = state_names(model);
+  for (int d : mc.independent_q) L.states.push_back(all[static_cast<std::size_t>(d)]);
+  for (int d : mc.independent_v) L.states.push_back(all[static_cast<std::size_t>(model.nv() + d)]);
+  for (int k = 0; k < model.nx(); ++k) L.states.push_back(all[static_cast<std::size_t>(2 * model.nv() + k)]);
   for (int i : inputs) L.inputs.push_back(model.inputs.at(static_cast<std::size_t>(i)).name);
   for (int o : outputs) L.outputs.push_back(model.outputs.at(static_cast<std::size_t>(o)).name);
   L.A.resize(n, n);
   L.C.resize(no, n);
   L.B.resize(n, ni);
   L.D.resize(no, ni);
-  auto gy = [&](const Eigen::VectorXd& y) { return g(y, op.u); };
+  auto gz = [&](const Eigen::VectorXd& z) { return g(z, op.u); };
   for (int j = 0; j < n; ++j) {
-    const Eigen::VectorXd d = richardson_derivative(gy, op.y, j, derivative_step(op.y[j]));
+    const Eigen::VectorXd d = richardson_derivative(gz, z0, j, derivative_step(z0[j]));
     L.A.col(j) = d.head(n);
     L.C.col(j) = d.tail(no);
   }
@@ -128,7 +209,7 @@ LinearModel linearise(const Model& model, const OperatingPoint& op, const std::v
     auto gu = [&](const Eigen::VectorXd& s) {
       Eigen::VectorXd u = op.u;
       u[i] += s[0];
-      return g(op.y, u);
+      return g(z0, u);
     };
     sel[0] = 0.0;
     const Eigen::VectorXd d = richardson_derivative(gu, sel, 0, derivative_step(op.u[i]));

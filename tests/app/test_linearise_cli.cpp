@@ -296,3 +296,86 @@ TEST(LineariseCli, UnknownChannelIsOneClearError) {
 
 }  // namespace
 }  // namespace vsim
+
+namespace vsim {
+namespace {
+
+// The true degrees of freedom, counted by hand from the model descriptions (spec models.md):
+//   trailing arm: body x, z, pitch + two arm pins + two wheel spins = 7 coordinates; two
+//     rolling constraints leave 5 speeds; 2 Sharp actuators add 4 states: 16.
+//   double-wishbone half car: body lateral, vertical, roll + one suspension motion per side = 5
+//     (each side's four-bar has 2 links + upright pins closed by 2 constraints); 5 speeds;
+//     4 actuator states: 14.
+//   double-wishbone full car: heave, pitch, roll + 4 corners = 7; 7 speeds; 8 actuator
+//     states: 22.
+struct DofCase {
+  std::string file;
+  int positions, speeds, element_states;
+};
+
+class MinimalDimension : public ::testing::TestWithParam<DofCase> {};
+
+TEST_P(MinimalDimension, StatesAreTheTrueDegreesOfFreedom) {
+  const DofCase& c = GetParam();
+  TempDir tmp;
+  const auto L = linearise_json((kModels / c.file).string(), tmp);
+  EXPECT_EQ(L.A.rows(), c.positions + c.speeds + c.element_states);
+  int rates = 0;
+  for (const auto& s : L.states)
+    if (s.size() > 4 && s.compare(s.size() - 4, 4, "_dot") == 0 &&
+        !(s.size() > 6 && s.compare(s.size() - 6, 6, ".e_dot") == 0))  // not actuator states
+      ++rates;
+  EXPECT_EQ(rates, c.speeds);
+}
+
+INSTANTIATE_TEST_SUITE_P(Constrained, MinimalDimension,
+                         ::testing::Values(DofCase{"trailing_arm.urdf", 7, 5, 4},
+                                           DofCase{"double_wishbone_half.urdf", 5, 5, 4},
+                                           DofCase{"double_wishbone_full.urdf", 7, 7, 8}),
+                         [](const auto& param_info) {
+                           return param_info.param.file.substr(0, param_info.param.file.find('.'));
+                         });
+
+TEST(LineariseCli, ConstrainedModelTinyRoadStepMatchesItsLinearModel) {
+  // Double-wishbone half car (loop-closure constraints) under small road steps on the right
+  // wheel: `vsim run` against the step response of the minimal linear model. The deviation is
+  // the kinematic nonlinearity, so relative to the response it must shrink in proportion to
+  // the step (10x smaller step, ~10x smaller relative deviation) down to the integration floor.
+  TempDir tmp;
+  const auto model = (kModels / "double_wishbone_half.urdf").string();
+  const auto L = linearise_json(model + " --inputs zr1 --outputs zs,zpsi,zu1,D1,D2", tmp);
+  auto deviation = [&](double step) {
+    const fs::path sc = tmp.path / "tiny.yaml";
+    {
+      std::ofstream f(sc);
+      f << "model: " << model << "\nduration: 1.0\n"
+        << "inputs: {zr1: {step: {time: 0.05, value: " << step << "}}}\n"
+        << "output: {dt: 0.005, signals: [zs, zpsi, zu1, D1, D2]}\n"
+        << "solver: {rtol: 1.0e-11, atol: 1.0e-14}\n";
+    }
+    EXPECT_EQ(vsim("run " + sc.string() + " --out " + (tmp.path / "run").string()), 0);
+    const testing::Csv csv = testing::read_csv((tmp.path / "run/timeseries.csv").string());
+    std::vector<double> times;
+    for (const auto& r : csv.rows) times.push_back(r[0]);
+    const Eigen::MatrixXd lin = reference::step_response(L, "zr1", step, 0.05, times);
+    std::vector<double> dev;
+    for (std::size_t c = 1; c < csv.header.size(); ++c) {
+      double err = 0, scale = 0;
+      for (std::size_t r = 0; r < csv.rows.size(); ++r) {
+        const auto ri = static_cast<Eigen::Index>(r), ci = static_cast<Eigen::Index>(c - 1);
+        err = std::max(err, std::fabs(csv.rows[r][c] - lin(ri, ci)));
+        scale = std::max(scale, std::fabs(lin(ri, ci)));
+      }
+      dev.push_back(err / scale);
+    }
+    return dev;
+  };
+  const auto big = deviation(1e-5), small = deviation(1e-6);
+  for (std::size_t c = 0; c < big.size(); ++c) {
+    EXPECT_LT(big[c], 1e-3) << "signal " << c;
+    EXPECT_LT(small[c], 0.2 * big[c] + 1e-6) << "signal " << c;
+  }
+}
+
+}  // namespace
+}  // namespace vsim

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "vsim/core/dae.hpp"
 #include "vsim/core/model.hpp"
 
 namespace vsim::core {
@@ -27,18 +28,32 @@ struct OperatingPoint {
   Eigen::VectorXd u;  ///< values of all model inputs (size model.inputs.size())
 };
 
+/// Minimal coordinates about a consistent state y0: the independent coordinates q_i (all minus
+/// one per position constraint) and speeds v_i (all minus one per position and speed
+/// constraint), chosen by partitioning the constraint Jacobians (MultibodyDae::partition). The
+/// linear model's state is [q_i, v_i, x]; without constraints it is [q, v, x].
+struct MinimalCoordinates {
+  CoordinatePartition partition;
+  std::vector<int> independent_q, independent_v;
+  Eigen::VectorXd y0;  ///< the operating point made consistent
+};
+
 /// The nominal configuration at rest: q = 0, v = 0, element states at rest for inputs u.
 OperatingPoint nominal_point(const Model& model, const Eigen::VectorXd& u);
 
-/// Static equilibrium for constant inputs u: v = 0, element states at rest, q solving
-/// M(q) 0 = Q(q) - C(q, 0) by damped Newton from `start`. Throws Error if it does not converge.
+/// Static equilibrium for constant inputs u: v = 0, element states at rest, and the
+/// independent coordinates solving "independent accelerations = 0" by damped Newton from
+/// `start` (minimum-norm steps where rolling leaves directions neutral), the dependent ones
+/// from the constraints. Throws Error if it does not converge.
 OperatingPoint static_equilibrium(const Model& model, const OperatingPoint& start,
                                   double tolerance = 1e-10, int max_iterations = 50);
 
 /// |y'| at the operating point, to tell whether it is an equilibrium.
 double rate_norm(const Model& model, const OperatingPoint& op);
 
-/// Linearises about `op` for the chosen input and output indices.
+MinimalCoordinates minimal_coordinates(const Model& model, const OperatingPoint& op);
+
+/// Linearises about `op` for the chosen input and output indices, in minimal coordinates.
 LinearModel linearise(const Model& model, const OperatingPoint& op, const std::vector<int>& inputs,
                       const std::vector<int>& outputs);
 
