@@ -21,6 +21,7 @@ void add_linearise_command(CLI::App& app);
 void add_modes_command(CLI::App& app);
 void add_freqresp_command(CLI::App& app);
 void add_passivity_command(CLI::App& app);
+void add_equilibrium_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 

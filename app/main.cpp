@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   vsim::app::add_modes_command(app);
   vsim::app::add_freqresp_command(app);
   vsim::app::add_passivity_command(app);
+  vsim::app::add_equilibrium_command(app);
   vsim::app::add_render_command(app);
   vsim::app::add_plot_command(app);
   try {

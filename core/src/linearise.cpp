@@ -11,6 +11,8 @@
 #include "vsim/core/dae.hpp"
 #include "vsim/core/element.hpp"
 #include "vsim/core/outputs.hpp"
+#include "vsim/core/signal.hpp"
+#include "vsim/core/simulator.hpp"
 
 namespace vsim::core {
 
@@ -111,16 +113,16 @@ Eigen::VectorXd minimal_rates(const Model& m, const MinimalCoordinates& mc,
 
 }  // namespace
 
-OperatingPoint static_equilibrium(const Model& model, const OperatingPoint& start,
-                                  double tolerance, int max_iterations) {
+namespace {
+
+// Damped Newton on the independent accelerations; false if it does not reach `tolerance`.
+bool newton_equilibrium(const Model& model, OperatingPoint& op, double tolerance,
+                        int max_iterations, double& residual) {
   // Unknowns: the independent coordinates q_i; residual: the independent accelerations at rest
   // (v = 0, element states at rest). With rolling constraints there are fewer residuals than
   // unknowns (a car may stand anywhere on the road): Newton steps are then the minimum-norm
   // least-squares solutions (complete orthogonal decomposition), which leave the neutral
   // directions where they were.
-  const int nv = model.nv();
-  OperatingPoint op = nominal_point(model, start.u);
-  op.y.head(nv) = start.y.head(nv);
   const MinimalCoordinates mc = minimal_coordinates(model, op);
   MultibodyDae dae(model);
   const auto niq = static_cast<Eigen::Index>(mc.independent_q.size());
@@ -152,17 +154,52 @@ OperatingPoint static_equilibrium(const Model& model, const OperatingPoint& star
     q = q_new;
     r = r_new;
   }
-  if (!(r.norm() <= tolerance))
-    throw Error("static equilibrium of model '" + model.name + "' not found: the accelerations at "
-                "rest stay at " + std::to_string(r.norm()) + " after " +
-                std::to_string(max_iterations) +
-                " Newton iterations (a free coordinate under a load has no equilibrium)");
+  residual = r.norm();
+  if (!(residual <= tolerance)) return false;
   Eigen::VectorXd z = z0;
   z.head(niq) = q;
   expand(dae, mc, z, op.u, y, yp);
   op.y = y;
-  return op;
+  return true;
 }
+
+}  // namespace
+
+OperatingPoint static_equilibrium(const Model& model, const OperatingPoint& start,
+                                  double tolerance, int max_iterations) {
+  const int nv = model.nv();
+  OperatingPoint op = nominal_point(model, start.u);
+  op.y.head(nv) = start.y.head(nv);
+  double residual = 0.0;
+  OperatingPoint trial = op;
+  if (newton_equilibrium(model, trial, tolerance, max_iterations, residual)) return trial;
+  // Newton from the start did not converge (large, geometrically nonlinear deflections of soft
+  // suspensions). Let the model's own damping bring it to rest under the constant inputs, then
+  // polish with Newton from there (dynamic relaxation).
+  InputSchedule inputs(model.inputs.size());
+  for (std::size_t i = 0; i < model.inputs.size(); ++i)
+    inputs.set(i, PiecewiseLinear(op.u[static_cast<Eigen::Index>(i)]));
+  SolverOptions opt;
+  opt.rtol = 1e-8;
+  opt.atol = 1e-10;
+  Simulator sim(model, inputs, opt);
+  sim.initialize(0.0, op.y);
+  for (double t = 1.0; t <= 200.0; t += 1.0) {
+    sim.advance_to(t);
+    trial = op;
+    trial.y = sim.y();
+    trial.y.segment(nv, nv).setZero();
+    if (sim.y().segment(nv, nv).norm() < 1e-3 &&
+        newton_equilibrium(model, trial, tolerance, max_iterations, residual))
+      return trial;
+  }
+  throw Error("static equilibrium of model '" + model.name + "' not found: the accelerations at "
+              "rest stay at " + std::to_string(residual) +
+              " (a free coordinate under a load, or an undamped model, has no reachable "
+              "equilibrium)");
+}
+
+
 
 LinearModel linearise(const Model& model, const OperatingPoint& op, const std::vector<int>& inputs,
                       const std::vector<int>& outputs) {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "vsim/core/element.hpp"
+#include "vsim/core/linearise.hpp"
 #include "vsim/core/outputs.hpp"
 #include "vsim/scenarios/scenario.hpp"
 #include "vsim/vehicles/vehicle.hpp"
@@ -161,6 +162,14 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     for (std::size_t e = 0; e < model.elements.size(); ++e)
       model.elements[e]->rest_states(
           u0, y0.data() + 2 * model.nv() + model.state_offset(static_cast<int>(e)));
+    if (sc.initial_equilibrium) {
+      try {
+        y0 = core::static_equilibrium(model, core::nominal_point(model, u0)).y;
+      } catch (const core::Error& e) {
+        throw ScenarioError(file + ":" + std::to_string(sc.initial_line) +
+                            ": key 'initial': " + e.what());
+      }
+    }
   }
 
   // Output files.

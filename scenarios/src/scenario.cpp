@@ -311,10 +311,12 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
   if (auto init = root["initial"]) {
     s.initial_line = init.Mark().line + 1;
     if (init.IsScalar()) {
-      if (init.Scalar() != "rest" && init.Scalar() != "nominal")
+      if (init.Scalar() != "rest" && init.Scalar() != "nominal" && init.Scalar() != "equilibrium")
         r.expected(init, "initial",
-                   "'rest' or 'nominal' (the nominal configuration at rest) or a mapping with "
+                   "'rest' or 'nominal' (the nominal configuration at rest), 'equilibrium' (the "
+                   "static equilibrium for the inputs at t = 0) or a mapping with "
                    "positions/velocities");
+      s.initial_equilibrium = init.Scalar() == "equilibrium";
     } else {
       r.mapping(init, "initial", {"positions", "velocities"});
       for (const char* part : {"positions", "velocities"}) {

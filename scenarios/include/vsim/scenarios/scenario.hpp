@@ -75,6 +75,7 @@ struct Scenario {
   std::vector<InputSpec> inputs;
   std::map<std::string, double> initial_positions, initial_velocities;  ///< by coordinate
   std::map<std::string, int> initial_position_lines, initial_velocity_lines;
+  bool initial_equilibrium = false;  ///< `initial: equilibrium`
   core::SolverOptions solver;
   std::string label;                 ///< the main run's name in videos and plots
   RenderSpec render;
