@@ -33,6 +33,7 @@ test: build
 
 bench: build
 	@$(BUILD)/bin/bench_full_car
+	@$(BUILD)/bin/bench_double_wishbone
 
 format:
 	@find core vehicles scenarios app tests bench -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i

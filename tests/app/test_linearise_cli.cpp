@@ -379,3 +379,53 @@ TEST(LineariseCli, ConstrainedModelTinyRoadStepMatchesItsLinearModel) {
 
 }  // namespace
 }  // namespace vsim
+
+namespace vsim {
+namespace {
+
+TEST(EquilibriumCli, ConstrainedModelUnderLoadIsAtRest) {
+  // The double-wishbone half car under a 200 N load: large, geometrically nonlinear deflection
+  // (the uprights turn by ~0.25 rad). A run started from `initial: equilibrium` with the same
+  // constant load must not move (independent of how the equilibrium was found), and the
+  // written state must be accepted by `vsim linearise --at FILE`.
+  TempDir tmp;
+  const auto model = (kModels / "double_wishbone_half.urdf").string();
+  const fs::path eq = tmp.path / "eq.yaml";
+  const fs::path out = tmp.path / "eq.txt";
+  ASSERT_EQ(vsim("equilibrium " + model + " --input-value Fs=-200 -o " + eq.string(), out), 0);
+  EXPECT_THAT(slurp(eq), ::testing::HasSubstr("positions:"));
+  const fs::path sc = tmp.path / "rest.yaml";
+  {
+    std::ofstream f(sc);
+    f << "model: " << model << "\ninitial: equilibrium\nduration: 2.0\n"
+      << "inputs: {Fs: -200}\noutput: {dt: 0.01, signals: [zs, zpsi, zu1, D1]}\n"
+      << "solver: {rtol: 1.0e-10, atol: 1.0e-13}\n";
+  }
+  ASSERT_EQ(vsim("run " + sc.string() + " --out " + (tmp.path / "run").string()), 0);
+  const testing::Csv csv = testing::read_csv((tmp.path / "run/timeseries.csv").string());
+  const auto& first = csv.rows.front();
+  EXPECT_LT(first[csv.column("zs")], -0.02);  // it did deflect: about 2.4 cm
+  for (const auto& r : csv.rows)
+    for (std::size_t c = 1; c < r.size(); ++c)
+      EXPECT_NEAR(r[c], first[c], 1e-8) << csv.header[c] << " at t = " << r[0];
+  const auto L = linearise_json(model + " --at " + eq.string() + " --input-value Fs=-200 --inputs zr1 --outputs zs", tmp);
+  EXPECT_EQ(L.A.rows(), 14);
+}
+
+TEST(EquilibriumCli, UnconstrainedStaticDeflectionIsTheCompliance) {
+  // Quarter car under Fs = 1 kN: zs = Fs (1/ks + 1/kt), zu = Fs / kt.
+  TempDir tmp;
+  const fs::path eq = tmp.path / "eq.yaml";
+  ASSERT_EQ(vsim("equilibrium " + (kModels / "quarter_car.urdf").string() +
+                     " --input-value Fs=1000 -o " + eq.string()),
+            0);
+  const std::string text = slurp(eq);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(text, m, std::regex(R"(zs: (\S+))")));
+  EXPECT_NEAR(std::stod(m[1]), 1000 * (1 / 12e3 + 1 / 150e3), 1e-12);
+  ASSERT_TRUE(std::regex_search(text, m, std::regex(R"(zu: (\S+))")));
+  EXPECT_NEAR(std::stod(m[1]), 1000 / 150e3, 1e-12);
+}
+
+}  // namespace
+}  // namespace vsim
