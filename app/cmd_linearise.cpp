@@ -27,12 +27,13 @@ void add_linearise_command(CLI::App& app) {
   cmd->callback([opt]() {
     const LinearFormat f = linear_format(opt->format, opt->out);
     const LinearProblem p = prepare_linear_problem(*opt);
-    write_linear_model(linearise(p), p, f, opt->out);
+    const core::LinearModel L = linearise(p);
+    write_linear_model(L, p, f, opt->out);
     if (!opt->out.empty())
       std::fprintf(stderr, "vsim: linear model of %s (%zu states, %zu inputs, %zu outputs) "
                            "written to %s\n",
-                   p.vehicle.model->name.c_str(), static_cast<std::size_t>(p.vehicle.model->ny()),
-                   p.inputs.size(), p.outputs.size(), opt->out.c_str());
+                   p.vehicle.model->name.c_str(), L.states.size(), p.inputs.size(),
+                   p.outputs.size(), opt->out.c_str());
   });
 }
 
