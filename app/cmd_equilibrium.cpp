@@ -45,7 +45,7 @@ void add_equilibrium_command(CLI::App& app) {
       std::snprintf(buf, sizeof buf, "%.17g", p.point.y[d] + 0.0);
       os << "  " << m.dof_name(d) << ": " << buf << "\n";
     }
-    if (!opt->operating_inputs.empty()) {
+    if (p.point.u.any()) {  // only non-zero inputs; an empty mapping would read as null
       os << "inputs:\n";
       for (std::size_t i = 0; i < m.inputs.size(); ++i)
         if (p.point.u[static_cast<Eigen::Index>(i)] != 0.0) {
@@ -53,11 +53,10 @@ void add_equilibrium_command(CLI::App& app) {
           os << "  " << m.inputs[i].name << ": " << buf << "\n";
         }
     }
-    std::printf("static equilibrium of %s: |accelerations| = %.3g, |g| = %.3g m\n",
-                m.name.c_str(), residual, g);
+    std::printf("static equilibrium of %s: |accelerations| = %.3g, |g| = %.3g m, |Gv| = %.3g m/s\n",
+                m.name.c_str(), residual, g, gv);
     for (int d = 0; d < m.nv(); ++d)
       std::printf("  %-16s %.10g\n", m.dof_name(d).c_str(), p.point.y[d]);
-    (void)gv;
     if (!opt->out.empty()) {
       const std::string tmp = opt->out + ".partial";
       {

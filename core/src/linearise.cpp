@@ -10,6 +10,7 @@
 
 #include "vsim/core/dae.hpp"
 #include "vsim/core/element.hpp"
+#include "vsim/core/elements.hpp"
 #include "vsim/core/outputs.hpp"
 #include "vsim/core/signal.hpp"
 #include "vsim/core/simulator.hpp"
@@ -200,6 +201,48 @@ OperatingPoint static_equilibrium(const Model& model, const OperatingPoint& star
 }
 
 
+
+std::vector<double> preload_to_nominal(Model& model, const std::vector<int>& elements) {
+  auto set = [&](int e, double f) {
+    ForceElement* el = model.elements.at(static_cast<std::size_t>(e)).get();
+    if (auto* st = dynamic_cast<Strut*>(el)) st->set_preload(f);
+    else if (auto* ps = dynamic_cast<PointSpring*>(el)) ps->set_preload(f);
+    else throw Error("element '" + el->name() + "' has no preload");
+  };
+  const int nv = model.nv();
+  const OperatingPoint op =
+      nominal_point(model, Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.inputs.size())));
+  const MinimalCoordinates mc = minimal_coordinates(model, op);
+  auto accel = [&]() {
+    MultibodyDae dae(model);
+    Eigen::VectorXd y = op.y, yp(model.ny());
+    dae.complete(y.data(), op.u, yp.data(), mc.partition);
+    Eigen::VectorXd a(static_cast<Eigen::Index>(mc.independent_v.size()));
+    for (std::size_t k = 0; k < mc.independent_v.size(); ++k)
+      a[static_cast<Eigen::Index>(k)] = yp[nv + mc.independent_v[k]];
+    return a;
+  };
+  for (int e : elements) set(e, 0.0);
+  const Eigen::VectorXd a0 = accel();
+  Eigen::MatrixXd A(a0.size(), static_cast<Eigen::Index>(elements.size()));
+  for (std::size_t k = 0; k < elements.size(); ++k) {
+    set(elements[k], 1.0);
+    A.col(static_cast<Eigen::Index>(k)) = accel() - a0;
+    set(elements[k], 0.0);
+  }
+  const Eigen::VectorXd p = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(A).solve(-a0);
+  std::vector<double> out;
+  for (std::size_t k = 0; k < elements.size(); ++k) {
+    set(elements[k], p[static_cast<Eigen::Index>(k)]);
+    out.push_back(p[static_cast<Eigen::Index>(k)]);
+  }
+  const double r = accel().norm();
+  if (!(r <= 1e-8 * std::max(1.0, a0.norm())))
+    throw Error("preload to nominal: the preloads of the chosen springs cannot hold the nominal "
+                "configuration of model '" + model.name + "' at rest (remaining acceleration " +
+                std::to_string(r) + "); give more springs preload=\"auto\"");
+  return out;
+}
 
 LinearModel linearise(const Model& model, const OperatingPoint& op, const std::vector<int>& inputs,
                       const std::vector<int>& outputs) {

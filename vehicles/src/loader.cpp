@@ -13,6 +13,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "vsim/core/elements.hpp"
+#include "vsim/core/linearise.hpp"
 #include "vsim/vehicles/expression.hpp"
 #include "vsim/vehicles/vehicle.hpp"
 
@@ -252,6 +253,13 @@ class Builder {
       throw LoadError(file_ + where + ": " + msg);
     }
     resolve_dependents();
+    if (!auto_preload_.empty()) {
+      try {
+        vehicle_.auto_preloads = core::preload_to_nominal(m, auto_preload_);
+      } catch (const core::Error& err) {
+        throw LoadError(file_ + ":" + std::to_string(auto_preload_line_.front()) + ": " + err.what());
+      }
+    }
     for (auto* e : children(robot, "vsim:output")) read_output(e);
     return std::move(vehicle_);
   }
@@ -755,7 +763,7 @@ class Builder {
     p.stiffness = r.nonnegative("stiffness");
     p.damping = r.nonnegative("damping", 0.0);
     if (r.has("free_length")) p.free_length = r.positive("free_length");
-    p.preload = r.number("preload", 0.0);
+    p.preload = read_preload(r);
     p.actuator_input = input_ref(r, "actuator");
     if (p.actuator_input >= 0) {
       p.wn = r.positive("wn");
@@ -768,6 +776,16 @@ class Builder {
     add_element(r, std::make_unique<core::Strut>(name, p));
   }
 
+  // preload="auto": chosen after finalize so that the nominal geometry is in equilibrium.
+  double read_preload(const Reader& r) {
+    if (r.str("preload", "") == "auto") {
+      auto_preload_.push_back(static_cast<int>(vehicle_.model->elements.size()));
+      auto_preload_line_.push_back(r.line());
+      return 0.0;
+    }
+    return r.number("preload", 0.0);
+  }
+
   void read_spring(const XMLElement* e) {
     Reader r(file_, e);
     r.allow({"name", "point", "direction", "stiffness", "damping", "preload", "road", "lift_off"});
@@ -777,7 +795,7 @@ class Builder {
     p.direction = r.unit_vector("direction", Vec3::UnitZ());
     p.stiffness = r.nonnegative("stiffness");
     p.damping = r.nonnegative("damping", 0.0);
-    p.preload = r.number("preload", 0.0);
+    p.preload = read_preload(r);
     p.road_input = input_ref(r, "road");
     p.lift_off = r.boolean("lift_off", false);
     add_element(r, std::make_unique<core::PointSpring>(name, p));
@@ -1024,6 +1042,7 @@ class Builder {
   std::map<std::string, double> values_;
   std::map<std::string, int> link_line_, joint_line_, body_of_;
   std::map<std::string, std::pair<std::string, int>> child_of_;  // link -> joint, line
+  std::vector<int> auto_preload_, auto_preload_line_;  // elements with preload auto
   std::vector<std::string> joint_order_;
   std::set<std::string> element_names_;
   std::vector<std::pair<int, std::string>> element_line_;  // line, tag

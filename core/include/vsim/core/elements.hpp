@@ -40,6 +40,8 @@ class Strut final : public ForceElement {
   double potential_energy(const Model& model, const Data& data, const double* x) const override;
   const Params& params() const { return p_; }
   double nominal_length() const { return nominal_length_; }
+  /// Changes the preload (used by preload_to_nominal before a model is used).
+  void set_preload(double f) { p_.preload = f; }
 
   /// End points, length and unit direction (point1 -> point2) for the kinematics in `data`.
   struct Geometry {
@@ -78,6 +80,7 @@ class PointSpring final : public ForceElement {
                     const Eigen::VectorXd& u, JacobianView& jac) const override;
   double potential_energy(const Model& model, const Data& data, const double* x) const override;
   const Params& params() const { return p_; }
+  void set_preload(double f) { p_.preload = f; }
 
  private:
   Params p_;

@@ -48,6 +48,13 @@ OperatingPoint nominal_point(const Model& model, const Eigen::VectorXd& u);
 OperatingPoint static_equilibrium(const Model& model, const OperatingPoint& start,
                                   double tolerance = 1e-10, int max_iterations = 50);
 
+/// "Preload to nominal": sets the preloads of the given force elements (Strut or PointSpring
+/// indices into model.elements) so that the nominal configuration at rest with zero inputs is a
+/// static equilibrium. The independent accelerations are affine in the preloads, so they follow
+/// from one linear least-squares solve (minimum norm where the preloads are not unique). Returns
+/// the preloads; throws Error if they cannot hold the nominal configuration.
+std::vector<double> preload_to_nominal(Model& model, const std::vector<int>& elements);
+
 /// |y'| at the operating point, to tell whether it is an equilibrium.
 double rate_norm(const Model& model, const OperatingPoint& op);
 

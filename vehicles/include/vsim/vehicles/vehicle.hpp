@@ -68,6 +68,7 @@ struct Vehicle {
   std::vector<ParameterSet> parameter_sets;
   std::string active_set;
   std::string description;
+  std::vector<double> auto_preloads;  ///< preloads chosen for preload="auto" elements, in order
   std::vector<Visual> visuals;  ///< URDF <visual> elements, in file order
 
   const Parameter* find_parameter(const std::string& name) const;
