@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "linear_common.hpp"
+#include "vsim/render/plot.hpp"
 
 namespace vsim::app {
 
@@ -17,7 +18,7 @@ void add_freqresp_command(CLI::App& app) {
   struct Options : LinearOptions {
     double from = 0.1, to = 1000.0;
     int points = 200;
-    std::string out;
+    std::string out, plot;
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
@@ -28,6 +29,9 @@ void add_freqresp_command(CLI::App& app) {
   cmd->add_option("--to", opt->to, "highest frequency, rad/s (default 1000)");
   cmd->add_option("--points", opt->points, "number of log-spaced frequencies (default 200)");
   cmd->add_option("-o,--out", opt->out, "CSV file (default: standard output)");
+  cmd->add_option("--plot", opt->plot,
+                  "also write a Bode plot (PNG, through gnuplot): magnitude in dB and phase of "
+                  "every channel; needs -o");
   cmd->callback([opt]() {
     if (!(opt->from > 0) || !(opt->to > opt->from))
       throw std::runtime_error("--from and --to: expected 0 < from < to (rad/s)");
@@ -62,6 +66,8 @@ void add_freqresp_command(CLI::App& app) {
         }
       os << "\n";
     }
+    if (!opt->plot.empty() && opt->out.empty())
+      throw CLI::ValidationError("--plot needs -o CSV (the plot is drawn from that file)");
     if (opt->out.empty()) {
       std::cout << os.str();
     } else {
@@ -72,6 +78,23 @@ void add_freqresp_command(CLI::App& app) {
         f << os.str();
       }
       std::filesystem::rename(tmp, opt->out);
+    }
+    if (!opt->plot.empty()) {
+      render::PlotOptions po;
+      po.file = opt->plot;
+      po.x_column = "omega_rad_s";
+      po.x_label = "omega [rad/s]";
+      po.log_x = true;
+      po.title = p.vehicle.model->name + " frequency response";
+      for (const auto& o : L.outputs)
+        for (const auto& i : L.inputs) {
+          po.signals.push_back(o + "/" + i + "_db");
+          po.units[o + "/" + i + "_db"] = "dB";
+          po.signals.push_back(o + "/" + i + "_phase_deg");
+          po.units[o + "/" + i + "_phase_deg"] = "deg";
+        }
+      render::write_plot({{opt->out, p.vehicle.model->name}}, po);
+      std::fprintf(stderr, "written: %s\n", opt->plot.c_str());
     }
     // D.c. gains go to stderr so that the CSV on stdout stays clean.
     try {

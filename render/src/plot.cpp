@@ -40,7 +40,7 @@ void write_plot(const std::vector<PlotRun>& runs, const PlotOptions& opt) {
   // Column numbers (1-based for gnuplot) of every signal in every run; a missing one is an error.
   std::vector<std::vector<int>> col(runs.size());
   for (std::size_t r = 0; r < runs.size(); ++r) {
-    const Table t = read_table(runs[r].csv);
+    const Table t = read_table(runs[r].csv, opt.x_column);
     for (const auto& s : opt.signals) {
       const int c = t.find(s);
       if (c <= 0)
@@ -58,12 +58,13 @@ void write_plot(const std::vector<PlotRun>& runs, const PlotOptions& opt) {
      << "set output " << quote(partial.string()) << "\n"
      << "set datafile separator ','\n"
      << "set grid\nset key top right\n"
+     << (opt.log_x ? "set logscale x\n" : "")
      << "set multiplot layout " << panels << ",1"
      << (opt.title.empty() ? "" : " title " + quote(opt.title)) << "\n";
   for (int p = 0; p < panels; ++p) {
     const std::string& s = opt.signals[static_cast<std::size_t>(p)];
     const auto u = opt.units.find(s);
-    gp << "set xlabel " << quote(p == panels - 1 ? "time [s]" : "") << "\n"
+    gp << "set xlabel " << quote(p == panels - 1 ? opt.x_label : "") << "\n"
        << "set ylabel " << quote(s + (u != opt.units.end() && !u->second.empty() ? " [" + u->second + "]" : "")) << "\n"
        << "plot ";
     for (std::size_t r = 0; r < runs.size(); ++r) {

@@ -52,14 +52,14 @@ std::vector<double> Table::row_at(double t) const {
   return out;
 }
 
-Table read_table(const std::filesystem::path& file) {
+Table read_table(const std::filesystem::path& file, const std::string& first) {
   std::ifstream in(file);
   if (!in) throw RenderError(file.string() + ": cannot open (expected a CSV file written by vsim run)");
   Table t;
   t.file = file;
   std::string line;
-  if (!std::getline(in, line) || line.rfind("time", 0) != 0)
-    throw RenderError(file.string() + ":1: expected a header line starting with 'time'");
+  if (!std::getline(in, line) || line.rfind(first, 0) != 0)
+    throw RenderError(file.string() + ":1: expected a header line starting with '" + first + "'");
   std::size_t a = 0;
   while (true) {
     const auto b = line.find(',', a);

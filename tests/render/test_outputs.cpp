@@ -111,6 +111,27 @@ TEST_F(RenderCli, PlotContainsBothCurves) {
   EXPECT_GT(first, second);  // solid against dashed
 }
 
+TEST_F(RenderCli, BodePlotContainsTheMagnitudeAndPhaseCurves) {
+  const std::string model = std::string(VSIM_SOURCE_DIR) + "/vehicles/models/quarter_car.urdf";
+  const auto r = sh(vsim() + " freqresp " + model + " --inputs zr --outputs zs -o " +
+                    (dir_ / "fr.csv").string() + " --plot " + (dir_ / "bode.png").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const Image img = read_png(dir_ / "bode.png");
+  ASSERT_EQ(img.width, 1000);
+  // Two panels (dB, phase): curve pixels in both the upper and the lower half.
+  long upper = 0, lower = 0;
+  const auto& c = plot_colors()[0];
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 80; x < img.width - 20; ++x) {
+      const std::uint8_t* p = img.at(x, y);
+      const bool on = std::abs(p[0] - c[0]) < 40 && std::abs(p[1] - c[1]) < 40 &&
+                      std::abs(p[2] - c[2]) < 40;
+      (y < img.height / 2 ? upper : lower) += on;
+    }
+  EXPECT_GT(upper, 500);
+  EXPECT_GT(lower, 500);
+}
+
 TEST_F(RenderCli, ScenarioSectionsMakeVideoAndPlotsOnRun) {
   std::ofstream(scenario_, std::ios::app)
       << "compare: {label: stiff, parameters: {ks: 40000}}\n"

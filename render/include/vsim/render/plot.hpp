@@ -21,6 +21,9 @@ struct PlotOptions {
   std::map<std::string, std::string> units;  ///< for the axis labels
   std::string title;
   int width = 1000, height = 0;  ///< height 0: 300 px per panel
+  std::string x_column = "time";     ///< name of the first CSV column, the x axis
+  std::string x_label = "time [s]";
+  bool log_x = false;                ///< logarithmic x axis (Bode plots)
 };
 
 /// Line colours of the runs, in order (also what the tests look for).

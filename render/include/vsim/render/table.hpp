@@ -23,6 +23,7 @@ struct Table {
 };
 
 /// Reads a CSV with a header line and numeric rows; errors name the file and line.
-Table read_table(const std::filesystem::path& file);
+/// `first`: the expected name of the first column (the x axis).
+Table read_table(const std::filesystem::path& file, const std::string& first = "time");
 
 }  // namespace vsim::render
