@@ -58,13 +58,7 @@ void add_equilibrium_command(CLI::App& app) {
     for (int d = 0; d < m.nv(); ++d)
       std::printf("  %-16s %.10g\n", m.dof_name(d).c_str(), p.point.y[d]);
     if (!opt->out.empty()) {
-      const std::string tmp = opt->out + ".partial";
-      {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        if (!f) throw std::runtime_error(opt->out + ": cannot open for writing");
-        f << os.str();
-      }
-      std::filesystem::rename(tmp, opt->out);
+      write_atomic(opt->out, os.str());
       std::printf("written: %s\n", opt->out.c_str());
     }
   });

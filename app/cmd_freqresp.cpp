@@ -71,13 +71,7 @@ void add_freqresp_command(CLI::App& app) {
     if (opt->out.empty()) {
       std::cout << os.str();
     } else {
-      const std::string tmp = opt->out + ".partial";
-      {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        if (!f) throw std::runtime_error(opt->out + ": cannot open for writing");
-        f << os.str();
-      }
-      std::filesystem::rename(tmp, opt->out);
+      write_atomic(opt->out, os.str());
     }
     if (!opt->plot.empty()) {
       render::PlotOptions po;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "linear_common.hpp"
 #include "vsim/controllers/passivity.hpp"
 #include "vsim/core/linearise.hpp"
 
@@ -140,13 +141,7 @@ void add_passivity_command(CLI::App& app) {
         }
         os << "\n";
       }
-      const std::string tmp = opt->out + ".partial";
-      {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        if (!f) throw std::runtime_error(opt->out + ": cannot open for writing");
-        f << os.str();
-      }
-      fs::rename(tmp, opt->out);
+      write_atomic(opt->out, os.str());
     }
     std::printf("passivity test %s: ports", s.name.c_str());
     for (const auto& p : r.ports) std::printf(" %s", p.c_str());

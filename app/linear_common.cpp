@@ -167,6 +167,8 @@ std::string number(double v) {
   return buf;
 }
 
+}  // namespace
+
 void write_atomic(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".partial";
   {
@@ -181,6 +183,8 @@ void write_atomic(const std::string& path, const std::string& text) {
   }
   fs::rename(tmp, path);
 }
+
+namespace {
 
 std::string json_text(const core::LinearModel& L, const LinearProblem& p) {
   auto matrix = [](const Eigen::MatrixXd& M) {

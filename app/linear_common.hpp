@@ -32,6 +32,9 @@ struct LinearProblem {
 LinearProblem prepare_linear_problem(const LinearOptions& o);
 core::LinearModel linearise(const LinearProblem& p);
 
+/// Writes `text` to `path` as PATH.partial, renamed into place once complete.
+void write_atomic(const std::string& path, const std::string& text);
+
 enum class LinearFormat { Json, Matlab, Csv };
 LinearFormat linear_format(const std::string& format, const std::string& out_file);
 
