@@ -62,6 +62,25 @@ void print_info(const vehicles::Vehicle& v) {
     for (const auto& q : e->quantity_names()) std::cout << " " << q;
     std::cout << "\n";
   }
+  if (m.constrained()) {
+    std::cout << "\nconstraints (" << m.num_position_constraints() << " position, "
+              << m.num_speed_constraints() << " speed; minimal coordinates: "
+              << m.nv() - m.num_position_constraints() << " positions, "
+              << m.nv() - m.num_position_constraints() - m.num_speed_constraints()
+              << " speeds):\n";
+    for (const auto& c : m.position_constraints)
+      std::cout << "  " << std::left << std::setw(16) << c.name << " position  points "
+                << m.points[static_cast<std::size_t>(c.point1)].name << " - "
+                << m.points[static_cast<std::size_t>(c.point2)].name << " along ("
+                << c.direction.transpose() << ")"
+                << (c.frame_body >= 0 ? " of " + m.bodies[static_cast<std::size_t>(c.frame_body)].name : " (world)")
+                << "\n";
+    for (const auto& c : m.speed_constraints)
+      std::cout << "  " << std::left << std::setw(16) << c.name << " speed     point "
+                << m.points[static_cast<std::size_t>(c.point)].name << " + ("
+                << (c.offset.array() + 0.0).transpose() << ") along ("
+                << (c.direction.array() + 0.0).transpose() << ")\n";
+  }
   std::cout << "\ninputs:\n";
   for (const auto& in : m.inputs)
     std::cout << "  " << std::left << std::setw(10) << in.name << " [" << in.unit << "] "
