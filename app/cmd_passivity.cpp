@@ -11,6 +11,7 @@
 #include "linear_common.hpp"
 #include "vsim/controllers/passivity.hpp"
 #include "vsim/core/linearise.hpp"
+#include "vsim/render/plot.hpp"
 
 namespace vsim::app {
 namespace {
@@ -111,7 +112,7 @@ core::LinearModel linear_model(const Spec& s, const std::string& set) {
 
 void add_passivity_command(CLI::App& app) {
   struct Options {
-    std::string spec, out;
+    std::string spec, out, plot;
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
@@ -121,7 +122,11 @@ void add_passivity_command(CLI::App& app) {
       "eigenvalue means no passive suspension can be both");
   cmd->add_option("SPEC", opt->spec, "passivity spec (.yaml), e.g. scenarios/passivity/quarter_car.yaml")->required();
   cmd->add_option("-o,--out", opt->out, "CSV of the eigenvalues over frequency");
+  cmd->add_option("--plot", opt->plot,
+                  "also plot the eigenvalues against frequency (PNG through gnuplot); needs -o");
   cmd->callback([opt]() {
+    if (!opt->plot.empty() && opt->out.empty())
+      throw CLI::ValidationError("--plot needs -o CSV (the plot is drawn from that file)");
     const Spec s = read_spec(opt->spec);
     const auto r = controllers::passivity_test(linear_model(s, s.hard), linear_model(s, s.soft),
                                                s.loads, s.roads,
@@ -143,6 +148,17 @@ void add_passivity_command(CLI::App& app) {
       }
       write_atomic(opt->out, os.str());
     }
+    if (!opt->plot.empty()) {
+      render::PlotOptions po;
+      po.file = opt->plot;
+      po.x_column = "omega_rad_s";
+      po.x_label = "omega [rad/s]";
+      po.log_x = true;
+      po.title = "passivity test " + s.name + ": eigenvalues of Y(jw) + Y(jw)* (negative: not passive)";
+      for (Eigen::Index j = 0; j < r.eigenvalues.cols(); ++j) po.signals.push_back("eig" + std::to_string(j + 1));
+      po.height = 220 * static_cast<int>(po.signals.size()) + 30;
+      render::write_plot({{opt->out, s.name}}, po);
+    }
     std::printf("passivity test %s: ports", s.name.c_str());
     for (const auto& p : r.ports) std::printf(" %s", p.c_str());
     std::printf("\n  load ports from parameter set '%s', road ports from '%s', %d frequencies "
@@ -155,6 +171,7 @@ void add_passivity_command(CLI::App& app) {
                     : "NOT positive real: no passive suspension is hard to the loads and soft "
                       "to the road at once; an active suspension is needed");
     if (!opt->out.empty()) std::printf("  eigenvalues written to %s\n", opt->out.c_str());
+    if (!opt->plot.empty()) std::printf("  plot written to %s\n", opt->plot.c_str());
   });
 }
 
