@@ -5,6 +5,8 @@
 // (target <= 3 now, 1.5 long-term).
 #include <benchmark/benchmark.h>
 
+#include "bench_common.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -72,54 +74,31 @@ std::map<std::string, double> model_parameters(const vsim::vehicles::Vehicle& v)
   return p;
 }
 
-void report(benchmark::State& state, long steps) {
-  const double runs = static_cast<double>(state.iterations());
-  state.counters["steps"] = static_cast<double>(steps);
-  state.counters["real_time_factor"] =
-      benchmark::Counter(kDuration * runs, benchmark::Counter::kIsRate);
-  state.counters["s_per_step"] = benchmark::Counter(static_cast<double>(steps) * runs,
-                                                    benchmark::Counter::kIsRate |
-                                                        benchmark::Counter::kInvert);
-}
-
 void BM_Handcoded(benchmark::State& state) {
   const auto vehicle = vsim::vehicles::load_vehicle(model_file());
   const auto params = model_parameters(vehicle);
   long steps = 0;
   for (auto _ : state) steps = run_handcoded(params).steps;
-  report(state, steps);
+  vsim::bench::report_counters(state, steps, kDuration);
 }
 
 void BM_Vsim(benchmark::State& state) {
   const auto vehicle = vsim::vehicles::load_vehicle(model_file());
   long steps = 0;
   for (auto _ : state) steps = run_vsim(*vehicle.model, true).steps;
-  report(state, steps);
+  vsim::bench::report_counters(state, steps, kDuration);
 }
 
 void BM_VsimFiniteDifferenceJacobian(benchmark::State& state) {
   const auto vehicle = vsim::vehicles::load_vehicle(model_file());
   long steps = 0;
   for (auto _ : state) steps = run_vsim(*vehicle.model, false).steps;
-  report(state, steps);
+  vsim::bench::report_counters(state, steps, kDuration);
 }
 
 BENCHMARK(BM_Handcoded)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_Vsim)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_VsimFiniteDifferenceJacobian)->Unit(benchmark::kMillisecond)->MinTime(1.0);
-
-// Collects the mean real time per run to print the ratio after the table.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  RatioReporter() : ConsoleReporter(OO_Tabular) {}
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const auto& r : runs)
-      if (!r.error_occurred && r.iterations > 0)
-        seconds_[r.run_name.function_name] = r.GetAdjustedRealTime() * 1e-3;  // in ms
-  }
-  std::map<std::string, double> seconds_;
-};
 
 }  // namespace
 
@@ -135,9 +114,9 @@ int main(int argc, char** argv) {
               v.final_values[0], v.final_values[1], v.final_values[2], h.final_zs, h.final_ztheta,
               h.final_zphi);
 
-  RatioReporter reporter;
+  vsim::bench::RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  const auto& s = reporter.seconds_;
+  const auto& s = reporter.seconds;
   if (s.count("BM_Handcoded") && s.count("BM_Vsim")) {
     const double ratio = s.at("BM_Vsim") / s.at("BM_Handcoded");
     std::printf("\nvsim / hand-coded time ratio: %.2f (target <= 3.0; long-term 1.5)\n", ratio);
