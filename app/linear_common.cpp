@@ -120,6 +120,9 @@ LinearProblem prepare_linear_problem(const LinearOptions& o) {
   } else {
     p.point_description = o.at;
     read_point_file(o.at, m, p.point);
+    // Element states (actuators) at rest for the file's inputs, keeping its coordinates.
+    const core::OperatingPoint rest = core::nominal_point(m, p.point.u);
+    p.point.y.segment(2 * m.nv(), m.nx()) = rest.y.segment(2 * m.nv(), m.nx());
   }
   auto select = [&](const std::string& list, bool inputs) {
     std::vector<int> idx;
