@@ -10,7 +10,6 @@
 
 #include "commands.hpp"
 #include "linear_common.hpp"
-#include "vsim/render/plot.hpp"
 
 namespace vsim::app {
 
@@ -74,12 +73,8 @@ void add_freqresp_command(CLI::App& app) {
       write_atomic(opt->out, os.str());
     }
     if (!opt->plot.empty()) {
-      render::PlotOptions po;
-      po.file = opt->plot;
-      po.x_column = "omega_rad_s";
-      po.x_label = "omega [rad/s]";
-      po.log_x = true;
-      po.title = p.vehicle.model->name + " frequency response";
+      render::PlotOptions po =
+          frequency_plot(opt->plot, p.vehicle.model->name + " frequency response");
       for (const auto& o : L.outputs)
         for (const auto& i : L.inputs) {
           po.signals.push_back(o + "/" + i + "_db");

@@ -11,7 +11,6 @@
 #include "linear_common.hpp"
 #include "vsim/controllers/passivity.hpp"
 #include "vsim/core/linearise.hpp"
-#include "vsim/render/plot.hpp"
 
 namespace vsim::app {
 namespace {
@@ -149,12 +148,9 @@ void add_passivity_command(CLI::App& app) {
       write_atomic(opt->out, os.str());
     }
     if (!opt->plot.empty()) {
-      render::PlotOptions po;
-      po.file = opt->plot;
-      po.x_column = "omega_rad_s";
-      po.x_label = "omega [rad/s]";
-      po.log_x = true;
-      po.title = "passivity test " + s.name + ": eigenvalues of Y(jw) + Y(jw)* (negative: not passive)";
+      render::PlotOptions po = frequency_plot(
+          opt->plot,
+          "passivity test " + s.name + ": eigenvalues of Y(jw) + Y(jw)* (negative: not passive)");
       for (Eigen::Index j = 0; j < r.eigenvalues.cols(); ++j) po.signals.push_back("eig" + std::to_string(j + 1));
       po.height = 220 * static_cast<int>(po.signals.size()) + 30;
       render::write_plot({{opt->out, s.name}}, po);

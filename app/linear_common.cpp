@@ -172,6 +172,16 @@ std::string number(double v) {
 
 }  // namespace
 
+render::PlotOptions frequency_plot(const std::string& file, const std::string& title) {
+  render::PlotOptions po;
+  po.file = file;
+  po.x_column = "omega_rad_s";
+  po.x_label = "omega [rad/s]";
+  po.log_x = true;
+  po.title = title;
+  return po;
+}
+
 void write_atomic(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".partial";
   {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "vsim/core/linearise.hpp"
+#include "vsim/render/plot.hpp"
 #include "vsim/vehicles/vehicle.hpp"
 
 namespace vsim::app {
@@ -34,6 +35,9 @@ core::LinearModel linearise(const LinearProblem& p);
 
 /// Writes `text` to `path` as PATH.partial, renamed into place once complete.
 void write_atomic(const std::string& path, const std::string& text);
+
+/// Plot options for a CSV whose first column is omega_rad_s (log-scaled axis).
+render::PlotOptions frequency_plot(const std::string& file, const std::string& title);
 
 enum class LinearFormat { Json, Matlab, Csv };
 LinearFormat linear_format(const std::string& format, const std::string& out_file);

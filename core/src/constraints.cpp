@@ -73,7 +73,12 @@ void evaluate_constraints(const Model& model, const Data& data, ConstraintTerms&
   out.Adot_v.setZero(na);
   std::vector<Vec6> a0;
   if (with_bias) a0 = bias_accelerations(model, data);
-  Mat3X J1(3, nv), J2(3, nv), Jw(3, nv);
+  out.J1.resize(3, nv);  // no-ops after the first call
+  out.J2.resize(3, nv);
+  out.Jw.resize(3, nv);
+  auto& J1 = out.J1;
+  auto& J2 = out.J2;
+  auto& Jw = out.Jw;
 
   // g = d.(p2 - p1) - g0. With d = R_f d_f: gdot = d.(v2 - v1) + (w_f x d).(p2 - p1), so
   // G = d^T (J2 - J1) + (d x (p2 - p1))^T Jw_f, and at v' = 0

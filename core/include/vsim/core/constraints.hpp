@@ -22,6 +22,9 @@ struct ConstraintTerms {
   Eigen::MatrixXd A;      ///< speed-constraint matrix, na x nv
   Eigen::VectorXd Gdot_v; ///< d(G v)/dt at v' = 0 (so G v' + Gdot_v = gddot), ng
   Eigen::VectorXd Adot_v; ///< d(A v)/dt at v' = 0, na
+
+  // Scratch of evaluate_constraints(), kept here so that the residual does not allocate.
+  Eigen::Matrix<double, 3, Eigen::Dynamic> J1, J2, Jw;
 };
 
 /// Evaluates all constraints. Needs forward_kinematics() and update_motion_subspaces() on data.
