@@ -207,7 +207,7 @@ std::vector<double> preload_to_nominal(Model& model, const std::vector<int>& ele
     ForceElement* el = model.elements.at(static_cast<std::size_t>(e)).get();
     if (auto* st = dynamic_cast<Strut*>(el)) st->set_preload(f);
     else if (auto* ps = dynamic_cast<PointSpring*>(el)) ps->set_preload(f);
-    else throw Error("element '" + el->name() + "' has no preload");
+    else if (!el->set_static_preload(f)) throw Error("element '" + el->name() + "' has no preload");
   };
   const int nv = model.nv();
   const OperatingPoint op =

@@ -14,6 +14,9 @@
 
 #include "vsim/core/elements.hpp"
 #include "vsim/core/linearise.hpp"
+#include "vsim/core/signal.hpp"
+#include "vsim/tyres/elements.hpp"
+#include "vsim/tyres/tyre.hpp"
 #include "vsim/vehicles/expression.hpp"
 #include "vsim/vehicles/vehicle.hpp"
 
@@ -217,6 +220,8 @@ class Builder {
       else if (is_vsim(e, "loop")) read_loop(e);
       else if (is_vsim(e, "rolling")) read_rolling(e);
       else if (is_vsim(e, "speed_constraint")) read_speed_constraint(e);
+      else if (is_vsim(e, "tyre")) read_tyre(e);
+      else if (is_vsim(e, "wheel_torque")) read_wheel_torque(e);
       else if (is_vsim(e, "gravity")) {
         Reader r(file_, e);
         r.allow({"xyz"});
@@ -229,8 +234,8 @@ class Builder {
         Reader(file_, e).fail(
             "unknown vsim element; expected one of vsim:parameter, vsim:parameter_set, "
             "vsim:point, vsim:input, vsim:strut, vsim:spring, vsim:line_force, vsim:moment, "
-            "vsim:loop, vsim:rolling, vsim:speed_constraint, vsim:gravity, vsim:output, "
-            "vsim:description");
+            "vsim:loop, vsim:rolling, vsim:speed_constraint, vsim:tyre, vsim:wheel_torque, "
+            "vsim:gravity, vsim:output, vsim:description");
     }
     try {
       m.finalize();
@@ -838,6 +843,196 @@ class Builder {
     p.constant = r.number("constant", 0.0);
     if (p.input < 0 && !r.has("constant")) r.fail("expected an 'input' or a 'constant' attribute");
     add_element(r, std::make_unique<core::Moment>(name, p));
+  }
+
+  // --- tyres and wheel torques (tyres/) ---------------------------------------------------
+  // The wheel link must turn on a single revolute/continuous joint: its spin.
+  int wheel_link(const Reader& r, const char* attr) const {
+    const int b = link_body(r, attr);
+    if (b < 0) r.fail_attr(attr, "a moving wheel link (not the ground)");
+    if (vehicle_.model->bodies[static_cast<std::size_t>(b)].joint != core::JointType::Revolute)
+      r.fail_attr(attr, "a wheel link on a revolute or continuous joint (its spin)");
+    return b;
+  }
+
+  // "x y; x y; ...": a piecewise-linear gate table (repeated x = step; ends held).
+  core::PiecewiseLinear gate_table(const Reader& r, const char* attr) const {
+    const std::string text = r.str(attr);
+    const std::string expected =
+        "a table \"x y; x y; ...\" of numbers with non-decreasing x (a repeated x is a step)";
+    std::vector<std::pair<double, double>> rows;
+    std::istringstream rows_in(text);
+    for (std::string row; std::getline(rows_in, row, ';');) {
+      std::istringstream is(row);
+      std::string a, b, extra;
+      if (!(is >> a)) continue;
+      if (!(is >> b) || (is >> extra)) r.fail_attr(attr, expected);
+      auto x = parse_number(a), y = parse_number(b);
+      if (!x || !y) r.fail_attr(attr, expected);
+      rows.push_back({*x, *y});
+    }
+    if (rows.empty()) r.fail_attr(attr, expected);
+    try {
+      return core::PiecewiseLinear(rows);
+    } catch (const core::Error& err) {
+      r.fail_attr(attr, expected + " (" + err.what() + ")");
+    }
+  }
+
+  // The wheel centre: a declared point on the wheel link, or the wheel link's origin.
+  int wheel_centre(const Reader& r, int wheel, const std::string& elem) {
+    auto& m = *vehicle_.model;
+    if (r.has("centre")) {
+      const int p = point_ref(r, "centre");
+      if (m.points[static_cast<std::size_t>(p)].body != wheel)
+        r.fail_attr("centre", "a point on link '" + r.str("wheel") + "'");
+      return p;
+    }
+    core::Point p{elem + ".centre", wheel, Vec3::Zero()};
+    if (m.find_point(p.name) >= 0) r.fail("point '" + p.name + "' already exists");
+    m.points.push_back(p);
+    return static_cast<int>(m.points.size()) - 1;
+  }
+
+  void read_tyre(const XMLElement* e) {
+    Reader r(file_, e);
+    const std::string type = r.str("type");
+    if (type == "rolling")
+      r.allow({"name", "wheel", "centre", "type", "radius", "kt", "ct", "road", "preload", "up",
+               "forward", "dependent"});
+    else if (type == "rigid")
+      r.allow({"name", "wheel", "centre", "type", "radius", "up", "forward", "dependent"});
+    else if (type == "magic_formula")
+      r.allow({"name", "wheel", "centre", "type", "model", "radius", "kt", "ct", "road", "preload",
+               "up", "forward", "relaxation_length", "low_speed"});
+    else
+      r.fail_attr("type", "rolling (rigid disc rolling without slip on a compliant virtual "
+                          "road), rigid (rigid wheel, no slip) or magic_formula");
+    auto& m = *vehicle_.model;
+    const int wheel = wheel_link(r, "wheel");
+    const Vec3 up = r.unit_vector("up", Vec3::UnitZ());
+    const Vec3 forward = r.unit_vector("forward", Vec3::UnitX());
+    if (std::fabs(forward.dot(up)) > 1e-9) r.fail_attr("forward", "a direction perpendicular to 'up'");
+    const std::string name = type == "magic_formula" ? element_name(r) : r.str("name");
+    const int centre = wheel_centre(r, wheel, name);
+
+    std::shared_ptr<const tyres::TyreModel> characteristic;
+    if (type == "magic_formula") {
+      std::string spec = r.str("model");
+      if (spec != "mf1987") {
+        std::filesystem::path p(spec);
+        if (p.is_relative()) p = std::filesystem::path(file_).parent_path() / p;
+        spec = p.string();
+      }
+      try {
+        characteristic = tyres::make_tyre(spec);
+      } catch (const std::exception& err) {
+        r.fail("attribute 'model': " + std::string(err.what()));
+      }
+    }
+    double radius = 0.0;
+    if (r.has("radius")) radius = r.positive("radius");
+    else if (characteristic && characteristic->unloaded_radius() > 0)
+      radius = characteristic->unloaded_radius();
+    else
+      r.fail_attr("radius", "the wheel radius (m), a positive number" +
+                                std::string(type == "magic_formula"
+                                                ? " (this tyre characteristic defines none)"
+                                                : ""));
+    tyres::ContactGeometry cg{centre, radius, up, -1};
+    tyres::VerticalLaw law;
+    if (type != "rigid") {
+      cg.road_input = input_ref(r, "road");
+      law.stiffness = r.positive("kt");
+      law.damping = r.nonnegative("ct", 0.0);
+    }
+
+    // No slip (T2): the contact point r below the centre has no velocity along forward.
+    auto no_slip = [&](const std::string& cname) {
+      if (!element_names_.insert(cname).second) r.fail("an element named '" + cname + "' already exists");
+      constraint_line_[cname] = {r.line(), r.tag()};
+      core::SpeedConstraint c;
+      c.name = cname;
+      c.point = centre;
+      c.direction = forward;
+      c.offset = -radius * up;
+      auto& list = m.speed_constraints;
+      if (r.has("dependent")) {
+        read_dependents(r, false, static_cast<int>(list.size()));
+      } else {
+        const auto& b = m.bodies[static_cast<std::size_t>(wheel)];
+        pending_dependents_.push_back(
+            {false, static_cast<int>(list.size()), {b.joint_name}, r.line(), r.tag(), cname});
+      }
+      list.push_back(c);
+    };
+
+    if (type == "rolling") {
+      // Element and constraint under the tyre's name: the constraint as NAME.no_slip.
+      if (!element_names_.insert(name).second) r.fail("an element named '" + name + "' already exists");
+      tyres::VerticalContact::Params p{cg, law};
+      p.law.preload = read_preload(r);
+      add_element(r, std::make_unique<tyres::VerticalContact>(name, p));
+      no_slip(name + ".no_slip");
+    } else if (type == "rigid") {
+      if (!element_names_.insert(name).second) r.fail("an element named '" + name + "' already exists");
+      // Rigid wheel (T4): the centre keeps its nominal height above the flat road.
+      // A ground point; the constraint holds up.(centre - ground) at its nominal value.
+      if (m.find_point(name + ".ground") >= 0) r.fail("point '" + name + ".ground' already exists");
+      m.points.push_back(core::Point{name + ".ground", -1, Vec3::Zero()});
+      const std::string hname = name + ".height";
+      constraint_line_[hname] = {r.line(), r.tag()};
+      core::PositionConstraint pc;
+      pc.name = hname;
+      pc.point1 = static_cast<int>(m.points.size()) - 1;
+      pc.point2 = centre;
+      pc.direction = up;
+      m.position_constraints.push_back(pc);
+      no_slip(name + ".no_slip");
+    } else {
+      tyres::MagicFormulaTyre::Params p;
+      p.contact = cg;
+      p.law = law;
+      p.law.preload = read_preload(r);
+      p.model = characteristic;
+      p.axis = m.bodies[static_cast<std::size_t>(wheel)].axis;
+      p.forward = forward;
+      p.relaxation_length = r.has("relaxation_length") ? r.positive("relaxation_length") : 0.0;
+      p.low_speed = r.positive("low_speed", 1.0);
+      add_element(r, std::make_unique<tyres::MagicFormulaTyre>(name, p));
+    }
+  }
+
+  void read_wheel_torque(const XMLElement* e) {
+    Reader r(file_, e);
+    r.allow({"name", "wheel", "reaction", "drive", "drive_gain", "brake", "brake_gain",
+             "brake_spin_width", "drive_spin_gate", "drive_speed_gate", "brake_spin_gate",
+             "brake_speed_gate", "forward", "up"});
+    tyres::WheelTorque::Params p;
+    const std::string name = element_name(r);
+    p.wheel_body = wheel_link(r, "wheel");
+    p.reaction_body = link_body(r, "reaction");
+    if (p.reaction_body == p.wheel_body) r.fail_attr("reaction", "a link other than 'wheel'");
+    p.axis = vehicle_.model->bodies[static_cast<std::size_t>(p.wheel_body)].axis;
+    p.up = r.unit_vector("up", Vec3::UnitZ());
+    p.forward = r.unit_vector("forward", Vec3::UnitX());
+    if (std::fabs(p.forward.dot(p.up)) > 1e-9) r.fail_attr("forward", "a direction perpendicular to 'up'");
+    p.drive_input = input_ref(r, "drive");
+    p.brake_input = input_ref(r, "brake");
+    if (p.drive_input < 0 && p.brake_input < 0)
+      r.fail("expected a 'drive' or a 'brake' attribute (the name of an input)");
+    for (const char* a : {"drive_gain", "drive_spin_gate", "drive_speed_gate"})
+      if (p.drive_input < 0 && r.has(a)) r.fail("'" + std::string(a) + "' needs 'drive'");
+    for (const char* a : {"brake_gain", "brake_spin_gate", "brake_speed_gate", "brake_spin_width"})
+      if (p.brake_input < 0 && r.has(a)) r.fail("'" + std::string(a) + "' needs 'brake'");
+    p.drive_gain = r.number("drive_gain", 1.0);
+    p.brake_gain = r.number("brake_gain", 1.0);
+    p.brake_spin_width = r.positive("brake_spin_width", 0.1);
+    if ((p.has_drive_spin = r.has("drive_spin_gate"))) p.drive_spin_gate = gate_table(r, "drive_spin_gate");
+    if ((p.has_drive_speed = r.has("drive_speed_gate"))) p.drive_speed_gate = gate_table(r, "drive_speed_gate");
+    if ((p.has_brake_spin = r.has("brake_spin_gate"))) p.brake_spin_gate = gate_table(r, "brake_spin_gate");
+    if ((p.has_brake_speed = r.has("brake_speed_gate"))) p.brake_speed_gate = gate_table(r, "brake_speed_gate");
+    add_element(r, std::make_unique<tyres::WheelTorque>(name, p));
   }
 
   // --- constraints ---------------------------------------------------------------------

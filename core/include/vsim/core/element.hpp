@@ -54,6 +54,11 @@ class ForceElement {
   virtual void add_jacobian(const Model& model, const Data& data, const double* x,
                             const Eigen::VectorXd& u, JacobianView& jac) const = 0;
 
+  /// Sets the static preload of elements that have one (preload="auto", preload_to_nominal);
+  /// returns false for elements without a preload. Strut and PointSpring have their own
+  /// set_preload; elements outside core (tyres) override this.
+  virtual bool set_static_preload(double /*f*/) { return false; }
+
   /// Stored energy of conservative parts (springs), for energy checks.
   virtual double potential_energy(const Model&, const Data&, const double* /*x*/) const {
     return 0.0;

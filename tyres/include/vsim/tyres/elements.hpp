@@ -1,0 +1,188 @@
+// Tyre and wheel force elements that plug into core (docs/tyres.md, "Tyre elements"):
+//   VerticalContact   - wheel radius, road height, linear (damped) vertical stiffness, lift-off;
+//   MagicFormulaTyre  - VerticalContact plus the longitudinal force of a TyreModel at the
+//                       contact patch, with first-order slip relaxation (one state);
+//   WheelTorque       - drive and brake torque between a wheel and a reaction body, gated by
+//                       tables of the wheel's spin and forward speed (thesis tables TB, FB, dz).
+// The rigid rolling disc (T3) and the rigid wheel (T4) are a VerticalContact (or a height
+// constraint) plus core's no-slip speed constraint; the loader assembles them.
+// ISO 8855 axes (x forward, y left, z up) and SI units throughout.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vsim/core/element.hpp"
+#include "vsim/core/signal.hpp"
+#include "vsim/tyres/tyre.hpp"
+
+namespace vsim::tyres {
+
+using core::Vec3;
+
+/// Where a wheel touches the road: the wheel centre (origin of a point on the wheel body), the
+/// unloaded radius and the road's up direction. The road surface is the plane through the
+/// nominal contact point (nominal centre - radius * up), raised by the road input along up.
+struct ContactGeometry {
+  int centre_point = -1;     ///< model point at the wheel centre (on the wheel body)
+  double radius = 0.0;       ///< unloaded radius (m), > 0
+  Vec3 up = Vec3::UnitZ();   ///< world up direction of the road, unit
+  int road_input = -1;       ///< input index of the road height (m, along up), -1: flat
+};
+
+/// Linear vertical tyre spring with lift-off (tyres.md T1/T3/T5 with lift-off added). With
+/// centre displacement s = up.(p - p_nominal), road height r and deflection d = r - s,
+///   Fz = max(0, preload + kt d - ct ds/dt)  while preload + kt d > 0,   Fz = 0 otherwise,
+/// applied along up at the contact point (equivalently at the centre: the lever arm is along
+/// up). Never a pull, also not through the damper. The preload is the load at the nominal
+/// configuration (preload="auto" chooses it for static equilibrium).
+struct VerticalLaw {
+  double stiffness = 0.0;  ///< kt (N/m), >= 0
+  double damping = 0.0;    ///< ct (N s/m), >= 0
+  double preload = 0.0;    ///< Fz at zero deflection (N), >= 0 for a physical tyre
+
+  /// Fz for deflection d and its rate (both along up).
+  double force(double d, double d_rate) const;
+  /// dFz/dd and dFz/d(d_rate) at (d, d_rate) (zero when lifted off).
+  std::pair<double, double> slopes(double d, double d_rate) const;
+};
+
+class VerticalContact final : public core::ForceElement {
+ public:
+  struct Params {
+    ContactGeometry contact;
+    VerticalLaw law;
+  };
+  VerticalContact(std::string name, Params p);
+  std::string_view type() const override { return "vertical_contact"; }
+  /// Fz (N, up), deflection (m, positive compressed), road (m), centre_height (m, s).
+  std::vector<std::string> quantity_names() const override;
+  void finalize(const core::Model& model) override;
+  void evaluate(const core::Model& model, core::Data& data, const double* x,
+                const Eigen::VectorXd& u, double* xdot, double* values) const override;
+  void add_jacobian(const core::Model& model, const core::Data& data, const double* x,
+                    const Eigen::VectorXd& u, core::JacobianView& jac) const override;
+  double potential_energy(const core::Model& model, const core::Data& data,
+                          const double* x) const override;
+  bool set_static_preload(double f) override {
+    p_.law.preload = f;
+    return true;
+  }
+  const Params& params() const { return p_; }
+
+ private:
+  Params p_;
+  Vec3 nominal_ = Vec3::Zero();
+};
+
+/// Magic Formula tyre (tyres.md T5, with slip relaxation instead of the thesis's FB gate).
+/// With rolling axis a (unit, wheel body frame; forward rolling is a positive spin about a),
+/// heading h = unit(a x up), contact point c = centre - radius up:
+///   vx    = h . v_centre                        (forward speed of the wheel centre)
+///   V_sx  = h . v_c(material) = vx - r omega    (slip speed; omega is the ABSOLUTE spin,
+///                                                thesis FLAG T-a, through the body's full
+///                                                angular velocity)
+///   sigma dk/dt + |vx| k = -V_sx                 (first-order relaxation, state k)
+///   k_eff = k - w(vx) V_sx / v_low,  w = (1 + cos(pi |vx| / v_low)) / 2 for |vx| < v_low
+///   Fx    = model.fx(Fz, k_eff)
+/// At speed k -> (r omega - vx)/|vx|, the slip ratio. At standstill k = -(deflection)/sigma is a
+/// longitudinal spring C/sigma and the low-speed term a damper C/v_low in parallel (C the slip
+/// stiffness), so braking to rest ends at rest without oscillation and nothing divides by vx.
+/// Fx acts along h at c, Fz along up at c, on the wheel; the reaction goes to ground.
+class MagicFormulaTyre final : public core::ForceElement {
+ public:
+  struct Params {
+    ContactGeometry contact;
+    VerticalLaw law;
+    std::shared_ptr<const TyreModel> model;
+    Vec3 axis = Vec3::UnitY();  ///< rolling axis in the wheel body's frame, unit
+    /// World forward direction at the nominal configuration: finalize() flips `axis` so that
+    /// axis x up points forward there (forward rolling is then a positive spin).
+    Vec3 forward = Vec3::UnitX();
+    double relaxation_length = 0.0;  ///< sigma (m); 0: the model's at the current load
+    double low_speed = 1.0;          ///< v_low (m/s), > 0
+  };
+  MagicFormulaTyre(std::string name, Params p);
+  std::string_view type() const override { return "magic_formula_tyre"; }
+  int num_states() const override { return 1; }
+  std::vector<std::string> state_names() const override { return {name() + ".kappa"}; }
+  /// Fx, Fz, slip (state k), slip_speed (-V_sx = r omega - vx), vx, spin, deflection.
+  std::vector<std::string> quantity_names() const override;
+  void finalize(const core::Model& model) override;
+  void evaluate(const core::Model& model, core::Data& data, const double* x,
+                const Eigen::VectorXd& u, double* xdot, double* values) const override;
+  void add_jacobian(const core::Model& model, const core::Data& data, const double* x,
+                    const Eigen::VectorXd& u, core::JacobianView& jac) const override;
+  double potential_energy(const core::Model& model, const core::Data& data,
+                          const double* x) const override;
+  bool set_static_preload(double f) override {
+    p_.law.preload = f;
+    return true;
+  }
+  const Params& params() const { return p_; }
+
+  /// The kinematics one evaluation needs (also used by the tests).
+  struct Kinematics {
+    Vec3 centre, contact, heading;
+    double s = 0.0, s_rate = 0.0;  ///< centre displacement and rate along up
+    double vx = 0.0, slip_speed = 0.0, spin = 0.0;
+  };
+  Kinematics kinematics(const core::Model& model, const core::Data& data) const;
+
+ private:
+  Params p_;
+  Vec3 nominal_ = Vec3::Zero();
+  double sigma(double fz) const;
+  double low_speed_weight(double vx) const;
+};
+
+/// Drive and brake torque on a wheel about its rolling axis a, with the reaction on another
+/// body (the sprung mass for inboard brakes and drive, the arm or hub for outboard brakes):
+///   T = D gD_spin(w) gD_speed(v) - |B| sat(w / w_b) gB_spin(w) gB_speed(v)
+/// D = drive_gain u[drive] (positive drives forward), B = brake_gain u[brake] (its sign is
+/// ignored: a brake opposes the spin), w = a.(omega_wheel - omega_reaction) the spin relative
+/// to the reaction body, v = forward.v_centre, sat(s) = s (3 - s^2)/2 for |s| < 1 and sign(s)
+/// outside (C1, zero at rest), g* piecewise-linear gate tables (1 when not given).
+class WheelTorque final : public core::ForceElement {
+ public:
+  struct Params {
+    int wheel_body = -1, reaction_body = -1;  ///< reaction -1: ground
+    Vec3 axis = Vec3::UnitY();                ///< rolling axis in the wheel body's frame
+    Vec3 forward = Vec3::UnitX();             ///< world direction of the gate speed v
+    /// World up: finalize() flips `axis` so that axis x up is `forward` at the nominal
+    /// configuration (positive torque drives forward, positive spin rolls forward).
+    Vec3 up = Vec3::UnitZ();
+    int drive_input = -1, brake_input = -1;
+    double drive_gain = 1.0, brake_gain = 1.0;
+    double brake_spin_width = 0.1;            ///< w_b (rad/s), > 0
+    core::PiecewiseLinear drive_spin_gate, drive_speed_gate, brake_spin_gate, brake_speed_gate;
+    bool has_drive_spin = false, has_drive_speed = false, has_brake_spin = false,
+         has_brake_speed = false;
+  };
+  WheelTorque(std::string name, Params p);
+  std::string_view type() const override { return "wheel_torque"; }
+  /// torque (N m, about a on the wheel), drive, brake (both as applied, signed), spin (rad/s,
+  /// relative), speed (m/s).
+  std::vector<std::string> quantity_names() const override;
+  void finalize(const core::Model& model) override;
+  void evaluate(const core::Model& model, core::Data& data, const double* x,
+                const Eigen::VectorXd& u, double* xdot, double* values) const override;
+  void add_jacobian(const core::Model& model, const core::Data& data, const double* x,
+                    const Eigen::VectorXd& u, core::JacobianView& jac) const override;
+  const Params& params() const { return p_; }
+
+ private:
+  Params p_;
+  struct Parts {
+    Vec3 axis_world;
+    double spin, speed, drive, brake, dbrake_dspin;
+  };
+  Parts parts(const core::Data& data, const Eigen::VectorXd& u) const;
+};
+
+/// sat(s) of WheelTorque and its derivative.
+double smooth_sign(double s);
+double smooth_sign_slope(double s);
+
+}  // namespace vsim::tyres

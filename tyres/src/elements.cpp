@@ -1,0 +1,363 @@
+#include "vsim/tyres/elements.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "vsim/core/algorithms.hpp"
+#include "vsim/core/data.hpp"
+
+namespace vsim::tyres {
+namespace {
+
+using core::Data;
+using core::Error;
+using core::Model;
+using core::Vec6;
+using Mat3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
+
+// World spatial force (about the world origin) of a force F applied at world point p.
+Vec6 point_force(const Vec3& p, const Vec3& F) {
+  Vec6 f;
+  f.head<3>() = p.cross(F);
+  f.tail<3>() = F;
+  return f;
+}
+
+void add_to_body(Data& data, int body, const Vec6& f) {
+  if (body >= 0) data.f_ext[body] += f;
+}
+
+void check_contact(const Model& m, const ContactGeometry& c, const std::string& elem) {
+  if (c.centre_point < 0 || c.centre_point >= static_cast<int>(m.points.size()))
+    throw Error("tyre '" + elem + "' refers to a missing wheel-centre point");
+  if (m.points[c.centre_point].body < 0)
+    throw Error("tyre '" + elem + "': the wheel centre must be on a moving link");
+  if (c.road_input >= static_cast<int>(m.inputs.size()))
+    throw Error("tyre '" + elem + "' refers to a missing road input");
+  if (!(c.radius > 0)) throw Error("tyre '" + elem + "': the radius must be positive");
+  if (std::fabs(c.up.norm() - 1.0) > 1e-9) throw Error("tyre '" + elem + "': up must be a unit vector");
+}
+
+void check_law(const VerticalLaw& l, const std::string& elem) {
+  if (!(l.stiffness >= 0) || !(l.damping >= 0))
+    throw Error("tyre '" + elem + "' has negative vertical stiffness or damping");
+}
+
+Vec3 body_angular_velocity(const Data& data, int body) {
+  if (body < 0) return Vec3::Zero();
+  return data.pose[body].R * data.v[body].head<3>();
+}
+
+// Row w with w v = axis . omega_body (world angular velocity of `body` along a world axis).
+void add_angular_row(const Model& model, const Data& data, int body, const Vec3& axis, double sign,
+                     Eigen::RowVectorXd& w) {
+  if (body < 0) return;
+  for (int dof : model.support(body)) w[dof] += sign * axis.dot(data.S_world[dof].head<3>());
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+double VerticalLaw::force(double d, double d_rate) const {
+  const double spring = preload + stiffness * d;
+  if (spring <= 0.0) return 0.0;  // the tyre is off the road: no force, also not from the damper
+  return std::max(0.0, spring + damping * d_rate);
+}
+
+std::pair<double, double> VerticalLaw::slopes(double d, double d_rate) const {
+  const double spring = preload + stiffness * d;
+  if (spring <= 0.0 || spring + damping * d_rate <= 0.0) return {0.0, 0.0};
+  return {stiffness, damping};
+}
+
+// ---------------------------------------------------------------------------------------------
+VerticalContact::VerticalContact(std::string name, Params p)
+    : ForceElement(std::move(name)), p_(p) {}
+
+std::vector<std::string> VerticalContact::quantity_names() const {
+  return {"Fz", "deflection", "road", "centre_height"};
+}
+
+void VerticalContact::finalize(const Model& model) {
+  check_contact(model, p_.contact, name());
+  check_law(p_.law, name());
+  nominal_ = core::nominal_point_position(model, p_.contact.centre_point);
+}
+
+void VerticalContact::evaluate(const Model& model, Data& data, const double*,
+                               const Eigen::VectorXd& u, double*, double* values) const {
+  const auto& c = p_.contact;
+  const core::Point& P = model.points[c.centre_point];
+  const Vec3 r = core::body_point_position(data, P.body, P.position);
+  const double s = c.up.dot(r - nominal_);
+  const double s_rate = c.up.dot(core::body_point_velocity(data, P.body, P.position));
+  const double road = c.road_input >= 0 ? u[c.road_input] : 0.0;
+  const double Fz = p_.law.force(road - s, -s_rate);
+  add_to_body(data, P.body, point_force(r - c.radius * c.up, Fz * c.up));
+  values[0] = Fz;
+  values[1] = road - s;
+  values[2] = road;
+  values[3] = s;
+}
+
+void VerticalContact::add_jacobian(const Model& model, const Data& data, const double*,
+                                   const Eigen::VectorXd& u, core::JacobianView& jac) const {
+  // Q = g^T Fz with g = up^T J_centre; dFz/dq = -kt g, dFz/dv = -ct g (lever-arm terms dropped).
+  const auto& c = p_.contact;
+  const int nv = jac.nv;
+  const core::Point& P = model.points[c.centre_point];
+  const Vec3 r = core::body_point_position(data, P.body, P.position);
+  const double s = c.up.dot(r - nominal_);
+  const double s_rate = c.up.dot(core::body_point_velocity(data, P.body, P.position));
+  const double road = c.road_input >= 0 ? u[c.road_input] : 0.0;
+  const auto [kz, cz] = p_.law.slopes(road - s, -s_rate);
+  if (kz == 0.0 && cz == 0.0) return;
+  Mat3X J(3, nv);
+  core::point_jacobian(model, data, P.body, r, J);
+  const Eigen::RowVectorXd g = c.up.transpose() * J;
+  jac.J.block(nv, 0, nv, nv).noalias() += kz * g.transpose() * g;
+  jac.J.block(nv, nv, nv, nv).noalias() += cz * g.transpose() * g;
+}
+
+double VerticalContact::potential_energy(const Model& model, const Data& data, const double*) const {
+  const auto& c = p_.contact;
+  const double s = c.up.dot(core::point_position(model, data, c.centre_point) - nominal_);
+  const double road = c.road_input >= 0 && c.road_input < data.u.size() ? data.u[c.road_input] : 0.0;
+  const double spring = p_.law.preload + p_.law.stiffness * (road - s);
+  if (p_.law.stiffness <= 0) return -p_.law.preload * s;
+  return spring > 0 ? 0.5 * spring * spring / p_.law.stiffness : 0.0;
+}
+
+// ---------------------------------------------------------------------------------------------
+MagicFormulaTyre::MagicFormulaTyre(std::string name, Params p)
+    : ForceElement(std::move(name)), p_(std::move(p)) {}
+
+std::vector<std::string> MagicFormulaTyre::quantity_names() const {
+  return {"Fx", "Fz", "slip", "slip_speed", "vx", "spin", "deflection"};
+}
+
+void MagicFormulaTyre::finalize(const Model& model) {
+  check_contact(model, p_.contact, name());
+  check_law(p_.law, name());
+  if (!p_.model) throw Error("tyre '" + name() + "' has no tyre characteristic");
+  if (!(p_.low_speed > 0)) throw Error("tyre '" + name() + "': low_speed must be positive");
+  if (!(p_.relaxation_length >= 0))
+    throw Error("tyre '" + name() + "': the relaxation length must not be negative");
+  nominal_ = core::nominal_point_position(model, p_.contact.centre_point);
+  const int b = model.points[p_.contact.centre_point].body;
+  // Nominal heading: the rolling axis must not be vertical.
+  Data d(model);
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(model.nv());
+  core::forward_kinematics(model, d, z, z);
+  p_.axis.normalize();
+  p_.forward.normalize();
+  const double side = (d.pose[b].R * p_.axis).dot(p_.contact.up.cross(p_.forward));
+  if (std::fabs(side) < 0.5)
+    throw Error("tyre '" + name() + "': the wheel's spin axis is not lateral (perpendicular to "
+                "forward and up) at the nominal configuration");
+  if (side < 0) p_.axis = -p_.axis;
+}
+
+MagicFormulaTyre::Kinematics MagicFormulaTyre::kinematics(const Model& model,
+                                                          const Data& data) const {
+  const auto& c = p_.contact;
+  const core::Point& P = model.points[c.centre_point];
+  const int b = P.body;
+  Kinematics k;
+  const Vec3 axle = data.pose[b].R * p_.axis;
+  k.heading = axle.cross(c.up).normalized();
+  k.centre = core::body_point_position(data, b, P.position);
+  k.contact = k.centre - c.radius * c.up;
+  const Vec3 v_centre = core::body_point_velocity(data, b, P.position);
+  const Vec3 w = body_angular_velocity(data, b);
+  const Vec3 v_contact = v_centre + w.cross(k.contact - k.centre);  // material point of the wheel
+  k.s = c.up.dot(k.centre - nominal_);
+  k.s_rate = c.up.dot(v_centre);
+  k.vx = k.heading.dot(v_centre);
+  k.slip_speed = -k.heading.dot(v_contact);  // r omega - vx
+  k.spin = axle.dot(w);
+  return k;
+}
+
+double MagicFormulaTyre::sigma(double fz) const {
+  if (p_.relaxation_length > 0) return p_.relaxation_length;
+  // The model's relaxation length at the current load, with the load floored so that an
+  // unloaded (lifted) tyre keeps a finite, positive relaxation length.
+  return std::max(p_.model->relaxation_length_x(std::max(fz, 500.0)), 1e-3);
+}
+
+double MagicFormulaTyre::low_speed_weight(double vx) const {
+  const double a = std::fabs(vx) / p_.low_speed;
+  return a < 1.0 ? 0.5 * (1.0 + std::cos(std::numbers::pi * a)) : 0.0;
+}
+
+void MagicFormulaTyre::evaluate(const Model& model, Data& data, const double* x,
+                                const Eigen::VectorXd& u, double* xdot, double* values) const {
+  const auto& c = p_.contact;
+  const Kinematics k = kinematics(model, data);
+  const double road = c.road_input >= 0 ? u[c.road_input] : 0.0;
+  const double d = road - k.s;
+  const double Fz = p_.law.force(d, -k.s_rate);
+  const double kappa = x[0];
+  xdot[0] = (k.slip_speed - std::fabs(k.vx) * kappa) / sigma(Fz);
+  const double kappa_eff = kappa + low_speed_weight(k.vx) * k.slip_speed / p_.low_speed;
+  const double Fx = Fz > 0 ? p_.model->forces({Fz, kappa_eff, 0.0, 0.0, k.vx}).fx : 0.0;
+  const int b = model.points[c.centre_point].body;
+  add_to_body(data, b, point_force(k.contact, Fx * k.heading + Fz * c.up));
+  values[0] = Fx;
+  values[1] = Fz;
+  values[2] = kappa;
+  values[3] = k.slip_speed;
+  values[4] = k.vx;
+  values[5] = k.spin;
+  values[6] = d;
+}
+
+void MagicFormulaTyre::add_jacobian(const Model& model, const Data& data, const double* x,
+                                    const Eigen::VectorXd& u, core::JacobianView& jac) const {
+  // Rows: a = h^T J_contact (slip speed -a v), b = h^T J_centre (vx = b v), g = up^T J_centre.
+  // Q = a^T Fx + g^T Fz. Kept: dFx/dkappa_eff (C1), dFx/dFz (C2), the vertical law's slopes and
+  // the relaxation equation's dependence on v and kappa; dropped: lever-arm and heading terms.
+  const auto& c = p_.contact;
+  const int nv = jac.nv, xo = jac.x_offset;
+  const Kinematics k = kinematics(model, data);
+  const int b = model.points[c.centre_point].body;
+  const double road = c.road_input >= 0 ? u[c.road_input] : 0.0;
+  const double d = road - k.s;
+  const double Fz = p_.law.force(d, -k.s_rate);
+  const auto [kz, cz] = p_.law.slopes(d, -k.s_rate);
+  Mat3X Jc(3, nv), Jr(3, nv);
+  core::point_jacobian(model, data, b, k.contact, Jc);
+  core::point_jacobian(model, data, b, k.centre, Jr);
+  const Eigen::RowVectorXd a = k.heading.transpose() * Jc;
+  const Eigen::RowVectorXd bx = k.heading.transpose() * Jr;
+  const Eigen::RowVectorXd g = c.up.transpose() * Jr;
+  const double kappa = x[0];
+  const double w = low_speed_weight(k.vx);
+  const double kappa_eff = kappa + w * k.slip_speed / p_.low_speed;
+  double C1 = 0.0, C2 = 0.0;
+  if (Fz > 0) {
+    const double e = 1e-6;
+    auto fx = [&](double fz, double kap) { return p_.model->forces({fz, kap, 0.0, 0.0, k.vx}).fx; };
+    C1 = (fx(Fz, kappa_eff + e) - fx(Fz, kappa_eff - e)) / (2 * e);
+    const double dz = 1e-4 * std::max(Fz, 1.0);
+    C2 = (fx(Fz + dz, kappa_eff) - fx(std::max(Fz - dz, 0.0), kappa_eff)) /
+         (Fz + dz - std::max(Fz - dz, 0.0));
+  }
+  auto Jqq = jac.J.block(nv, 0, nv, nv);
+  auto Jqv = jac.J.block(nv, nv, nv, nv);
+  // Fx = F(kappa + w (-a v)/v_low, Fz(q, v)):  dFx/dv = -C1 w/v_low a - C2 cz g, dFx/dq = -C2 kz g.
+  Jqv.noalias() += a.transpose() * (C1 * w / p_.low_speed * a + C2 * cz * g);
+  Jqv.noalias() += cz * g.transpose() * g;
+  Jqq.noalias() += a.transpose() * (C2 * kz * g);
+  Jqq.noalias() += kz * g.transpose() * g;
+  jac.J.block(nv, xo, nv, 1) -= C1 * a.transpose();
+  // State row: kappa' = (-a v - |vx| kappa) / sigma.
+  const double sg = sigma(Fz);
+  const double sgn = k.vx > 0 ? 1.0 : (k.vx < 0 ? -1.0 : 0.0);
+  jac.J.block(xo, nv, 1, nv) += (a + sgn * kappa * bx) / sg;
+  jac.J(xo, xo) += std::fabs(k.vx) / sg;
+}
+
+double MagicFormulaTyre::potential_energy(const Model& model, const Data& data, const double*) const {
+  const auto& c = p_.contact;
+  const double s = c.up.dot(core::point_position(model, data, c.centre_point) - nominal_);
+  const double road = c.road_input >= 0 && c.road_input < data.u.size() ? data.u[c.road_input] : 0.0;
+  const double spring = p_.law.preload + p_.law.stiffness * (road - s);
+  if (p_.law.stiffness <= 0) return -p_.law.preload * s;
+  return spring > 0 ? 0.5 * spring * spring / p_.law.stiffness : 0.0;
+}
+
+// ---------------------------------------------------------------------------------------------
+double smooth_sign(double s) {
+  if (s >= 1.0) return 1.0;
+  if (s <= -1.0) return -1.0;
+  return 0.5 * s * (3.0 - s * s);
+}
+
+double smooth_sign_slope(double s) { return std::fabs(s) >= 1.0 ? 0.0 : 1.5 * (1.0 - s * s); }
+
+WheelTorque::WheelTorque(std::string name, Params p) : ForceElement(std::move(name)), p_(std::move(p)) {
+  p_.axis.normalize();
+  p_.forward.normalize();
+}
+
+std::vector<std::string> WheelTorque::quantity_names() const {
+  return {"torque", "drive", "brake", "spin", "speed"};
+}
+
+void WheelTorque::finalize(const Model& model) {
+  const int nb = static_cast<int>(model.bodies.size());
+  if (p_.wheel_body < 0 || p_.wheel_body >= nb || p_.reaction_body >= nb)
+    throw Error("wheel torque '" + name() + "' refers to a missing body");
+  if (p_.reaction_body == p_.wheel_body)
+    throw Error("wheel torque '" + name() + "': the reaction body must differ from the wheel");
+  const int ni = static_cast<int>(model.inputs.size());
+  if (p_.drive_input >= ni || p_.brake_input >= ni)
+    throw Error("wheel torque '" + name() + "' refers to a missing input");
+  if (!(p_.brake_spin_width > 0))
+    throw Error("wheel torque '" + name() + "': the brake spin width must be positive");
+  Data d(model);
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(model.nv());
+  core::forward_kinematics(model, d, z, z);
+  const double side = (d.pose[p_.wheel_body].R * p_.axis).dot(p_.up.normalized().cross(p_.forward));
+  if (std::fabs(side) < 0.5)
+    throw Error("wheel torque '" + name() + "': the wheel's spin axis is not lateral "
+                "(perpendicular to forward and up) at the nominal configuration");
+  if (side < 0) p_.axis = -p_.axis;
+}
+
+WheelTorque::Parts WheelTorque::parts(const Data& data, const Eigen::VectorXd& u) const {
+  Parts pt;
+  pt.axis_world = data.pose[p_.wheel_body].R * p_.axis;
+  pt.spin = pt.axis_world.dot(body_angular_velocity(data, p_.wheel_body) -
+                              body_angular_velocity(data, p_.reaction_body));
+  pt.speed = p_.forward.dot(core::body_point_velocity(data, p_.wheel_body, Vec3::Zero()));
+  pt.drive = 0.0;
+  if (p_.drive_input >= 0) {
+    pt.drive = p_.drive_gain * u[p_.drive_input];
+    if (p_.has_drive_spin) pt.drive *= p_.drive_spin_gate.value(pt.spin);
+    if (p_.has_drive_speed) pt.drive *= p_.drive_speed_gate.value(pt.speed);
+  }
+  pt.brake = 0.0;
+  pt.dbrake_dspin = 0.0;
+  if (p_.brake_input >= 0) {
+    double B = std::fabs(p_.brake_gain * u[p_.brake_input]);
+    if (p_.has_brake_spin) B *= p_.brake_spin_gate.value(pt.spin);
+    if (p_.has_brake_speed) B *= p_.brake_speed_gate.value(pt.speed);
+    const double s = pt.spin / p_.brake_spin_width;
+    pt.brake = -B * smooth_sign(s);
+    pt.dbrake_dspin = -B * smooth_sign_slope(s) / p_.brake_spin_width;
+  }
+  return pt;
+}
+
+void WheelTorque::evaluate(const Model&, Data& data, const double*, const Eigen::VectorXd& u,
+                           double*, double* values) const {
+  const Parts pt = parts(data, u);
+  const double T = pt.drive + pt.brake;
+  Vec6 m = Vec6::Zero();
+  m.head<3>() = T * pt.axis_world;
+  add_to_body(data, p_.wheel_body, m);
+  add_to_body(data, p_.reaction_body, -m);
+  values[0] = T;
+  values[1] = pt.drive;
+  values[2] = pt.brake;
+  values[3] = pt.spin;
+  values[4] = pt.speed;
+}
+
+void WheelTorque::add_jacobian(const Model& model, const Data& data, const double*,
+                               const Eigen::VectorXd& u, core::JacobianView& jac) const {
+  // Q = w^T T with w v = spin; the brake's slope dT/dspin is what makes a braked wheel stiff.
+  const Parts pt = parts(data, u);
+  if (pt.dbrake_dspin == 0.0) return;
+  const int nv = jac.nv;
+  Eigen::RowVectorXd w = Eigen::RowVectorXd::Zero(nv);
+  add_angular_row(model, data, p_.wheel_body, pt.axis_world, 1.0, w);
+  add_angular_row(model, data, p_.reaction_body, pt.axis_world, -1.0, w);
+  jac.J.block(nv, nv, nv, nv).noalias() -= pt.dbrake_dspin * w.transpose() * w;
+}
+
+}  // namespace vsim::tyres
