@@ -19,6 +19,7 @@ function(vsim_test_folder folder)
 endfunction()
 
 vsim_test_folder(core vsim::core)
+vsim_test_folder(tyres vsim::tyres vsim::core)
 vsim_test_folder(vehicles vsim::vehicles vsim::core vsim_reference)
 vsim_test_folder(scenarios vsim::scenarios vsim::vehicles vsim::core vsim_reference)
 vsim_test_folder(app vsim::scenarios vsim::vehicles vsim::core vsim_reference
