@@ -291,8 +291,12 @@ void WheelTorque::finalize(const Model& model) {
   const int nb = static_cast<int>(model.bodies.size());
   if (p_.wheel_body < 0 || p_.wheel_body >= nb || p_.reaction_body >= nb)
     throw Error("wheel torque '" + name() + "' refers to a missing body");
-  if (p_.reaction_body == p_.wheel_body)
+  if (p_.reaction_body == p_.wheel_body || (p_.outboard > 0 && p_.brake_reaction_body == p_.wheel_body))
     throw Error("wheel torque '" + name() + "': the reaction body must differ from the wheel");
+  if (p_.brake_reaction_body >= nb)
+    throw Error("wheel torque '" + name() + "' refers to a missing brake reaction body");
+  if (!(p_.outboard >= 0 && p_.outboard <= 1))
+    throw Error("wheel torque '" + name() + "': outboard must be in [0, 1]");
   const int ni = static_cast<int>(model.inputs.size());
   if (p_.drive_input >= ni || p_.brake_input >= ni)
     throw Error("wheel torque '" + name() + "' refers to a missing input");
@@ -313,6 +317,10 @@ WheelTorque::Parts WheelTorque::parts(const Data& data, const Eigen::VectorXd& u
   pt.axis_world = data.pose[p_.wheel_body].R * p_.axis;
   pt.spin = pt.axis_world.dot(body_angular_velocity(data, p_.wheel_body) -
                               body_angular_velocity(data, p_.reaction_body));
+  const double f = p_.outboard;
+  pt.brake_spin = pt.axis_world.dot(body_angular_velocity(data, p_.wheel_body) -
+                                    (1 - f) * body_angular_velocity(data, p_.reaction_body) -
+                                    f * body_angular_velocity(data, p_.brake_reaction_body));
   pt.speed = p_.forward.dot(core::body_point_velocity(data, p_.wheel_body, Vec3::Zero()));
   pt.drive = 0.0;
   if (p_.drive_input >= 0) {
@@ -324,9 +332,9 @@ WheelTorque::Parts WheelTorque::parts(const Data& data, const Eigen::VectorXd& u
   pt.dbrake_dspin = 0.0;
   if (p_.brake_input >= 0) {
     double B = std::fabs(p_.brake_gain * u[p_.brake_input]);
-    if (p_.has_brake_spin) B *= p_.brake_spin_gate.value(pt.spin);
+    if (p_.has_brake_spin) B *= p_.brake_spin_gate.value(pt.brake_spin);
     if (p_.has_brake_speed) B *= p_.brake_speed_gate.value(pt.speed);
-    const double s = pt.spin / p_.brake_spin_width;
+    const double s = pt.brake_spin / p_.brake_spin_width;
     pt.brake = -B * smooth_sign(s);
     pt.dbrake_dspin = -B * smooth_sign_slope(s) / p_.brake_spin_width;
   }
@@ -338,9 +346,11 @@ void WheelTorque::evaluate(const Model&, Data& data, const double*, const Eigen:
   const Parts pt = parts(data, u);
   const double T = pt.drive + pt.brake;
   Vec6 m = Vec6::Zero();
-  m.head<3>() = T * pt.axis_world;
-  add_to_body(data, p_.wheel_body, m);
-  add_to_body(data, p_.reaction_body, -m);
+  m.head<3>() = pt.axis_world;
+  const double f = p_.outboard;
+  add_to_body(data, p_.wheel_body, T * m);
+  add_to_body(data, p_.reaction_body, -(pt.drive + (1 - f) * pt.brake) * m);
+  if (f > 0) add_to_body(data, p_.brake_reaction_body, -(f * pt.brake) * m);
   values[0] = T;
   values[1] = pt.drive;
   values[2] = pt.brake;
@@ -356,7 +366,9 @@ void WheelTorque::add_jacobian(const Model& model, const Data& data, const doubl
   const int nv = jac.nv;
   Eigen::RowVectorXd w = Eigen::RowVectorXd::Zero(nv);
   add_angular_row(model, data, p_.wheel_body, pt.axis_world, 1.0, w);
-  add_angular_row(model, data, p_.reaction_body, pt.axis_world, -1.0, w);
+  add_angular_row(model, data, p_.reaction_body, pt.axis_world, -(1 - p_.outboard), w);
+  if (p_.outboard > 0)
+    add_angular_row(model, data, p_.brake_reaction_body, pt.axis_world, -p_.outboard, w);
   jac.J.block(nv, nv, nv, nv).noalias() -= pt.dbrake_dspin * w.transpose() * w;
 }
 

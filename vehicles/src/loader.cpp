@@ -1005,7 +1005,8 @@ class Builder {
 
   void read_wheel_torque(const XMLElement* e) {
     Reader r(file_, e);
-    r.allow({"name", "wheel", "reaction", "drive", "drive_gain", "brake", "brake_gain",
+    r.allow({"name", "wheel", "reaction", "brake_reaction", "outboard", "drive", "drive_gain",
+             "brake", "brake_gain",
              "brake_spin_width", "drive_spin_gate", "drive_speed_gate", "brake_spin_gate",
              "brake_speed_gate", "forward", "up"});
     tyres::WheelTorque::Params p;
@@ -1013,6 +1014,16 @@ class Builder {
     p.wheel_body = wheel_link(r, "wheel");
     p.reaction_body = link_body(r, "reaction");
     if (p.reaction_body == p.wheel_body) r.fail_attr("reaction", "a link other than 'wheel'");
+    if (r.has("brake_reaction")) {
+      p.brake_reaction_body = link_body(r, "brake_reaction");
+      if (p.brake_reaction_body == p.wheel_body)
+        r.fail_attr("brake_reaction", "a link other than 'wheel'");
+      p.outboard = r.number("outboard", 1.0);
+      if (!(p.outboard >= 0 && p.outboard <= 1))
+        r.fail_attr("outboard", "a number from 0 (brake reaction on 'reaction') to 1 (on 'brake_reaction')");
+    } else if (r.has("outboard")) {
+      r.fail("'outboard' needs 'brake_reaction' (the link that takes the outboard brake's reaction)");
+    }
     p.axis = vehicle_.model->bodies[static_cast<std::size_t>(p.wheel_body)].axis;
     p.up = r.unit_vector("up", Vec3::UnitZ());
     p.forward = r.unit_vector("forward", Vec3::UnitX());
@@ -1027,7 +1038,7 @@ class Builder {
       if (p.brake_input < 0 && r.has(a)) r.fail("'" + std::string(a) + "' needs 'brake'");
     p.drive_gain = r.number("drive_gain", 1.0);
     p.brake_gain = r.number("brake_gain", 1.0);
-    p.brake_spin_width = r.positive("brake_spin_width", 0.1);
+    p.brake_spin_width = r.positive("brake_spin_width", 0.01);
     if ((p.has_drive_spin = r.has("drive_spin_gate"))) p.drive_spin_gate = gate_table(r, "drive_spin_gate");
     if ((p.has_drive_speed = r.has("drive_speed_gate"))) p.drive_speed_gate = gate_table(r, "drive_speed_gate");
     if ((p.has_brake_spin = r.has("brake_spin_gate"))) p.brake_spin_gate = gate_table(r, "brake_spin_gate");

@@ -139,15 +139,21 @@ class MagicFormulaTyre final : public core::ForceElement {
 
 /// Drive and brake torque on a wheel about its rolling axis a, with the reaction on another
 /// body (the sprung mass for inboard brakes and drive, the arm or hub for outboard brakes):
-///   T = D gD_spin(w) gD_speed(v) - |B| sat(w / w_b) gB_spin(w) gB_speed(v)
+///   T = D gD_spin(w) gD_speed(v) - |B| sat(wB / w_b) gB_spin(wB) gB_speed(v)
 /// D = drive_gain u[drive] (positive drives forward), B = brake_gain u[brake] (its sign is
 /// ignored: a brake opposes the spin), w = a.(omega_wheel - omega_reaction) the spin relative
-/// to the reaction body, v = forward.v_centre, sat(s) = s (3 - s^2)/2 for |s| < 1 and sign(s)
+/// to the reaction body, wB = a.(omega_wheel - (1-f) omega_reaction - f omega_brake_reaction)
+/// with f = outboard, v = forward.v_centre, sat(s) = s (3 - s^2)/2 for |s| < 1 and sign(s)
 /// outside (C1, zero at rest), g* piecewise-linear gate tables (1 when not given).
 class WheelTorque final : public core::ForceElement {
  public:
   struct Params {
     int wheel_body = -1, reaction_body = -1;  ///< reaction -1: ground
+    /// The brake's reaction is shared: (1 - outboard) on reaction_body, outboard on
+    /// brake_reaction_body (the arm or hub of outboard brakes); the brake opposes the spin
+    /// relative to that weighted reaction. outboard in [0, 1]; 0 when there is no brake body.
+    int brake_reaction_body = -1;
+    double outboard = 0.0;
     Vec3 axis = Vec3::UnitY();                ///< rolling axis in the wheel body's frame
     Vec3 forward = Vec3::UnitX();             ///< world direction of the gate speed v
     /// World up: finalize() flips `axis` so that axis x up is `forward` at the nominal
@@ -155,7 +161,7 @@ class WheelTorque final : public core::ForceElement {
     Vec3 up = Vec3::UnitZ();
     int drive_input = -1, brake_input = -1;
     double drive_gain = 1.0, brake_gain = 1.0;
-    double brake_spin_width = 0.1;            ///< w_b (rad/s), > 0
+    double brake_spin_width = 0.01;           ///< w_b (rad/s), > 0
     core::PiecewiseLinear drive_spin_gate, drive_speed_gate, brake_spin_gate, brake_speed_gate;
     bool has_drive_spin = false, has_drive_speed = false, has_brake_spin = false,
          has_brake_speed = false;
@@ -176,7 +182,7 @@ class WheelTorque final : public core::ForceElement {
   Params p_;
   struct Parts {
     Vec3 axis_world;
-    double spin, speed, drive, brake, dbrake_dspin;
+    double spin, brake_spin, speed, drive, brake, dbrake_dspin;
   };
   Parts parts(const core::Data& data, const Eigen::VectorXd& u) const;
 };

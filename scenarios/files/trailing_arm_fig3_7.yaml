@@ -1,0 +1,31 @@
+# Trailing-arm half car, practical (compromise) geometries of Ch. 3.5 (thesis Fig. 3.7, spec
+# scenarios.md section 3). Arm lengths l4 = l5 with the pivot angle from analysis.md 3.6 (root
+# between wheel and CG), as parameter sets of the model: fig3_7_anti_squat_04 (design 1),
+# fig3_7_anti_dive_04 (design 2, this run), fig3_7_anti_dive_06 (3, the compare run),
+# fig3_7_anti_dive_08 (4); others with --params.
+# Tyres not stated (FLAG S-d): rigid wheels, for which the designs are exact.
+# From rest (FLAG S-a: 1e-3 m/s): drive T1 = -1500, T2 = -750 N m (drive1 = 1500, drive2 = 750,
+# reactions on the body) until the forward speed reaches 12 m/s - a gate table of the wheel's
+# forward speed, 1 up to 11.9 m/s and 0 from 12 m/s, in the model would need a per-run table, so
+# the drive is switched by time here at the hand-computed 1.51 s (2250 / 0.15 = 15 kN on 1888.9 kg
+# is 7.94 m/s^2). Braking from 2 s until the car stops, outboard, with the q = 0.4 torques of Fig.
+# 3.5 (FLAG S-c): brake1 = 1147, brake2 = 1687 N m. 8 s.
+name: trailing_arm_fig3_7
+description: Trailing arm, rigid wheels, Ch. 3.5 compromise geometries, drive to 12 m/s then outboard braking (Fig. 3.7)
+model: ../../vehicles/models/trailing_arm_rigid.urdf
+parameter_set: fig3_7_anti_dive_04
+label: anti_dive_04
+parameters: {outboard1: 1, outboard2: 1}
+compare: {label: anti_dive_06, parameter_set: fig3_7_anti_dive_06}
+duration: 8
+initial:
+  velocities: {body.t1: 1.0e-3}
+inputs:
+  drive1: {table: [[0, 1500], [1.511, 1500], [1.511, 0]]}
+  drive2: {table: [[0, 750], [1.511, 750], [1.511, 0]]}
+  brake1: {table: [[2, 0], [2, 1147]]}
+  brake2: {table: [[2, 0], [2, 1687]]}
+output:
+  dt: 0.005
+  signals: [torque1, torque2, v_forward, x, phi3, zs, D1, D2]
+solver: {rtol: 1.0e-8, atol: 1.0e-10}
