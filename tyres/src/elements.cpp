@@ -36,7 +36,8 @@ void check_contact(const Model& m, const ContactGeometry& c, const std::string& 
   if (c.road_input >= static_cast<int>(m.inputs.size()))
     throw Error("tyre '" + elem + "' refers to a missing road input");
   if (!(c.radius > 0)) throw Error("tyre '" + elem + "': the radius must be positive");
-  if (std::fabs(c.up.norm() - 1.0) > 1e-9) throw Error("tyre '" + elem + "': up must be a unit vector");
+  if (std::fabs(c.up.norm() - 1.0) > 1e-9)
+    throw Error("tyre '" + elem + "': up must be a unit vector");
 }
 
 void check_law(const VerticalLaw& l, const std::string& elem) {
@@ -120,10 +121,12 @@ void VerticalContact::add_jacobian(const Model& model, const Data& data, const d
   jac.J.block(nv, nv, nv, nv).noalias() += cz * g.transpose() * g;
 }
 
-double VerticalContact::potential_energy(const Model& model, const Data& data, const double*) const {
+double VerticalContact::potential_energy(const Model& model, const Data& data,
+                                         const double*) const {
   const auto& c = p_.contact;
   const double s = c.up.dot(core::point_position(model, data, c.centre_point) - nominal_);
-  const double road = c.road_input >= 0 && c.road_input < data.u.size() ? data.u[c.road_input] : 0.0;
+  const double road =
+      c.road_input >= 0 && c.road_input < data.u.size() ? data.u[c.road_input] : 0.0;
   const double spring = p_.law.preload + p_.law.stiffness * (road - s);
   if (p_.law.stiffness <= 0) return -p_.law.preload * s;
   return spring > 0 ? 0.5 * spring * spring / p_.law.stiffness : 0.0;
@@ -154,7 +157,8 @@ void MagicFormulaTyre::finalize(const Model& model) {
   p_.forward.normalize();
   const double side = (d.pose[b].R * p_.axis).dot(p_.contact.up.cross(p_.forward));
   if (std::fabs(side) < 0.5)
-    throw Error("tyre '" + name() + "': the wheel's spin axis is not lateral (perpendicular to "
+    throw Error("tyre '" + name() +
+                "': the wheel's spin axis is not lateral (perpendicular to "
                 "forward and up) at the nominal configuration");
   if (side < 0) p_.axis = -p_.axis;
 }
@@ -260,38 +264,39 @@ void MagicFormulaTyre::add_jacobian(const Model& model, const Data& data, const 
   jac.J(xo, xo) += std::fabs(k.vx) / sg;
 }
 
-double MagicFormulaTyre::potential_energy(const Model& model, const Data& data, const double*) const {
+double MagicFormulaTyre::potential_energy(const Model& model, const Data& data,
+                                          const double*) const {
   const auto& c = p_.contact;
   const double s = c.up.dot(core::point_position(model, data, c.centre_point) - nominal_);
-  const double road = c.road_input >= 0 && c.road_input < data.u.size() ? data.u[c.road_input] : 0.0;
+  const double road =
+      c.road_input >= 0 && c.road_input < data.u.size() ? data.u[c.road_input] : 0.0;
   const double spring = p_.law.preload + p_.law.stiffness * (road - s);
   if (p_.law.stiffness <= 0) return -p_.law.preload * s;
   return spring > 0 ? 0.5 * spring * spring / p_.law.stiffness : 0.0;
 }
 
 // ---------------------------------------------------------------------------------------------
-double smooth_sign(double s) {
-  if (s >= 1.0) return 1.0;
-  if (s <= -1.0) return -1.0;
-  return 0.5 * s * (3.0 - s * s);
-}
-
-double smooth_sign_slope(double s) { return std::fabs(s) >= 1.0 ? 0.0 : 1.5 * (1.0 - s * s); }
-
-WheelTorque::WheelTorque(std::string name, Params p) : ForceElement(std::move(name)), p_(std::move(p)) {
+WheelTorque::WheelTorque(std::string name, Params p)
+    : ForceElement(std::move(name)), p_(std::move(p)) {
   p_.axis.normalize();
   p_.forward.normalize();
 }
 
 std::vector<std::string> WheelTorque::quantity_names() const {
-  return {"torque", "drive", "brake", "spin", "speed"};
+  return {"torque", "drive", "brake", "spin", "speed", "brake_state"};
+}
+
+std::vector<std::string> WheelTorque::state_names() const {
+  if (p_.brake_input < 0) return {};
+  return {name() + ".brake_z"};
 }
 
 void WheelTorque::finalize(const Model& model) {
   const int nb = static_cast<int>(model.bodies.size());
   if (p_.wheel_body < 0 || p_.wheel_body >= nb || p_.reaction_body >= nb)
     throw Error("wheel torque '" + name() + "' refers to a missing body");
-  if (p_.reaction_body == p_.wheel_body || (p_.outboard > 0 && p_.brake_reaction_body == p_.wheel_body))
+  if (p_.reaction_body == p_.wheel_body ||
+      (p_.outboard > 0 && p_.brake_reaction_body == p_.wheel_body))
     throw Error("wheel torque '" + name() + "': the reaction body must differ from the wheel");
   if (p_.brake_reaction_body >= nb)
     throw Error("wheel torque '" + name() + "' refers to a missing brake reaction body");
@@ -300,14 +305,15 @@ void WheelTorque::finalize(const Model& model) {
   const int ni = static_cast<int>(model.inputs.size());
   if (p_.drive_input >= ni || p_.brake_input >= ni)
     throw Error("wheel torque '" + name() + "' refers to a missing input");
-  if (!(p_.brake_spin_width > 0))
-    throw Error("wheel torque '" + name() + "': the brake spin width must be positive");
+  if (!(p_.brake_stick_angle > 0))
+    throw Error("wheel torque '" + name() + "': the brake stick angle must be positive");
   Data d(model);
   const Eigen::VectorXd z = Eigen::VectorXd::Zero(model.nv());
   core::forward_kinematics(model, d, z, z);
   const double side = (d.pose[p_.wheel_body].R * p_.axis).dot(p_.up.normalized().cross(p_.forward));
   if (std::fabs(side) < 0.5)
-    throw Error("wheel torque '" + name() + "': the wheel's spin axis is not lateral "
+    throw Error("wheel torque '" + name() +
+                "': the wheel's spin axis is not lateral "
                 "(perpendicular to forward and up) at the nominal configuration");
   if (side < 0) p_.axis = -p_.axis;
 }
@@ -328,48 +334,56 @@ WheelTorque::Parts WheelTorque::parts(const Data& data, const Eigen::VectorXd& u
     if (p_.has_drive_spin) pt.drive *= p_.drive_spin_gate.value(pt.spin);
     if (p_.has_drive_speed) pt.drive *= p_.drive_speed_gate.value(pt.speed);
   }
-  pt.brake = 0.0;
-  pt.dbrake_dspin = 0.0;
+  pt.brake_magnitude = 0.0;
   if (p_.brake_input >= 0) {
     double B = std::fabs(p_.brake_gain * u[p_.brake_input]);
     if (p_.has_brake_spin) B *= p_.brake_spin_gate.value(pt.brake_spin);
     if (p_.has_brake_speed) B *= p_.brake_speed_gate.value(pt.speed);
-    const double s = pt.brake_spin / p_.brake_spin_width;
-    pt.brake = -B * smooth_sign(s);
-    pt.dbrake_dspin = -B * smooth_sign_slope(s) / p_.brake_spin_width;
+    pt.brake_magnitude = B;
   }
   return pt;
 }
 
-void WheelTorque::evaluate(const Model&, Data& data, const double*, const Eigen::VectorXd& u,
-                           double*, double* values) const {
+void WheelTorque::evaluate(const Model&, Data& data, const double* x, const Eigen::VectorXd& u,
+                           double* xdot, double* values) const {
   const Parts pt = parts(data, u);
-  const double T = pt.drive + pt.brake;
+  double brake = 0.0, z = 0.0;
+  if (p_.brake_input >= 0) {
+    z = x[0];
+    xdot[0] = (pt.brake_spin - std::fabs(pt.brake_spin) * z) / p_.brake_stick_angle;
+    brake = -pt.brake_magnitude * z;
+  }
+  const double T = pt.drive + brake;
   Vec6 m = Vec6::Zero();
   m.head<3>() = pt.axis_world;
   const double f = p_.outboard;
   add_to_body(data, p_.wheel_body, T * m);
-  add_to_body(data, p_.reaction_body, -(pt.drive + (1 - f) * pt.brake) * m);
-  if (f > 0) add_to_body(data, p_.brake_reaction_body, -(f * pt.brake) * m);
+  add_to_body(data, p_.reaction_body, -(pt.drive + (1 - f) * brake) * m);
+  if (f > 0) add_to_body(data, p_.brake_reaction_body, -(f * brake) * m);
   values[0] = T;
   values[1] = pt.drive;
-  values[2] = pt.brake;
+  values[2] = brake;
   values[3] = pt.spin;
   values[4] = pt.speed;
+  values[5] = z;
 }
 
-void WheelTorque::add_jacobian(const Model& model, const Data& data, const double*,
+void WheelTorque::add_jacobian(const Model& model, const Data& data, const double* x,
                                const Eigen::VectorXd& u, core::JacobianView& jac) const {
-  // Q = w^T T with w v = spin; the brake's slope dT/dspin is what makes a braked wheel stiff.
+  // Brake part of Q = w^T (-|B| z) with w v = wB; state row z' = (w v - |w v| z) / theta_b.
+  if (p_.brake_input < 0) return;
   const Parts pt = parts(data, u);
-  if (pt.dbrake_dspin == 0.0) return;
-  const int nv = jac.nv;
+  const int nv = jac.nv, xo = jac.x_offset;
   Eigen::RowVectorXd w = Eigen::RowVectorXd::Zero(nv);
   add_angular_row(model, data, p_.wheel_body, pt.axis_world, 1.0, w);
   add_angular_row(model, data, p_.reaction_body, pt.axis_world, -(1 - p_.outboard), w);
   if (p_.outboard > 0)
     add_angular_row(model, data, p_.brake_reaction_body, pt.axis_world, -p_.outboard, w);
-  jac.J.block(nv, nv, nv, nv).noalias() -= pt.dbrake_dspin * w.transpose() * w;
+  const double z = x[0], th = p_.brake_stick_angle;
+  jac.J.block(nv, xo, nv, 1) += pt.brake_magnitude * w.transpose();
+  const double sgn = pt.brake_spin > 0 ? 1.0 : (pt.brake_spin < 0 ? -1.0 : 0.0);
+  jac.J.block(xo, nv, 1, nv) -= (1.0 - sgn * z) / th * w;
+  jac.J(xo, xo) += std::fabs(pt.brake_spin) / th;
 }
 
 }  // namespace vsim::tyres

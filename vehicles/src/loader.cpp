@@ -1007,7 +1007,7 @@ class Builder {
     Reader r(file_, e);
     r.allow({"name", "wheel", "reaction", "brake_reaction", "outboard", "drive", "drive_gain",
              "brake", "brake_gain",
-             "brake_spin_width", "drive_spin_gate", "drive_speed_gate", "brake_spin_gate",
+             "brake_stick_angle", "drive_spin_gate", "drive_speed_gate", "brake_spin_gate",
              "brake_speed_gate", "forward", "up"});
     tyres::WheelTorque::Params p;
     const std::string name = element_name(r);
@@ -1034,11 +1034,11 @@ class Builder {
       r.fail("expected a 'drive' or a 'brake' attribute (the name of an input)");
     for (const char* a : {"drive_gain", "drive_spin_gate", "drive_speed_gate"})
       if (p.drive_input < 0 && r.has(a)) r.fail("'" + std::string(a) + "' needs 'drive'");
-    for (const char* a : {"brake_gain", "brake_spin_gate", "brake_speed_gate", "brake_spin_width"})
+    for (const char* a : {"brake_gain", "brake_spin_gate", "brake_speed_gate", "brake_stick_angle"})
       if (p.brake_input < 0 && r.has(a)) r.fail("'" + std::string(a) + "' needs 'brake'");
     p.drive_gain = r.number("drive_gain", 1.0);
     p.brake_gain = r.number("brake_gain", 1.0);
-    p.brake_spin_width = r.positive("brake_spin_width", 0.01);
+    p.brake_stick_angle = r.positive("brake_stick_angle", 1e-3);
     if ((p.has_drive_spin = r.has("drive_spin_gate"))) p.drive_spin_gate = gate_table(r, "drive_spin_gate");
     if ((p.has_drive_speed = r.has("drive_speed_gate"))) p.drive_speed_gate = gate_table(r, "drive_speed_gate");
     if ((p.has_brake_spin = r.has("brake_spin_gate"))) p.brake_spin_gate = gate_table(r, "brake_spin_gate");

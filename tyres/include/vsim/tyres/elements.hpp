@@ -25,10 +25,10 @@ using core::Vec3;
 /// unloaded radius and the road's up direction. The road surface is the plane through the
 /// nominal contact point (nominal centre - radius * up), raised by the road input along up.
 struct ContactGeometry {
-  int centre_point = -1;     ///< model point at the wheel centre (on the wheel body)
-  double radius = 0.0;       ///< unloaded radius (m), > 0
-  Vec3 up = Vec3::UnitZ();   ///< world up direction of the road, unit
-  int road_input = -1;       ///< input index of the road height (m, along up), -1: flat
+  int centre_point = -1;    ///< model point at the wheel centre (on the wheel body)
+  double radius = 0.0;      ///< unloaded radius (m), > 0
+  Vec3 up = Vec3::UnitZ();  ///< world up direction of the road, unit
+  int road_input = -1;      ///< input index of the road height (m, along up), -1: flat
 };
 
 /// Linear vertical tyre spring with lift-off (tyres.md T1/T3/T5 with lift-off added). With
@@ -139,12 +139,18 @@ class MagicFormulaTyre final : public core::ForceElement {
 
 /// Drive and brake torque on a wheel about its rolling axis a, with the reaction on another
 /// body (the sprung mass for inboard brakes and drive, the arm or hub for outboard brakes):
-///   T = D gD_spin(w) gD_speed(v) - |B| sat(wB / w_b) gB_spin(wB) gB_speed(v)
+///   T = D gD_spin(w) gD_speed(v) - |B| gB_spin(wB) gB_speed(v) z
 /// D = drive_gain u[drive] (positive drives forward), B = brake_gain u[brake] (its sign is
 /// ignored: a brake opposes the spin), w = a.(omega_wheel - omega_reaction) the spin relative
 /// to the reaction body, wB = a.(omega_wheel - (1-f) omega_reaction - f omega_brake_reaction)
-/// with f = outboard, v = forward.v_centre, sat(s) = s (3 - s^2)/2 for |s| < 1 and sign(s)
-/// outside (C1, zero at rest), g* piecewise-linear gate tables (1 when not given).
+/// with f = outboard, v = forward.v_centre, g* piecewise-linear gate tables (1 when not given).
+/// The brake is a Dahl friction law (P. R. Dahl, "Solid friction damping of mechanical
+/// vibrations", AIAA J. 14, 1976) with one state z in [-1, 1]:
+///   theta_b z' = wB - |wB| z,
+/// so z -> sign(wB) while the brake slips (torque -|B| sign(wB), opposing the spin) and z is
+/// held at rest: a braked wheel at rest holds up to |B| without creeping and without a switch
+/// at zero spin; theta_b (brake_stick_angle) is the pad compliance, the wheel rotation over
+/// which the brake torque builds up.
 class WheelTorque final : public core::ForceElement {
  public:
   struct Params {
@@ -154,22 +160,24 @@ class WheelTorque final : public core::ForceElement {
     /// relative to that weighted reaction. outboard in [0, 1]; 0 when there is no brake body.
     int brake_reaction_body = -1;
     double outboard = 0.0;
-    Vec3 axis = Vec3::UnitY();                ///< rolling axis in the wheel body's frame
-    Vec3 forward = Vec3::UnitX();             ///< world direction of the gate speed v
+    Vec3 axis = Vec3::UnitY();     ///< rolling axis in the wheel body's frame
+    Vec3 forward = Vec3::UnitX();  ///< world direction of the gate speed v
     /// World up: finalize() flips `axis` so that axis x up is `forward` at the nominal
     /// configuration (positive torque drives forward, positive spin rolls forward).
     Vec3 up = Vec3::UnitZ();
     int drive_input = -1, brake_input = -1;
     double drive_gain = 1.0, brake_gain = 1.0;
-    double brake_spin_width = 0.01;           ///< w_b (rad/s), > 0
+    double brake_stick_angle = 1e-3;  ///< theta_b (rad), > 0
     core::PiecewiseLinear drive_spin_gate, drive_speed_gate, brake_spin_gate, brake_speed_gate;
     bool has_drive_spin = false, has_drive_speed = false, has_brake_spin = false,
          has_brake_speed = false;
   };
   WheelTorque(std::string name, Params p);
   std::string_view type() const override { return "wheel_torque"; }
+  int num_states() const override { return p_.brake_input >= 0 ? 1 : 0; }
+  std::vector<std::string> state_names() const override;
   /// torque (N m, about a on the wheel), drive, brake (both as applied, signed), spin (rad/s,
-  /// relative), speed (m/s).
+  /// relative to the reaction), speed (m/s), brake_state (z).
   std::vector<std::string> quantity_names() const override;
   void finalize(const core::Model& model) override;
   void evaluate(const core::Model& model, core::Data& data, const double* x,
@@ -182,13 +190,9 @@ class WheelTorque final : public core::ForceElement {
   Params p_;
   struct Parts {
     Vec3 axis_world;
-    double spin, brake_spin, speed, drive, brake, dbrake_dspin;
+    double spin, brake_spin, speed, drive, brake_magnitude;
   };
   Parts parts(const core::Data& data, const Eigen::VectorXd& u) const;
 };
-
-/// sat(s) of WheelTorque and its derivative.
-double smooth_sign(double s);
-double smooth_sign_slope(double s);
 
 }  // namespace vsim::tyres
