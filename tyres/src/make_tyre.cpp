@@ -1,8 +1,10 @@
 // make_tyre: a built-in characteristic by name, or a .tir property file by path.
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
+#include "vsim/tyres/magic_formula.hpp"
 #include "vsim/tyres/mf1987.hpp"
 #include "vsim/tyres/tyre.hpp"
 
@@ -10,9 +12,12 @@ namespace vsim::tyres {
 
 std::unique_ptr<TyreModel> make_tyre(const std::string& name_or_path) {
   if (name_or_path == "mf1987") return std::make_unique<MagicFormula1987>();
-  throw std::runtime_error("unknown tyre '" + name_or_path +
-                           "': expected the built-in 'mf1987' (tyre property files are not "
-                           "supported yet)");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(name_or_path, ec))
+    throw std::runtime_error("unknown tyre '" + name_or_path +
+                             "': expected the built-in 'mf1987' or the path of a .tir file "
+                             "(no such file)");
+  return load_tir_tyre(name_or_path);
 }
 
 }  // namespace vsim::tyres
