@@ -149,7 +149,12 @@ TEST(TirErrors, NonPhysicalValues) {
               HasSubstr("t.tir:11: key 'FNOMIN' in [VERTICAL]: expected a positive value"));
   EXPECT_THAT(error_of(replace(kGood, "UNLOADED_RADIUS = 0.3", "UNLOADED_RADIUS = 0")),
               HasSubstr("t.tir:9: key 'UNLOADED_RADIUS' in [DIMENSION]: expected a positive"));
-  EXPECT_THAT(error_of(replace(kGood, "PKY2 = 2", "PKY2 = 0")), HasSubstr("t.tir:20: key 'PKY2'"));
+  EXPECT_THAT(
+      error_of(replace(kGood, "PKY2 = 2", "PKY2 = 0")),
+      HasSubstr(
+          "t.tir:20: key 'PKY2' in [LATERAL_COEFFICIENTS]: expected a non-zero value, found 0"));
+  EXPECT_THAT(error_of(replace(kGood, "FNOMIN = 4000", "FNOMIN = -4000")),
+              HasSubstr("found -4000"));
 }
 
 TEST(TirErrors, MissingFile) {

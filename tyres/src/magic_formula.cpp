@@ -8,6 +8,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -387,16 +388,20 @@ MagicFormulaTyre::MagicFormulaTyre(const TirFile& file) : source_(file.path), c_
   all_or_none({RBY1, RBY2, RCY1});
 
   // Physical checks, at the line of the offending value.
-  const auto positive = [&](Key k) {
-    if (c(k) > 0.0) return;
+  const auto check = [&](Key k, bool ok, const char* expected) {
+    if (ok) return;
     const TirSection* s = file.section(kKeys[k].section);
     const TirEntry* e = s ? s->find(kKeys[k].name) : nullptr;
+    char found[32];
+    std::snprintf(found, sizeof found, "%g", c(k));
     throw std::runtime_error((e ? at(e->line) : file.path + ": ") + "key '" + kKeys[k].name +
-                             "' in [" + kKeys[k].section + "]: expected a positive value, found " +
-                             std::to_string(c(k)));
+                             "' in [" + kKeys[k].section + "]: expected " + expected + ", found " +
+                             found);
   };
-  for (Key k : {FNOMIN, UNLOADED_RADIUS, PCX1, PCY1, LFZO}) positive(k);
-  if (c(PKY2) == 0.0) positive(PKY2);  // reported as "expected a positive value"
+  for (Key k : {FNOMIN, UNLOADED_RADIUS, PCX1, PCY1, LFZO})
+    check(k, c(k) > 0.0, "a positive value");
+  check(PKY2, c(PKY2) != 0.0, "a non-zero value");
+  if (version_ == MfVersion::mf61) check(PKY4, c(PKY4) != 0.0, "a non-zero value");
 
   if (version_ == MfVersion::mf61 && c(NOMPRES) > 0.0 && given[INFLPRES])
     dpi_ = (c(INFLPRES) - c(NOMPRES)) / c(NOMPRES);
