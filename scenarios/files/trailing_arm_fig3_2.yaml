@@ -10,7 +10,7 @@
 # / 1888.9 = 7.06 m/s^2, stopped near 4.5 s. Initial speed not stated (FLAG S-a): 1e-3 m/s.
 name: trailing_arm_fig3_2
 description: Trailing arm, virtual-road tyres, Ex. 3.1 drive then inboard braking to rest (Fig. 3.2)
-model: ../../vehicles/models/trailing_arm.urdf
+model: ../../vehicles/models/trailing_arm_rolling.urdf
 parameter_set: example_3_1
 label: arms_0_5
 compare: {label: arms_0_8, parameter_set: example_3_1_long}
@@ -23,5 +23,5 @@ inputs:
   brake2: {table: [[3, 0], [3, 1000]]}
 output:
   dt: 0.005
-  signals: [torque1, torque2, v_forward, x, phi3, zs, zu1, zu2, D1, D2, Fr1, Fr2]
+  signals: [torque1, torque2, v_forward, x, phi3, zs, zu1, zu2, D1, D2, Fz1, Fz2]
 solver: {rtol: 1.0e-8, atol: 1.0e-10}

@@ -1,5 +1,5 @@
 # Trailing-arm half car of Ch. 9 (App. G.1, M7.5), acceleration then outboard braking, passive
-# (thesis Fig. 9.2 solid lines, panel (c) with the listing's virtual-road tyres: no slip + kt
+# (thesis Fig. 9.2 solid lines, panel (c) with the listing's virtual-road tyres, trailing_arm_rolling.urdf: no slip + kt
 # 500 kN/m; spec scenarios.md section 9). Geometry A = (0.15, 0.6126), B = (0.15, -1.0008)
 # (the model's defaults), k 40e3, c 10e3.
 #   accetor: (0,0), (1,1), (5,1), (5,0): drive1 = 800 accetor, drive2 = 400 accetor (T1, T2 =
@@ -11,7 +11,7 @@
 # infinity, the caption of (c), FLAG F13) and trailing_arm_fig9_2_mf.yaml (panel (d)).
 name: trailing_arm_fig9_2
 description: Trailing arm (G.1), drive then outboard braking to rest, virtual-road tyres (Fig. 9.2(c))
-model: ../../vehicles/models/trailing_arm.urdf
+model: ../../vehicles/models/trailing_arm_rolling.urdf
 parameters: {outboard1: 1, outboard2: 1}
 duration: 12
 initial:

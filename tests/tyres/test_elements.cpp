@@ -3,7 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "vsim/core/algorithms.hpp"
@@ -168,7 +171,7 @@ TEST(RollingDisc, FreeRollingCarKeepsItsSpeed) {
   EXPECT_NEAR(sim.y()[r.m.nv() + r.dof("x")], 10.0, 1e-9);
 }
 
-TEST(MagicFormulaTyre, FreeRollingCarKeepsItsSpeed) {
+TEST(SlipRelaxationTyre, FreeRollingCarKeepsItsSpeed) {
   // mf1987 has no rolling resistance: a car rolling at 10 m/s with no torque keeps its speed.
   Cart r(cart(
       R"(type="magic_formula" model="mf1987" radius="0.3" kt="2e5" road="zr" preload="auto")"));
@@ -179,7 +182,7 @@ TEST(MagicFormulaTyre, FreeRollingCarKeepsItsSpeed) {
   EXPECT_NEAR(sim.y()[r.m.nv() + r.dof("spin")], 10.0 / kR, 1e-6);
 }
 
-TEST(MagicFormulaTyre, SteadyDriveSlipMatchesTheCharacteristic) {
+TEST(SlipRelaxationTyre, SteadyDriveSlipMatchesTheCharacteristic) {
   // Constant drive torque T: after the relaxation transient the slip state is the slip ratio,
   // Fx = fx(Fz, kappa) of the characteristic, and the body and wheel equations hold.
   Cart r(cart(
@@ -203,7 +206,7 @@ TEST(MagicFormulaTyre, SteadyDriveSlipMatchesTheCharacteristic) {
   EXPECT_GT(kappa, 0.0);
 }
 
-TEST(MagicFormulaTyre, WheelBrakedToRestStaysAtRest) {
+TEST(SlipRelaxationTyre, WheelBrakedToRestStaysAtRest) {
   // From 5 m/s with a 300 N m brake the wheel does not lock (300 / 0.3 = 1 kN << mu Fz), so
   // the car decelerates at (B / r) / (m + Iw / r^2) = 2.293 m/s^2 and stops at t = 2.18 s.
   Cart r(cart(
@@ -240,7 +243,7 @@ TEST(MagicFormulaTyre, WheelBrakedToRestStaysAtRest) {
   EXPECT_LT(late, 1e-5);
 }
 
-TEST(MagicFormulaTyre, ForceIsContinuousThroughZeroSpeed) {
+TEST(SlipRelaxationTyre, ForceIsContinuousThroughZeroSpeed) {
   // Fx as the forward speed passes through zero at a fixed wheel spin and relaxed slip state:
   // finite everywhere and Lipschitz (no jump), with the slope bounded by the low-speed damping
   // C / v_low plus the relaxation slope (C = slip stiffness at the load).
@@ -266,7 +269,7 @@ TEST(MagicFormulaTyre, ForceIsContinuousThroughZeroSpeed) {
   }
 }
 
-TEST(MagicFormulaTyre, DrivenThroughStandstillIntoReverseRunsSmoothly) {
+TEST(SlipRelaxationTyre, DrivenThroughStandstillIntoReverseRunsSmoothly) {
   // A forward-rolling car driven backwards: the speed passes through zero without solver
   // trouble and the motion equations hold (Fx = m x'') on both sides.
   Cart r(cart(
@@ -280,6 +283,39 @@ TEST(MagicFormulaTyre, DrivenThroughStandstillIntoReverseRunsSmoothly) {
   // Hand: v' ~ -(400/0.3)/(m + Iw/r^2) = -3.058 m/s^2 (small slip).
   EXPECT_NEAR(v_end, 1.0 - 2.0 * 400.0 / kR / (kMass + kIw / (kR * kR)), 0.05);
   EXPECT_LT(sim.stats().nonlinear_failures + sim.stats().error_test_failures, 50);
+}
+
+TEST(SlipRelaxationTyre, TirFileIsResolvedRelativeToTheModelFile) {
+  // A .tir characteristic named relative to the model file, its radius from UNLOADED_RADIUS;
+  // the element evaluates the file's characteristic at its load.
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("vsim_tir_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "tyres");
+  std::filesystem::copy_file(std::string(VSIM_SOURCE_DIR) + "/tyres/data/example_205_60R15.tir",
+                             dir / "tyres" / "t.tir",
+                             std::filesystem::copy_options::overwrite_existing);
+  {
+    std::ofstream f(dir / "cart.urdf");
+    f << cart(R"(type="magic_formula" model="tyres/t.tir" kt="2e5" road="zr" preload="4000")");
+  }
+  const vehicles::Vehicle veh = vehicles::load_vehicle(dir / "cart.urdf");
+  std::filesystem::remove_all(dir);
+  const core::Model& m = *veh.model;
+  const auto* el = dynamic_cast<const tyres::SlipRelaxationTyre*>(m.elements[0].get());
+  ASSERT_NE(el, nullptr);
+  const auto tir =
+      tyres::make_tyre(std::string(VSIM_SOURCE_DIR) + "/tyres/data/example_205_60R15.tir");
+  EXPECT_EQ(el->params().contact.radius, tir->unloaded_radius());
+  EXPECT_GT(tir->unloaded_radius(), 0.2);
+  // Rolling at 10 m/s with the slip state at 0.05: Fx is the file's fx(4000 N, 0.05).
+  core::MultibodyDae dae(m);
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(m.ny());
+  y[m.nv() + m.find_dof("x")] = 10.0;
+  y[m.nv() + m.find_dof("spin")] = 10.0 / tir->unloaded_radius();
+  y[2 * m.nv()] = 0.05;
+  dae.evaluate(y.data(), Eigen::VectorXd::Zero(3));
+  EXPECT_NEAR(dae.data().element_values[0][0], tir->forces({4000.0, 0.05, 0.0, 0.0, 10.0}).fx,
+              1e-9);
 }
 
 // --- the anti-squat regression of analysis.md 3.7 -------------------------------------------

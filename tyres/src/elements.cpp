@@ -133,14 +133,14 @@ double VerticalContact::potential_energy(const Model& model, const Data& data,
 }
 
 // ---------------------------------------------------------------------------------------------
-MagicFormulaTyre::MagicFormulaTyre(std::string name, Params p)
+SlipRelaxationTyre::SlipRelaxationTyre(std::string name, Params p)
     : ForceElement(std::move(name)), p_(std::move(p)) {}
 
-std::vector<std::string> MagicFormulaTyre::quantity_names() const {
+std::vector<std::string> SlipRelaxationTyre::quantity_names() const {
   return {"Fx", "Fz", "slip", "slip_speed", "vx", "spin", "deflection"};
 }
 
-void MagicFormulaTyre::finalize(const Model& model) {
+void SlipRelaxationTyre::finalize(const Model& model) {
   check_contact(model, p_.contact, name());
   check_law(p_.law, name());
   if (!p_.model) throw Error("tyre '" + name() + "' has no tyre characteristic");
@@ -163,8 +163,8 @@ void MagicFormulaTyre::finalize(const Model& model) {
   if (side < 0) p_.axis = -p_.axis;
 }
 
-MagicFormulaTyre::Kinematics MagicFormulaTyre::kinematics(const Model& model,
-                                                          const Data& data) const {
+SlipRelaxationTyre::Kinematics SlipRelaxationTyre::kinematics(const Model& model,
+                                                              const Data& data) const {
   const auto& c = p_.contact;
   const core::Point& P = model.points[c.centre_point];
   const int b = P.body;
@@ -184,20 +184,20 @@ MagicFormulaTyre::Kinematics MagicFormulaTyre::kinematics(const Model& model,
   return k;
 }
 
-double MagicFormulaTyre::sigma(double fz) const {
+double SlipRelaxationTyre::sigma(double fz) const {
   if (p_.relaxation_length > 0) return p_.relaxation_length;
   // The model's relaxation length at the current load, with the load floored so that an
   // unloaded (lifted) tyre keeps a finite, positive relaxation length.
   return std::max(p_.model->relaxation_length_x(std::max(fz, 500.0)), 1e-3);
 }
 
-double MagicFormulaTyre::low_speed_weight(double vx) const {
+double SlipRelaxationTyre::low_speed_weight(double vx) const {
   const double a = std::fabs(vx) / p_.low_speed;
   return a < 1.0 ? 0.5 * (1.0 + std::cos(std::numbers::pi * a)) : 0.0;
 }
 
-void MagicFormulaTyre::evaluate(const Model& model, Data& data, const double* x,
-                                const Eigen::VectorXd& u, double* xdot, double* values) const {
+void SlipRelaxationTyre::evaluate(const Model& model, Data& data, const double* x,
+                                  const Eigen::VectorXd& u, double* xdot, double* values) const {
   const auto& c = p_.contact;
   const Kinematics k = kinematics(model, data);
   const double road = c.road_input >= 0 ? u[c.road_input] : 0.0;
@@ -218,8 +218,8 @@ void MagicFormulaTyre::evaluate(const Model& model, Data& data, const double* x,
   values[6] = d;
 }
 
-void MagicFormulaTyre::add_jacobian(const Model& model, const Data& data, const double* x,
-                                    const Eigen::VectorXd& u, core::JacobianView& jac) const {
+void SlipRelaxationTyre::add_jacobian(const Model& model, const Data& data, const double* x,
+                                      const Eigen::VectorXd& u, core::JacobianView& jac) const {
   // Rows: a = h^T J_contact (slip speed -a v), b = h^T J_centre (vx = b v), g = up^T J_centre.
   // Q = a^T Fx + g^T Fz. Kept: dFx/dkappa_eff (C1), dFx/dFz (C2), the vertical law's slopes and
   // the relaxation equation's dependence on v and kappa; dropped: lever-arm and heading terms.
@@ -264,8 +264,8 @@ void MagicFormulaTyre::add_jacobian(const Model& model, const Data& data, const 
   jac.J(xo, xo) += std::fabs(k.vx) / sg;
 }
 
-double MagicFormulaTyre::potential_energy(const Model& model, const Data& data,
-                                          const double*) const {
+double SlipRelaxationTyre::potential_energy(const Model& model, const Data& data,
+                                            const double*) const {
   const auto& c = p_.contact;
   const double s = c.up.dot(core::point_position(model, data, c.centre_point) - nominal_);
   const double road =

@@ -13,10 +13,6 @@
      Their reaction goes to the body (inboard brakes, all driving) or to the arm (outboard
      brakes), per wheel: parameter outboard1/outboard2 = 0 (body) or 1 (arm). Each wheel has
      two moment elements driven by the same input, with gains 1-outboard_i and outboard_i.
-     Wheel torque elements torque1, torque2 (vsim:wheel_torque) take ISO-signed inputs instead:
-     drive1, drive2 (positive drives forward, reaction on the body) and brake1, brake2 (brake
-     magnitudes that oppose the wheel's spin and fade to zero at rest; reaction on the body,
-     or on the arm for outboard_i = 1). T_listing = -torque_i.
      No gravity (as all the listings). -->
 <robot name="trailing_arm" xmlns:vsim="https://github.com/vsim/vsim">
   <vsim:description>Half-car trailing-arm model with rolling wheels (thesis Ch. 3, Ch. 9, App. B.3, G.1)</vsim:description>
@@ -78,40 +74,6 @@
     <vsim:set name="B_x" value="-0.5052"/><vsim:set name="B_z" value="-0.2590"/>
   </vsim:parameter_set>
 
-  <!-- Anti-squat / anti-dive designs (spec analysis.md section 3, Ex. 3.2 and Ch. 3.5), computed by
-       hand from (3.4), (3.6), (3.8), (3.10), (3.11) with ms 1600, m_i 100, I_i 1, r 0.15, h 0.5,
-       L 2.6: Mx = 1800, My = 324.359, p = 0.674897 (T1/T2 = 2), q = 0.4 (F1/F2 = 4/6).
-       ISO A = (C1_x - y1,0, x1,0 - h), B = (C2_x + y2,0, x2,0 - h). The anti-squat design is the
-       Ch. 9 default geometry and the l = 0.8 anti-dive design the Ch. 3.5 passivity geometry. -->
-  <vsim:parameter_set name="fig3_5_anti_squat" doc="Fig. 3.5 design (1): anti-squat, x1,0 = x2,0 = 0.35 (= the Ch. 9 geometry)">
-    <vsim:set name="A_x" value="0.6126"/><vsim:set name="A_z" value="-0.15"/>
-    <vsim:set name="B_x" value="-1.0008"/><vsim:set name="B_z" value="-0.15"/>
-  </vsim:parameter_set>
-  <vsim:parameter_set name="fig3_5_anti_dive" doc="Fig. 3.5 design (2): anti-dive with outboard brakes, x1,0 = x2,0 = 0.35">
-    <vsim:set name="A_x" value="0.5642"/><vsim:set name="A_z" value="-0.15"/>
-    <vsim:set name="B_x" value="-0.1757"/><vsim:set name="B_z" value="-0.15"/>
-  </vsim:parameter_set>
-  <vsim:parameter_set name="fig3_5_combined" doc="Fig. 3.5 design (3): anti-squat and outboard anti-dive together (B below ground: physically absurd, as the thesis says)">
-    <vsim:set name="A_x" value="0.5035"/><vsim:set name="A_z" value="-0.1183"/>
-    <vsim:set name="B_x" value="-1.8099"/><vsim:set name="B_z" value="-0.6909"/>
-  </vsim:parameter_set>
-  <vsim:parameter_set name="fig3_7_anti_squat_04" doc="Fig. 3.7 design (1): anti-squat, arms l4 = l5 = 0.4 (phi4 73.78 deg, phi5 56.24 deg)">
-    <vsim:set name="A_x" value="0.9159"/><vsim:set name="A_z" value="-0.2383"/>
-    <vsim:set name="B_x" value="-0.9675"/><vsim:set name="B_z" value="-0.1277"/>
-  </vsim:parameter_set>
-  <vsim:parameter_set name="fig3_7_anti_dive_04" doc="Fig. 3.7 design (2): outboard anti-dive, l4 = l5 = 0.4 (phi4 86.57 deg, phi5 95.80 deg)">
-    <vsim:set name="A_x" value="0.9007"/><vsim:set name="A_z" value="-0.3261"/>
-    <vsim:set name="B_x" value="-0.9020"/><vsim:set name="B_z" value="-0.3904"/>
-  </vsim:parameter_set>
-  <vsim:parameter_set name="fig3_7_anti_dive_06" doc="Fig. 3.7 design (3): outboard anti-dive, l4 = l5 = 0.6 (phi4 78.23 deg, phi5 87.49 deg)">
-    <vsim:set name="A_x" value="0.7126"/><vsim:set name="A_z" value="-0.2276"/>
-    <vsim:set name="B_x" value="-0.7006"/><vsim:set name="B_z" value="-0.3237"/>
-  </vsim:parameter_set>
-  <vsim:parameter_set name="fig3_7_anti_dive_08" doc="Fig. 3.7 design (4): outboard anti-dive, l4 = l5 = 0.8 (phi4 74.20 deg, phi5 83.47 deg; = the Ch. 3.5 passivity geometry)">
-    <vsim:set name="A_x" value="0.5302"/><vsim:set name="A_z" value="-0.1322"/>
-    <vsim:set name="B_x" value="-0.5052"/><vsim:set name="B_z" value="-0.2590"/>
-  </vsim:parameter_set>
-
   <link name="world"/>
   <link name="body">
     <inertial><mass value="${ms}"/>
@@ -162,10 +124,6 @@
   <vsim:input name="Ts" unit="N*m" doc="pitch moment on the body, nose up positive (listing TT3)"/>
   <vsim:input name="T1" unit="N*m" doc="front wheel torque, listing sign (negative drives forward)"/>
   <vsim:input name="T2" unit="N*m" doc="rear wheel torque, listing sign (negative drives forward)"/>
-  <vsim:input name="drive1" unit="N*m" doc="front drive torque, positive forward (reaction on the body)"/>
-  <vsim:input name="drive2" unit="N*m" doc="rear drive torque, positive forward (reaction on the body)"/>
-  <vsim:input name="brake1" unit="N*m" doc="front brake torque magnitude (opposes the spin; reaction per outboard1)"/>
-  <vsim:input name="brake2" unit="N*m" doc="rear brake torque magnitude (opposes the spin; reaction per outboard2)"/>
   <vsim:input name="zr1" unit="m" doc="virtual road height under the front wheel"/>
   <vsim:input name="zr2" unit="m" doc="virtual road height under the rear wheel"/>
   <vsim:input name="u1" unit="m" doc="front strut actuator command (extension)"/>
@@ -185,10 +143,6 @@
   <vsim:moment name="T1_outboard" link="fwheel" reaction_link="lead" axis="0 -1 0" input="T1" gain="${outboard1}"/>
   <vsim:moment name="T2_inboard" link="rwheel" reaction_link="body" axis="0 -1 0" input="T2" gain="${1-outboard2}"/>
   <vsim:moment name="T2_outboard" link="rwheel" reaction_link="tail" axis="0 -1 0" input="T2" gain="${outboard2}"/>
-  <vsim:wheel_torque name="torque1" wheel="fwheel" reaction="body" brake_reaction="lead" outboard="${outboard1}"
-                     drive="drive1" brake="brake1"/>
-  <vsim:wheel_torque name="torque2" wheel="rwheel" reaction="body" brake_reaction="tail" outboard="${outboard2}"
-                     drive="drive2" brake="brake2"/>
 
   <vsim:output name="zs" type="joint_position" joint="body.t2" unit="m"/>
   <vsim:output name="phi3" type="joint_position" joint="body.r" unit="rad"/>
@@ -209,6 +163,4 @@
   <vsim:output name="x_ddot" type="joint_acceleration" joint="body.t1" unit="m/s^2"/>
   <vsim:output name="T1" type="input" input="T1" unit="N*m"/>
   <vsim:output name="T2" type="input" input="T2" unit="N*m"/>
-  <vsim:output name="torque1" type="element" element="torque1" quantity="torque" unit="N*m"/>
-  <vsim:output name="torque2" type="element" element="torque2" quantity="torque" unit="N*m"/>
 </robot>

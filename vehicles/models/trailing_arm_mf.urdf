@@ -17,10 +17,8 @@
      at C1, C2 about -Y (forward rolling is a negative spin, as in the listing).
      Tyres: the "virtual road" of Ex. 3.1 - rolling without slip (vsim:rolling) plus a vertical
      spring kt_i at the wheel centre to the road height zr_i.
-     Wheel torques T1, T2 act about -Y on the wheels (listing sign: negative drives forward).
-     Their reaction goes to the body (inboard brakes, all driving) or to the arm (outboard
-     brakes), per wheel: parameter outboard1/outboard2 = 0 (body) or 1 (arm). Each wheel has
-     two moment elements driven by the same input, with gains 1-outboard_i and outboard_i.
+     Wheel torques: parameter outboard1/outboard2 = 0 puts the brake reaction on the body
+     (inboard), 1 on the arm (outboard); drive reactions are always on the body.
      Wheel torque elements torque1, torque2 (vsim:wheel_torque) take ISO-signed inputs instead:
      drive1, drive2 (positive drives forward, reaction on the body) and brake1, brake2 (brake
      magnitudes that oppose the wheel's spin and fade to zero at rest; reaction on the body,
@@ -170,8 +168,6 @@
 
   <vsim:input name="Fs" unit="N" doc="vertical load at Q, up positive (the listing's FFs is down positive)"/>
   <vsim:input name="Ts" unit="N*m" doc="pitch moment on the body, nose up positive (listing TT3)"/>
-  <vsim:input name="T1" unit="N*m" doc="front wheel torque, listing sign (negative drives forward)"/>
-  <vsim:input name="T2" unit="N*m" doc="rear wheel torque, listing sign (negative drives forward)"/>
   <vsim:input name="drive1" unit="N*m" doc="front drive torque, positive forward (reaction on the body)"/>
   <vsim:input name="drive2" unit="N*m" doc="rear drive torque, positive forward (reaction on the body)"/>
   <vsim:input name="brake1" unit="N*m" doc="front brake torque magnitude (opposes the spin; reaction per outboard1)"/>
@@ -192,10 +188,6 @@
              kt="${kt2}" road="zr2" preload="auto" low_speed="${low_speed}"/>
   <vsim:line_force name="load" point="Q" direction="0 0 1" input="Fs"/>
   <vsim:moment name="pitch_load" link="body" axis="0 -1 0" input="Ts"/>
-  <vsim:moment name="T1_inboard" link="fwheel" reaction_link="body" axis="0 -1 0" input="T1" gain="${1-outboard1}"/>
-  <vsim:moment name="T1_outboard" link="fwheel" reaction_link="lead" axis="0 -1 0" input="T1" gain="${outboard1}"/>
-  <vsim:moment name="T2_inboard" link="rwheel" reaction_link="body" axis="0 -1 0" input="T2" gain="${1-outboard2}"/>
-  <vsim:moment name="T2_outboard" link="rwheel" reaction_link="tail" axis="0 -1 0" input="T2" gain="${outboard2}"/>
   <vsim:wheel_torque name="torque1" wheel="fwheel" reaction="body" brake_reaction="lead" outboard="${outboard1}"
                      drive="drive1" brake="brake1"/>
   <vsim:wheel_torque name="torque2" wheel="rwheel" reaction="body" brake_reaction="tail" outboard="${outboard2}"
@@ -222,8 +214,6 @@
   <vsim:output name="zs_ddot" type="joint_acceleration" joint="body.t2" unit="m/s^2"/>
   <vsim:output name="phi3_ddot" type="joint_acceleration" joint="body.r" unit="rad/s^2"/>
   <vsim:output name="x_ddot" type="joint_acceleration" joint="body.t1" unit="m/s^2"/>
-  <vsim:output name="T1" type="input" input="T1" unit="N*m"/>
-  <vsim:output name="T2" type="input" input="T2" unit="N*m"/>
   <vsim:output name="torque1" type="element" element="torque1" quantity="torque" unit="N*m"/>
   <vsim:output name="torque2" type="element" element="torque2" quantity="torque" unit="N*m"/>
 </robot>

@@ -990,7 +990,7 @@ class Builder {
       m.position_constraints.push_back(pc);
       no_slip(name + ".no_slip");
     } else {
-      tyres::MagicFormulaTyre::Params p;
+      tyres::SlipRelaxationTyre::Params p;
       p.contact = cg;
       p.law = law;
       p.law.preload = read_preload(r);
@@ -999,7 +999,7 @@ class Builder {
       p.forward = forward;
       p.relaxation_length = r.has("relaxation_length") ? r.positive("relaxation_length") : 0.0;
       p.low_speed = r.positive("low_speed", 1.0);
-      add_element(r, std::make_unique<tyres::MagicFormulaTyre>(name, p));
+      add_element(r, std::make_unique<tyres::SlipRelaxationTyre>(name, p));
     }
   }
 

@@ -1,6 +1,6 @@
 // Tyre and wheel force elements that plug into core (docs/tyres.md, "Tyre elements"):
 //   VerticalContact   - wheel radius, road height, linear (damped) vertical stiffness, lift-off;
-//   MagicFormulaTyre  - VerticalContact plus the longitudinal force of a TyreModel at the
+//   SlipRelaxationTyre - VerticalContact plus the longitudinal force of a TyreModel at the
 //                       contact patch, with first-order slip relaxation (one state);
 //   WheelTorque       - drive and brake torque between a wheel and a reaction body, gated by
 //                       tables of the wheel's spin and forward speed (thesis tables TB, FB, dz).
@@ -76,7 +76,8 @@ class VerticalContact final : public core::ForceElement {
   Vec3 nominal_ = Vec3::Zero();
 };
 
-/// Magic Formula tyre (tyres.md T5, with slip relaxation instead of the thesis's FB gate).
+/// Magic Formula tyre element (tyres.md T5, with slip relaxation instead of the thesis's FB gate):
+/// the force element that applies a TyreModel (mf1987 or a .tir characteristic).
 /// With rolling axis a (unit, wheel body frame; forward rolling is a positive spin about a),
 /// heading h = unit(a x up), contact point c = centre - radius up:
 ///   vx    = h . v_centre                        (forward speed of the wheel centre)
@@ -90,7 +91,7 @@ class VerticalContact final : public core::ForceElement {
 /// longitudinal spring C/sigma and the low-speed term a damper C/v_low in parallel (C the slip
 /// stiffness), so braking to rest ends at rest without oscillation and nothing divides by vx.
 /// Fx acts along h at c, Fz along up at c, on the wheel; the reaction goes to ground.
-class MagicFormulaTyre final : public core::ForceElement {
+class SlipRelaxationTyre final : public core::ForceElement {
  public:
   struct Params {
     ContactGeometry contact;
@@ -103,7 +104,7 @@ class MagicFormulaTyre final : public core::ForceElement {
     double relaxation_length = 0.0;  ///< sigma (m); 0: the model's at the current load
     double low_speed = 1.0;          ///< v_low (m/s), > 0
   };
-  MagicFormulaTyre(std::string name, Params p);
+  SlipRelaxationTyre(std::string name, Params p);
   std::string_view type() const override { return "magic_formula_tyre"; }
   int num_states() const override { return 1; }
   std::vector<std::string> state_names() const override { return {name() + ".kappa"}; }
