@@ -119,6 +119,17 @@ TEST(VerticalContact, ForceIsPreloadPlusStiffnessTimesDeflectionAndLiftsOff) {
   }
 }
 
+TEST(VerticalContact, WithoutLiftOffTheLinearSpringMayPull) {
+  // lift_off="false": the thesis's linear tyre of the gravity-free models (T1, T3).
+  Cart r(cart(R"(type="rolling" radius="0.3" kt="2e5" ct="3000" road="zr" lift_off="false")", false));
+  core::MultibodyDae dae(r.m);
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(r.m.ny()), u = Eigen::VectorXd::Zero(3);
+  y[r.dof("z")] = 0.01;
+  y[r.m.nv() + r.dof("z")] = 0.1;
+  dae.evaluate(y.data(), u);
+  EXPECT_NEAR(r.quantity(dae, "tyre", "Fz"), -2000.0 - 300.0, 1e-9);
+}
+
 TEST(VerticalContact, BouncingWheelLeavesTheRoadAndComesBackWithoutPulling) {
   // Dropped from 5 cm above the road without gravity preload: the force is never negative and
   // is zero exactly while the centre is above its free height.

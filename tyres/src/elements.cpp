@@ -62,12 +62,14 @@ void add_angular_row(const Model& model, const Data& data, int body, const Vec3&
 // ---------------------------------------------------------------------------------------------
 double VerticalLaw::force(double d, double d_rate) const {
   const double spring = preload + stiffness * d;
+  if (!lift_off) return spring + damping * d_rate;
   if (spring <= 0.0) return 0.0;  // the tyre is off the road: no force, also not from the damper
   return std::max(0.0, spring + damping * d_rate);
 }
 
 std::pair<double, double> VerticalLaw::slopes(double d, double d_rate) const {
   const double spring = preload + stiffness * d;
+  if (!lift_off) return {stiffness, damping};
   if (spring <= 0.0 || spring + damping * d_rate <= 0.0) return {0.0, 0.0};
   return {stiffness, damping};
 }

@@ -2,7 +2,9 @@
 <!-- Trailing-arm half car with rolling-disc tyres on the compliant virtual road (thesis Ex. 3.1,
      G.1; spec M7.1, tyres.md T3) as vsim:tyre type="rolling", and wheel torque elements with
      drive and brake inputs (Figs. 3.2, 9.2(c)). trailing_arm.urdf is the same vehicle with the
-     listing's torque inputs T1, T2 (used for linearisation and passivity).
+     listing's torque inputs T1, T2 (used for linearisation and passivity). As in the listings
+     there is no gravity, so the tyre springs have no preload and may pull (lift_off="false"):
+     a contact that lifts off would let the weightless car fly.
      Half-car trailing-arm model of the thesis, Ch. 3 / App. B.3 / Ch. 9 / App. G.1 (spec M7).
      Pitch plane. ISO 8855 axes: X forward, Y left, Z up; the AutoSim listing (x down, y forward,
      z right) maps as X = y, Y = -z, Z = -x (docs/conventions.md). All geometry points are
@@ -175,8 +177,10 @@
               actuator="u1" wn="${wn}" delta="${delta}"/>
   <vsim:strut name="strut2" point1="H" point2="E" stiffness="${k2}" damping="${c2}"
               actuator="u2" wn="${wn}" delta="${delta}"/>
-  <vsim:tyre name="tyre1" type="rolling" wheel="fwheel" centre="C1" radius="${r1}" kt="${kt1}" road="zr1"/>
-  <vsim:tyre name="tyre2" type="rolling" wheel="rwheel" centre="C2" radius="${r2}" kt="${kt2}" road="zr2"/>
+  <vsim:tyre name="tyre1" type="rolling" wheel="fwheel" centre="C1" radius="${r1}" kt="${kt1}" road="zr1"
+             lift_off="false"/>
+  <vsim:tyre name="tyre2" type="rolling" wheel="rwheel" centre="C2" radius="${r2}" kt="${kt2}" road="zr2"
+             lift_off="false"/>
   <vsim:line_force name="load" point="Q" direction="0 0 1" input="Fs"/>
   <vsim:moment name="pitch_load" link="body" axis="0 -1 0" input="Ts"/>
   <vsim:wheel_torque name="torque1" wheel="fwheel" reaction="body" brake_reaction="lead" outboard="${outboard1}"

@@ -899,12 +899,12 @@ class Builder {
     const std::string type = r.str("type");
     if (type == "rolling")
       r.allow({"name", "wheel", "centre", "type", "radius", "kt", "ct", "road", "preload", "up",
-               "forward", "dependent"});
+               "forward", "dependent", "lift_off"});
     else if (type == "rigid")
       r.allow({"name", "wheel", "centre", "type", "radius", "up", "forward", "dependent"});
     else if (type == "magic_formula")
       r.allow({"name", "wheel", "centre", "type", "model", "radius", "kt", "ct", "road", "preload",
-               "up", "forward", "relaxation_length", "low_speed"});
+               "up", "forward", "relaxation_length", "low_speed", "lift_off"});
     else
       r.fail_attr("type", "rolling (rigid disc rolling without slip on a compliant virtual "
                           "road), rigid (rigid wheel, no slip) or magic_formula");
@@ -945,6 +945,7 @@ class Builder {
       cg.road_input = input_ref(r, "road");
       law.stiffness = r.positive("kt");
       law.damping = r.nonnegative("ct", 0.0);
+      law.lift_off = r.boolean("lift_off", true);
     }
 
     // No slip (T2): the contact point r below the centre has no velocity along forward.

@@ -41,6 +41,8 @@ struct VerticalLaw {
   double stiffness = 0.0;  ///< kt (N/m), >= 0
   double damping = 0.0;    ///< ct (N s/m), >= 0
   double preload = 0.0;    ///< Fz at zero deflection (N), >= 0 for a physical tyre
+  /// false: the linear spring of the thesis's gravity-free models (T1, T3), which may pull.
+  bool lift_off = true;
 
   /// Fz for deflection d and its rate (both along up).
   double force(double d, double d_rate) const;
