@@ -121,7 +121,8 @@ TEST(VerticalContact, ForceIsPreloadPlusStiffnessTimesDeflectionAndLiftsOff) {
 
 TEST(VerticalContact, WithoutLiftOffTheLinearSpringMayPull) {
   // lift_off="false": the thesis's linear tyre of the gravity-free models (T1, T3).
-  Cart r(cart(R"(type="rolling" radius="0.3" kt="2e5" ct="3000" road="zr" lift_off="false")", false));
+  Cart r(
+      cart(R"(type="rolling" radius="0.3" kt="2e5" ct="3000" road="zr" lift_off="false")", false));
   core::MultibodyDae dae(r.m);
   Eigen::VectorXd y = Eigen::VectorXd::Zero(r.m.ny()), u = Eigen::VectorXd::Zero(3);
   y[r.dof("z")] = 0.01;

@@ -906,13 +906,15 @@ class Builder {
       r.allow({"name", "wheel", "centre", "type", "model", "radius", "kt", "ct", "road", "preload",
                "up", "forward", "relaxation_length", "low_speed", "lift_off"});
     else
-      r.fail_attr("type", "rolling (rigid disc rolling without slip on a compliant virtual "
-                          "road), rigid (rigid wheel, no slip) or magic_formula");
+      r.fail_attr("type",
+                  "rolling (rigid disc rolling without slip on a compliant virtual "
+                  "road), rigid (rigid wheel, no slip) or magic_formula");
     auto& m = *vehicle_.model;
     const int wheel = wheel_link(r, "wheel");
     const Vec3 up = r.unit_vector("up", Vec3::UnitZ());
     const Vec3 forward = r.unit_vector("forward", Vec3::UnitX());
-    if (std::fabs(forward.dot(up)) > 1e-9) r.fail_attr("forward", "a direction perpendicular to 'up'");
+    if (std::fabs(forward.dot(up)) > 1e-9)
+      r.fail_attr("forward", "a direction perpendicular to 'up'");
     const std::string name = type == "magic_formula" ? element_name(r) : r.str("name");
     const int centre = wheel_centre(r, wheel, name);
 
@@ -931,7 +933,8 @@ class Builder {
       }
     }
     double radius = 0.0;
-    if (r.has("radius")) radius = r.positive("radius");
+    if (r.has("radius"))
+      radius = r.positive("radius");
     else if (characteristic && characteristic->unloaded_radius() > 0)
       radius = characteristic->unloaded_radius();
     else
@@ -950,7 +953,8 @@ class Builder {
 
     // No slip (T2): the contact point r below the centre has no velocity along forward.
     auto no_slip = [&](const std::string& cname) {
-      if (!element_names_.insert(cname).second) r.fail("an element named '" + cname + "' already exists");
+      if (!element_names_.insert(cname).second)
+        r.fail("an element named '" + cname + "' already exists");
       constraint_line_[cname] = {r.line(), r.tag()};
       core::SpeedConstraint c;
       c.name = cname;
@@ -970,13 +974,15 @@ class Builder {
 
     if (type == "rolling") {
       // Element and constraint under the tyre's name: the constraint as NAME.no_slip.
-      if (!element_names_.insert(name).second) r.fail("an element named '" + name + "' already exists");
+      if (!element_names_.insert(name).second)
+        r.fail("an element named '" + name + "' already exists");
       tyres::VerticalContact::Params p{cg, law};
       p.law.preload = read_preload(r);
       add_element(r, std::make_unique<tyres::VerticalContact>(name, p));
       no_slip(name + ".no_slip");
     } else if (type == "rigid") {
-      if (!element_names_.insert(name).second) r.fail("an element named '" + name + "' already exists");
+      if (!element_names_.insert(name).second)
+        r.fail("an element named '" + name + "' already exists");
       // Rigid wheel (T4): the centre keeps its nominal height above the flat road.
       // A ground point; the constraint holds up.(centre - ground) at its nominal value.
       if (m.find_point(name + ".ground") >= 0) r.fail("point '" + name + ".ground' already exists");
@@ -1007,9 +1013,8 @@ class Builder {
   void read_wheel_torque(const XMLElement* e) {
     Reader r(file_, e);
     r.allow({"name", "wheel", "reaction", "brake_reaction", "outboard", "drive", "drive_gain",
-             "brake", "brake_gain",
-             "brake_stick_angle", "drive_spin_gate", "drive_speed_gate", "brake_spin_gate",
-             "brake_speed_gate", "forward", "up"});
+             "brake", "brake_gain", "brake_stick_angle", "drive_spin_gate", "drive_speed_gate",
+             "brake_spin_gate", "brake_speed_gate", "forward", "up"});
     tyres::WheelTorque::Params p;
     const std::string name = element_name(r);
     p.wheel_body = wheel_link(r, "wheel");
@@ -1021,14 +1026,17 @@ class Builder {
         r.fail_attr("brake_reaction", "a link other than 'wheel'");
       p.outboard = r.number("outboard", 1.0);
       if (!(p.outboard >= 0 && p.outboard <= 1))
-        r.fail_attr("outboard", "a number from 0 (brake reaction on 'reaction') to 1 (on 'brake_reaction')");
+        r.fail_attr("outboard",
+                    "a number from 0 (brake reaction on 'reaction') to 1 (on 'brake_reaction')");
     } else if (r.has("outboard")) {
-      r.fail("'outboard' needs 'brake_reaction' (the link that takes the outboard brake's reaction)");
+      r.fail(
+          "'outboard' needs 'brake_reaction' (the link that takes the outboard brake's reaction)");
     }
     p.axis = vehicle_.model->bodies[static_cast<std::size_t>(p.wheel_body)].axis;
     p.up = r.unit_vector("up", Vec3::UnitZ());
     p.forward = r.unit_vector("forward", Vec3::UnitX());
-    if (std::fabs(p.forward.dot(p.up)) > 1e-9) r.fail_attr("forward", "a direction perpendicular to 'up'");
+    if (std::fabs(p.forward.dot(p.up)) > 1e-9)
+      r.fail_attr("forward", "a direction perpendicular to 'up'");
     p.drive_input = input_ref(r, "drive");
     p.brake_input = input_ref(r, "brake");
     if (p.drive_input < 0 && p.brake_input < 0)
@@ -1040,10 +1048,14 @@ class Builder {
     p.drive_gain = r.number("drive_gain", 1.0);
     p.brake_gain = r.number("brake_gain", 1.0);
     p.brake_stick_angle = r.positive("brake_stick_angle", 1e-3);
-    if ((p.has_drive_spin = r.has("drive_spin_gate"))) p.drive_spin_gate = gate_table(r, "drive_spin_gate");
-    if ((p.has_drive_speed = r.has("drive_speed_gate"))) p.drive_speed_gate = gate_table(r, "drive_speed_gate");
-    if ((p.has_brake_spin = r.has("brake_spin_gate"))) p.brake_spin_gate = gate_table(r, "brake_spin_gate");
-    if ((p.has_brake_speed = r.has("brake_speed_gate"))) p.brake_speed_gate = gate_table(r, "brake_speed_gate");
+    if ((p.has_drive_spin = r.has("drive_spin_gate")))
+      p.drive_spin_gate = gate_table(r, "drive_spin_gate");
+    if ((p.has_drive_speed = r.has("drive_speed_gate")))
+      p.drive_speed_gate = gate_table(r, "drive_speed_gate");
+    if ((p.has_brake_spin = r.has("brake_spin_gate")))
+      p.brake_spin_gate = gate_table(r, "brake_spin_gate");
+    if ((p.has_brake_speed = r.has("brake_speed_gate")))
+      p.brake_speed_gate = gate_table(r, "brake_speed_gate");
     add_element(r, std::make_unique<tyres::WheelTorque>(name, p));
   }
 

@@ -1,0 +1,75 @@
+// The shipped acceleration and braking scenarios (scenarios/files/*fig*.yaml): each runs, ends
+// at rest, and pitches with the sign and size scenarios.md describes, checked against hand
+// estimates (docs/tyres.md, "Shipped acceleration and braking runs").
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "vsim/scenarios/scenario.hpp"
+
+namespace {
+
+using namespace vsim;
+
+std::map<std::string, scenarios::SignalSummary> run(const std::string& file,
+                                                    const std::string& params = "") {
+  const auto sc =
+      scenarios::load_scenario(std::string(VSIM_SOURCE_DIR) + "/scenarios/files/" + file);
+  scenarios::RunOptions o;
+  o.out_dir = std::filesystem::temp_directory_path() /
+              ("vsim_tyre_scenario_" + std::to_string(::getpid()) + "_" + sc.name);
+  o.quiet = true;
+  o.parameter_set = params;
+  const auto r = scenarios::run_scenario(sc, o);
+  std::filesystem::remove_all(o.out_dir);
+  std::map<std::string, scenarios::SignalSummary> out;
+  for (const auto& s : r.signals) out[s.name] = s;
+  return out;
+}
+
+TEST(ShippedScenarios, FullCarFig77SquatsThenDivesAndStops) {
+  const auto s = run("full_car_fig7_7.yaml");
+  // Load transfer by hand: pitch = F h / K, K = 2 (kf ks/(kf + kt))(Lf^2 + Lr^2) = 116.5 kN m/rad,
+  // F = 2 x 3.29 kN (drive, saturating front slip), 2 x 2.74 + 2 x 1.81 kN (braking), h = 1 m.
+  EXPECT_NEAR(s.at("ztheta").min, -6582.0 / 116481.0, 0.01);  // nose up (squat)
+  EXPECT_NEAR(s.at("ztheta").max, 9112.0 / 116481.0, 0.01);   // nose down (dive)
+  EXPECT_GT(s.at("ztheta").t_max, 9.0);
+  EXPECT_LT(std::fabs(s.at("v_forward").final), 1e-3);  // stopped
+  // Speed at 6 s: 2 x 1000 N m / 0.3 m over 1600 + 200 kg + 4 I/r^2, 5 s at full torque plus
+  // the 1 s ramp (half), less the slip: about 19.9 m/s.
+  EXPECT_NEAR(s.at("v_forward").max, 2000.0 / 0.3 / (1800.0 + 4.0 / 0.09) * 5.5, 0.3);
+}
+
+TEST(ShippedScenarios, TrailingArmFig35EachDesignIsPerfectInItsPhase) {
+  // Rigid wheels. The anti-dive design (main run) pitches only while driving, the anti-squat
+  // design (compare run, --params) only while braking.
+  const auto dive = run("trailing_arm_fig3_5.yaml");
+  EXPECT_GT(dive.at("phi3").max, 0.01);
+  EXPECT_LT(dive.at("phi3").t_max, 3.0);  // its largest pitch is in the driving phase
+  const auto squat = run("trailing_arm_fig3_5.yaml", "fig3_5_anti_squat");
+  EXPECT_GT(squat.at("phi3").t_max, 3.0);  // pitches only once braking
+  EXPECT_LT(std::fabs(squat.at("v_forward").final), 1e-3);
+  EXPECT_NEAR(squat.at("v_forward").max, 15.0 + 2.0 * 1800.0 / 0.15 / (1800.0 + 2.0 / 0.0225),
+              0.01);
+}
+
+TEST(ShippedScenarios, TrailingArmRunsEndAtRestOnEveryTyre) {
+  for (const char* f : {"trailing_arm_fig3_2.yaml", "trailing_arm_fig3_2_mf.yaml",
+                        "trailing_arm_fig3_7.yaml", "trailing_arm_fig9_2.yaml",
+                        "trailing_arm_fig9_2_rigid.yaml", "trailing_arm_fig9_2_mf.yaml"}) {
+    const auto s = run(f);
+    EXPECT_LT(std::fabs(s.at("v_forward").final), 2e-3) << f;
+    EXPECT_GT(s.at("v_forward").max, 8.0) << f;
+  }
+  // Fig. 3.2 with virtual-road tyres: peak speed 3000 N m s / (0.15 m x 1888.9 kg) = 10.59 m/s;
+  // nose up under the drive, nose down under the brakes.
+  const auto s = run("trailing_arm_fig3_2.yaml");
+  EXPECT_NEAR(s.at("v_forward").max, 3000.0 / 0.15 / (1800.0 + 2.0 / 0.0225), 0.02);
+  EXPECT_GT(s.at("phi3").max, 0.01);
+  EXPECT_LT(s.at("phi3").min, -0.01);
+}
+
+}  // namespace
