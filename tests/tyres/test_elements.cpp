@@ -330,6 +330,46 @@ TEST(SlipRelaxationTyre, TirFileIsResolvedRelativeToTheModelFile) {
               1e-9);
 }
 
+TEST(SlipRelaxationTyre, LateralForceBalancesASideLoadAtTheRelaxedSlipAngle) {
+  // A cart that can also slide sideways, rolling at 10 m/s on a .tir tyre with lateral="true",
+  // pushed left by 500 N: it settles to a constant sideways drift with slip angle a = vy/vx
+  // and the characteristic's fy(Fz, 0, a) = -500 N (force balance), no sideways acceleration.
+  const std::string tir = std::string(VSIM_SOURCE_DIR) + "/tyres/data/example_205_60R15.tir";
+  std::string xml =
+      cart(R"(type="magic_formula" model=")" + tir +
+               R"(" radius="0.3" kt="2e5" road="zr" preload="4169.25" lateral="true")",
+           true,
+           R"(<vsim:point name="P" link="body" xyz="0 0 0"/>
+  <vsim:line_force name="side" point="P" direction="0 1 0" constant="500"/>)");
+  const std::string old = R"(<joint name="z" type="prismatic"><parent link="carx"/>)";
+  xml.replace(
+      xml.find(old), old.size(),
+      R"(<joint name="y" type="prismatic"><parent link="carx"/><child link="cary"/><axis xyz="0 1 0"/>
+    <limit lower="-1e6" upper="1e6" effort="1e9" velocity="1e3"/></joint>
+  <joint name="z" type="prismatic"><parent link="cary"/>)");
+  xml.replace(xml.find(R"(<link name="body">)"), 18, R"(<link name="cary"/><link name="body">)");
+  Cart r(xml);
+  core::SolverOptions o = tight();
+  core::Simulator sim(r.m, core::InputSchedule(3), o);
+  const auto tyre = tyres::make_tyre(tir);
+  Eigen::VectorXd y0 = Eigen::VectorXd::Zero(r.m.ny());
+  y0[r.m.nv() + r.dof("x")] = 10.0;
+  y0[r.m.nv() + r.dof("spin")] = 10.0 / 0.3;
+  sim.initialize(0.0, y0);
+  sim.advance_to(3.0);
+  sim.dae().evaluate(sim.y().data(), sim.inputs());
+  const double Fy = r.quantity(sim.dae(), "tyre", "Fy");
+  const double alpha = r.quantity(sim.dae(), "tyre", "slip_angle");
+  const double kappa = r.quantity(sim.dae(), "tyre", "slip");
+  const double Fz = r.quantity(sim.dae(), "tyre", "Fz");
+  const double vx = sim.y()[r.m.nv() + r.dof("x")], vy = sim.y()[r.m.nv() + r.dof("y")];
+  EXPECT_NEAR(Fy, -500.0, 0.5);
+  EXPECT_NEAR(alpha, vy / vx, 1e-4 * std::fabs(alpha) + 1e-9);
+  EXPECT_NEAR(tyre->forces({Fz, kappa, alpha, 0.0, vx}).fy, Fy, 1e-6);
+  EXPECT_GT(vy, 0.0);  // drifting left: the tyre pushes right
+  EXPECT_LT(std::fabs(sim.rates()[r.m.nv() + r.dof("y")]), 1e-3);
+}
+
 // --- the anti-squat regression of analysis.md 3.7 -------------------------------------------
 
 TEST(RigidWheels, PerfectAntiSquatKeepsThePitchAtZero) {

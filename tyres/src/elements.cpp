@@ -139,7 +139,12 @@ SlipRelaxationTyre::SlipRelaxationTyre(std::string name, Params p)
     : ForceElement(std::move(name)), p_(std::move(p)) {}
 
 std::vector<std::string> SlipRelaxationTyre::quantity_names() const {
-  return {"Fx", "Fz", "slip", "slip_speed", "vx", "spin", "deflection"};
+  return {"Fx", "Fz", "slip", "slip_speed", "vx", "spin", "deflection", "Fy", "slip_angle"};
+}
+
+std::vector<std::string> SlipRelaxationTyre::state_names() const {
+  if (p_.lateral) return {name() + ".kappa", name() + ".alpha"};
+  return {name() + ".kappa"};
 }
 
 void SlipRelaxationTyre::finalize(const Model& model) {
@@ -147,7 +152,7 @@ void SlipRelaxationTyre::finalize(const Model& model) {
   check_law(p_.law, name());
   if (!p_.model) throw Error("tyre '" + name() + "' has no tyre characteristic");
   if (!(p_.low_speed > 0)) throw Error("tyre '" + name() + "': low_speed must be positive");
-  if (!(p_.relaxation_length >= 0))
+  if (!(p_.relaxation_length >= 0) || !(p_.relaxation_length_y >= 0))
     throw Error("tyre '" + name() + "': the relaxation length must not be negative");
   nominal_ = core::nominal_point_position(model, p_.contact.centre_point);
   const int b = model.points[p_.contact.centre_point].body;
@@ -173,6 +178,7 @@ SlipRelaxationTyre::Kinematics SlipRelaxationTyre::kinematics(const Model& model
   Kinematics k;
   const Vec3 axle = data.pose[b].R * p_.axis;
   k.heading = axle.cross(c.up).normalized();
+  k.lateral = c.up.cross(k.heading);
   k.centre = core::body_point_position(data, b, P.position);
   k.contact = k.centre - c.radius * c.up;
   const Vec3 v_centre = core::body_point_velocity(data, b, P.position);
@@ -182,6 +188,7 @@ SlipRelaxationTyre::Kinematics SlipRelaxationTyre::kinematics(const Model& model
   k.s_rate = c.up.dot(v_centre);
   k.vx = k.heading.dot(v_centre);
   k.slip_speed = -k.heading.dot(v_contact);  // r omega - vx
+  k.lateral_speed = k.lateral.dot(v_contact);
   k.spin = axle.dot(w);
   return k;
 }
@@ -191,6 +198,11 @@ double SlipRelaxationTyre::sigma(double fz) const {
   // The model's relaxation length at the current load, with the load floored so that an
   // unloaded (lifted) tyre keeps a finite, positive relaxation length.
   return std::max(p_.model->relaxation_length_x(std::max(fz, 500.0)), 1e-3);
+}
+
+double SlipRelaxationTyre::sigma_y(double fz) const {
+  if (p_.relaxation_length_y > 0) return p_.relaxation_length_y;
+  return std::max(p_.model->relaxation_length_y(std::max(fz, 500.0)), 1e-3);
 }
 
 double SlipRelaxationTyre::low_speed_weight(double vx) const {
@@ -207,10 +219,19 @@ void SlipRelaxationTyre::evaluate(const Model& model, Data& data, const double* 
   const double Fz = p_.law.force(d, -k.s_rate);
   const double kappa = x[0];
   xdot[0] = (k.slip_speed - std::fabs(k.vx) * kappa) / sigma(Fz);
-  const double kappa_eff = kappa + low_speed_weight(k.vx) * k.slip_speed / p_.low_speed;
-  const double Fx = Fz > 0 ? p_.model->forces({Fz, kappa_eff, 0.0, 0.0, k.vx}).fx : 0.0;
+  const double wl = low_speed_weight(k.vx);
+  const double kappa_eff = kappa + wl * k.slip_speed / p_.low_speed;
+  double alpha = 0.0, alpha_eff = 0.0;
+  if (p_.lateral) {
+    alpha = x[1];
+    xdot[1] = (k.lateral_speed - std::fabs(k.vx) * alpha) / sigma_y(Fz);
+    alpha_eff = alpha + wl * k.lateral_speed / p_.low_speed;
+  }
+  TyreForces f;
+  if (Fz > 0) f = p_.model->forces({Fz, kappa_eff, alpha_eff, 0.0, k.vx});
+  const double Fx = f.fx, Fy = p_.lateral ? f.fy : 0.0;
   const int b = model.points[c.centre_point].body;
-  add_to_body(data, b, point_force(k.contact, Fx * k.heading + Fz * c.up));
+  add_to_body(data, b, point_force(k.contact, Fx * k.heading + Fy * k.lateral + Fz * c.up));
   values[0] = Fx;
   values[1] = Fz;
   values[2] = kappa;
@@ -218,6 +239,8 @@ void SlipRelaxationTyre::evaluate(const Model& model, Data& data, const double* 
   values[4] = k.vx;
   values[5] = k.spin;
   values[6] = d;
+  values[7] = Fy;
+  values[8] = alpha;
 }
 
 void SlipRelaxationTyre::add_jacobian(const Model& model, const Data& data, const double* x,
@@ -264,6 +287,22 @@ void SlipRelaxationTyre::add_jacobian(const Model& model, const Data& data, cons
   const double sgn = k.vx > 0 ? 1.0 : (k.vx < 0 ? -1.0 : 0.0);
   jac.J.block(xo, nv, 1, nv) += (a + sgn * kappa * bx) / sg;
   jac.J(xo, xo) += std::fabs(k.vx) / sg;
+  if (!p_.lateral) return;
+  // Lateral: Fy = F(alpha + w V_sy/v_low), V_sy = ay v; state alpha' = (ay v - |vx| alpha)/sigma_y.
+  const double alpha = x[1];
+  const Eigen::RowVectorXd ay = k.lateral.transpose() * Jc;
+  const double alpha_eff = alpha + w * k.lateral_speed / p_.low_speed;
+  double Cy = 0.0;
+  if (Fz > 0) {
+    const double e = 1e-6;
+    auto fy = [&](double al) { return p_.model->forces({Fz, kappa_eff, al, 0.0, k.vx}).fy; };
+    Cy = (fy(alpha_eff + e) - fy(alpha_eff - e)) / (2 * e);
+  }
+  Jqv.noalias() -= ay.transpose() * (Cy * w / p_.low_speed * ay);
+  jac.J.block(nv, xo + 1, nv, 1) -= Cy * ay.transpose();
+  const double sy = sigma_y(Fz);
+  jac.J.block(xo + 1, nv, 1, nv) -= (ay - sgn * alpha * bx) / sy;
+  jac.J(xo + 1, xo + 1) += std::fabs(k.vx) / sy;
 }
 
 double SlipRelaxationTyre::potential_energy(const Model& model, const Data& data,

@@ -904,7 +904,8 @@ class Builder {
       r.allow({"name", "wheel", "centre", "type", "radius", "up", "forward", "dependent"});
     else if (type == "magic_formula")
       r.allow({"name", "wheel", "centre", "type", "model", "radius", "kt", "ct", "road", "preload",
-               "up", "forward", "relaxation_length", "low_speed", "lift_off"});
+               "up", "forward", "relaxation_length", "low_speed", "lift_off", "lateral",
+               "relaxation_length_y"});
     else
       r.fail_attr("type",
                   "rolling (rigid disc rolling without slip on a compliant virtual "
@@ -1006,6 +1007,11 @@ class Builder {
       p.forward = forward;
       p.relaxation_length = r.has("relaxation_length") ? r.positive("relaxation_length") : 0.0;
       p.low_speed = r.positive("low_speed", 1.0);
+      p.lateral = r.boolean("lateral", false);
+      if (!p.lateral && r.has("relaxation_length_y"))
+        r.fail("'relaxation_length_y' needs lateral=\"true\"");
+      p.relaxation_length_y =
+          r.has("relaxation_length_y") ? r.positive("relaxation_length_y") : 0.0;
       add_element(r, std::make_unique<tyres::SlipRelaxationTyre>(name, p));
     }
   }

@@ -105,12 +105,18 @@ class SlipRelaxationTyre final : public core::ForceElement {
     Vec3 forward = Vec3::UnitX();
     double relaxation_length = 0.0;  ///< sigma (m); 0: the model's at the current load
     double low_speed = 1.0;          ///< v_low (m/s), > 0
+    /// Lateral force too: a second state, the relaxed slip angle a, with
+    /// sigma_y a' + |vx| a = V_sy (contact-point velocity along up x h, left), the same
+    /// low-speed term, and Fy = model.fy(Fz, k_eff, a_eff) along up x h.
+    bool lateral = false;
+    double relaxation_length_y = 0.0;  ///< sigma_y (m); 0: the model's at the current load
   };
   SlipRelaxationTyre(std::string name, Params p);
   std::string_view type() const override { return "magic_formula_tyre"; }
-  int num_states() const override { return 1; }
-  std::vector<std::string> state_names() const override { return {name() + ".kappa"}; }
-  /// Fx, Fz, slip (state k), slip_speed (-V_sx = r omega - vx), vx, spin, deflection.
+  int num_states() const override { return p_.lateral ? 2 : 1; }
+  std::vector<std::string> state_names() const override;
+  /// Fx, Fz, slip (state k), slip_speed (-V_sx = r omega - vx), vx, spin, deflection, Fy,
+  /// slip_angle (state a; 0 without lateral).
   std::vector<std::string> quantity_names() const override;
   void finalize(const core::Model& model) override;
   void evaluate(const core::Model& model, core::Data& data, const double* x,
@@ -127,9 +133,10 @@ class SlipRelaxationTyre final : public core::ForceElement {
 
   /// The kinematics one evaluation needs (also used by the tests).
   struct Kinematics {
-    Vec3 centre, contact, heading;
+    Vec3 centre, contact, heading, lateral;
     double s = 0.0, s_rate = 0.0;  ///< centre displacement and rate along up
     double vx = 0.0, slip_speed = 0.0, spin = 0.0;
+    double lateral_speed = 0.0;  ///< V_sy, contact-point velocity along `lateral` (left)
   };
   Kinematics kinematics(const core::Model& model, const core::Data& data) const;
 
@@ -137,6 +144,7 @@ class SlipRelaxationTyre final : public core::ForceElement {
   Params p_;
   Vec3 nominal_ = Vec3::Zero();
   double sigma(double fz) const;
+  double sigma_y(double fz) const;
   double low_speed_weight(double vx) const;
 };
 
