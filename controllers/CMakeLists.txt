@@ -1,7 +1,11 @@
-# Controller blocks and design tools. For now: the passivity test (thesis Ch. 2). Controller
-# blocks and plug-ins arrive with the controller issue; the Sharp actuator of the linear models
-# lives in core (vsim::core::Strut) because the models need it.
-add_library(vsim_controllers src/passivity.cpp)
+# Controller blocks and design tools: the passivity test (thesis Ch. 2), LTI systems and the
+# numerical design tools (Riccati, balanced truncation, H-infinity loop shaping, U2; SLICOT and
+# LAPACK), the anti-squat / anti-dive geometry (Ch. 3). Controller blocks and plug-ins arrive
+# with the controller issue; the Sharp actuator of the linear models lives in core
+# (vsim::core::Strut) because the models need it.
+find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
+find_package(LAPACK REQUIRED)
+add_library(vsim_controllers src/passivity.cpp src/lti.cpp src/design.cpp)
 add_library(vsim::controllers ALIAS vsim_controllers)
 target_include_directories(vsim_controllers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vsim_controllers PUBLIC vsim::core PRIVATE vsim_warnings)
+target_link_libraries(vsim_controllers PUBLIC vsim::core PRIVATE ${SLICOT_LIBRARY} LAPACK::LAPACK gfortran vsim_warnings)
