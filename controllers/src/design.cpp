@@ -100,7 +100,7 @@ double care_residual(const MatrixXd& A, const MatrixXd& G, const MatrixXd& Q, co
   return (A.transpose() * X + X * A - X * G * X + Q).norm();
 }
 
-StateSpace minimal_realisation(const StateSpace& g, double tol) {
+LtiSystem minimal_realisation(const LtiSystem& g, double tol) {
   g.check();
   const int n = g.order(), m = g.inputs(), p = g.outputs();
   if (n == 0) return g;
@@ -121,7 +121,7 @@ StateSpace minimal_realisation(const StateSpace& g, double tol) {
   return {a.topLeftCorner(nr, nr), b.topLeftCorner(nr, m), c.topLeftCorner(p, nr), g.D};
 }
 
-BalancedTruncation balanced_truncation(const StateSpace& g, int order) {
+BalancedTruncation balanced_truncation(const LtiSystem& g, int order) {
   g.check();
   const int n = g.order(), m = g.inputs(), p = g.outputs();
   BalancedTruncation r;
@@ -157,13 +157,13 @@ BalancedTruncation balanced_truncation(const StateSpace& g, int order) {
   return r;
 }
 
-double ncf_closed_loop_norm(const StateSpace& G, const StateSpace& K,
+double ncf_closed_loop_norm(const LtiSystem& G, const LtiSystem& K,
                             const std::vector<double>& omega) {
   const int n = G.order(), m = G.inputs(), p = G.outputs();
   // Plant with inputs [w1 (p), w2 (m), u (m)], outputs [y (p), u (m), y (p)]:
   // y = G (u + w2) + w1. Closing u = K y gives [y; u] = [I; K](I - G K)^-1 [I, G] [w1; w2].
-  StateSpace P{G.A, MatrixXd(n, p + 2 * m), MatrixXd(2 * p + m, n),
-               MatrixXd::Zero(2 * p + m, p + 2 * m)};
+  LtiSystem P{G.A, MatrixXd(n, p + 2 * m), MatrixXd(2 * p + m, n),
+              MatrixXd::Zero(2 * p + m, p + 2 * m)};
   P.B << MatrixXd::Zero(n, p), G.B, G.B;
   P.C << G.C, MatrixXd::Zero(m, n), G.C;
   P.D.block(0, 0, p, p).setIdentity();
@@ -173,13 +173,13 @@ double ncf_closed_loop_norm(const StateSpace& G, const StateSpace& K,
   P.D.block(p + m, 0, p, p).setIdentity();
   P.D.block(p + m, p, p, m) = G.D;
   P.D.block(p + m, p + m, p, m) = G.D;
-  const StateSpace cl = positive_feedback(P, K, p, m);
+  const LtiSystem cl = positive_feedback(P, K, p, m);
   if (!is_stable(cl))
     throw std::runtime_error("the loop-shaping controller does not stabilise the shaped plant");
   return peak_gain(cl, omega).value;
 }
 
-LoopShaping ncf_loop_shaping(const StateSpace& Gs, double factor) {
+LoopShaping ncf_loop_shaping(const LtiSystem& Gs, double factor) {
   Gs.check();
   if (!(factor >= 1.0)) throw std::invalid_argument("loop shaping: the gamma factor must be >= 1");
   const int n = Gs.order(), m = Gs.inputs(), p = Gs.outputs();
@@ -255,22 +255,22 @@ int select_finite(const double* alphar, const double* alphai, const double* beta
 
 }  // namespace
 
-StateSpace right_ratio(const StateSpace& T, const std::vector<int>& m_rows,
-                       const std::vector<int>& n_rows) {
+LtiSystem right_ratio(const LtiSystem& T, const std::vector<int>& m_rows,
+                      const std::vector<int>& n_rows) {
   T.check();
   const int n = T.order(), r = static_cast<int>(m_rows.size()), q = static_cast<int>(n_rows.size());
   if (r != T.inputs())
     throw std::runtime_error("the " + std::to_string(r) +
                              " M rows do not make a square block for the " +
                              std::to_string(T.inputs()) + " inputs");
-  const StateSpace M = subsystem(T, m_rows, [&] {
+  const LtiSystem M = subsystem(T, m_rows, [&] {
     std::vector<int> all(static_cast<std::size_t>(T.inputs()));
     for (int j = 0; j < T.inputs(); ++j) all[static_cast<std::size_t>(j)] = j;
     return all;
   }());
   std::vector<int> all_in(static_cast<std::size_t>(T.inputs()));
   for (int j = 0; j < T.inputs(); ++j) all_in[static_cast<std::size_t>(j)] = j;
-  const StateSpace N = subsystem(T, n_rows, all_in);
+  const LtiSystem N = subsystem(T, n_rows, all_in);
   // Inverse of M as a descriptor system in z = [x; w], input v = y_M, output y_N:
   //   [sI - A, -B; -C_M, -D_M] z = [0; -v],  y_N = [C_N, D_N] z.
   const int k = n + r;
@@ -324,7 +324,7 @@ StateSpace right_ratio(const StateSpace& T, const std::vector<int>& m_rows,
   const MatrixXd C1 = Ct.leftCols(nf), C2 = Ct.leftCols(nf) * Rx + Ct.rightCols(ni);
   // Transfer function: (sE - Ad)^-1 = (1/scale) (s' Tm - S)^-1 in the rotated coordinates.
   // Finite part: C1 (s' T11 - S11)^-1 B1 / scale = C1 (s I - scale T11^-1 S11)^-1 T11^-1 B1.
-  StateSpace L;
+  LtiSystem L;
   const MatrixXd T11 = Tm.topLeftCorner(nf, nf), S11 = S.topLeftCorner(nf, nf);
   const MatrixXd T11inv = T11.inverse();
   L.A = scale * T11inv * S11;
@@ -351,7 +351,7 @@ StateSpace right_ratio(const StateSpace& T, const std::vector<int>& m_rows,
   return L;
 }
 
-Structure controller_structure(const StateSpace& T31, const std::vector<int>& m_rows, int order) {
+Structure controller_structure(const LtiSystem& T31, const std::vector<int>& m_rows, int order) {
   T31.check();
   const int p3 = T31.outputs(), r3 = T31.inputs();
   if (static_cast<int>(m_rows.size()) != r3)
@@ -369,7 +369,7 @@ Structure controller_structure(const StateSpace& T31, const std::vector<int>& m_
   // no steady deflection, so T31 = s^k T^ exactly. If T(0) = D - C A^-1 B = 0 then
   // T(s) = s C (sI - A)^-1 A^-1 B; repeat while it holds. N M^-1 = N^ M^^-1, and the zeros at
   // the origin no longer have to cancel numerically against poles of M^-1.
-  StateSpace Tmin = minimal_realisation(T31);
+  LtiSystem Tmin = minimal_realisation(T31);
   while (Tmin.order() > 0) {
     Eigen::FullPivLU<MatrixXd> lu(Tmin.A);
     if (!lu.isInvertible()) break;
@@ -377,7 +377,7 @@ Structure controller_structure(const StateSpace& T31, const std::vector<int>& m_
     const double t0 = (Tmin.D - Tmin.C * AinvB).norm();
     if (t0 > 1e-8 * (Tmin.D.norm() + Tmin.C.norm() * AinvB.norm())) break;
     Tmin = minimal_realisation(
-        StateSpace{Tmin.A, AinvB, Tmin.C, MatrixXd::Zero(Tmin.outputs(), Tmin.inputs())});
+        LtiSystem{Tmin.A, AinvB, Tmin.C, MatrixXd::Zero(Tmin.outputs(), Tmin.inputs())});
     ++s.zeros_at_origin;
   }
   // The double zeros of T31 at s = 0 (analysis.md §5.2 step 2) reappear as poles of M^-1 that
@@ -386,7 +386,7 @@ Structure controller_structure(const StateSpace& T31, const std::vector<int>& m_
   // SLICOT's n^2 eps default.
   s.L = minimal_realisation(right_ratio(Tmin, m_rows, n_rows), 1e-9);
   const int nl = s.L.order(), q = p3 - r3;
-  StateSpace U;
+  LtiSystem U;
   s.coprime_identity = is_stable(s.L, 1e-9 * std::max(1.0, s.L.A.norm()));
   MatrixXd Bm, Bn, Dm, Dn, Cu, Au;
   if (s.coprime_identity) {
@@ -402,7 +402,7 @@ Structure controller_structure(const StateSpace& T31, const std::vector<int>& m_
     // R~ = I + D D^T, Z from (A - B D^T R~^-1 C) Z + Z (.)^T - Z C^T R~^-1 C Z + B (I + D^T D)^-1
     // B^T = 0, H = -(B D^T + Z C^T) R~^-1, M~ = R~^-1/2 (A + H C, H, C, I), N~ = R~^-1/2 (A + H C,
     // B + H D, C, D).
-    const StateSpace& L = s.L;
+    const LtiSystem& L = s.L;
     const MatrixXd Rt = MatrixXd::Identity(q, q) + L.D * L.D.transpose();
     const MatrixXd St = MatrixXd::Identity(r3, r3) + L.D.transpose() * L.D;
     const MatrixXd Rinv = Rt.inverse();

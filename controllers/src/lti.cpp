@@ -10,7 +10,7 @@ namespace vsim::controllers {
 
 using Eigen::MatrixXd;
 
-void StateSpace::check() const {
+void LtiSystem::check() const {
   const auto n = A.rows();
   if (A.cols() != n || B.rows() != n || C.cols() != n || D.rows() != C.rows() ||
       D.cols() != B.cols())
@@ -21,11 +21,11 @@ void StateSpace::check() const {
                                 std::to_string(D.cols()));
 }
 
-StateSpace static_gain(const MatrixXd& K) {
+LtiSystem static_gain(const MatrixXd& K) {
   return {MatrixXd(0, 0), MatrixXd(0, K.cols()), MatrixXd(K.rows(), 0), K};
 }
 
-StateSpace transfer_function(std::vector<double> num, std::vector<double> den) {
+LtiSystem transfer_function(std::vector<double> num, std::vector<double> den) {
   while (!num.empty() && num.front() == 0.0) num.erase(num.begin());
   while (!den.empty() && den.front() == 0.0) den.erase(den.begin());
   if (den.empty()) throw std::invalid_argument("transfer function: the denominator is zero");
@@ -38,8 +38,8 @@ StateSpace transfer_function(std::vector<double> num, std::vector<double> den) {
   for (double& c : num) c /= lead;
   const int n = static_cast<int>(den.size()) - 1;
   num.insert(num.begin(), den.size() - num.size(), 0.0);
-  StateSpace g{MatrixXd::Zero(n, n), MatrixXd::Zero(n, 1), MatrixXd::Zero(1, n),
-               MatrixXd::Constant(1, 1, num[0])};
+  LtiSystem g{MatrixXd::Zero(n, n), MatrixXd::Zero(n, 1), MatrixXd::Zero(1, n),
+              MatrixXd::Constant(1, 1, num[0])};
   // Controllable canonical form: x1' = -a1 x1 - ... - an xn + u, x_{k+1}' = x_k.
   for (int k = 0; k < n; ++k) {
     g.A(0, k) = -den[static_cast<std::size_t>(k + 1)];
@@ -51,11 +51,11 @@ StateSpace transfer_function(std::vector<double> num, std::vector<double> den) {
   return g;
 }
 
-StateSpace stack_inputs(const StateSpace& a, const StateSpace& b) {
+LtiSystem stack_inputs(const LtiSystem& a, const LtiSystem& b) {
   if (a.outputs() != b.outputs()) throw std::invalid_argument("stack_inputs: output counts differ");
   const int n = a.order() + b.order();
-  StateSpace g{MatrixXd::Zero(n, n), MatrixXd::Zero(n, a.inputs() + b.inputs()),
-               MatrixXd(a.outputs(), n), MatrixXd(a.outputs(), a.inputs() + b.inputs())};
+  LtiSystem g{MatrixXd::Zero(n, n), MatrixXd::Zero(n, a.inputs() + b.inputs()),
+              MatrixXd(a.outputs(), n), MatrixXd(a.outputs(), a.inputs() + b.inputs())};
   g.A.topLeftCorner(a.order(), a.order()) = a.A;
   g.A.bottomRightCorner(b.order(), b.order()) = b.A;
   g.B.topLeftCorner(a.order(), a.inputs()) = a.B;
@@ -65,12 +65,12 @@ StateSpace stack_inputs(const StateSpace& a, const StateSpace& b) {
   return g;
 }
 
-StateSpace stack_outputs(const StateSpace& a, const StateSpace& b) {
+LtiSystem stack_outputs(const LtiSystem& a, const LtiSystem& b) {
   if (a.inputs() != b.inputs()) throw std::invalid_argument("stack_outputs: input counts differ");
   const int n = a.order() + b.order();
-  StateSpace g{MatrixXd::Zero(n, n), MatrixXd(n, a.inputs()),
-               MatrixXd::Zero(a.outputs() + b.outputs(), n),
-               MatrixXd(a.outputs() + b.outputs(), a.inputs())};
+  LtiSystem g{MatrixXd::Zero(n, n), MatrixXd(n, a.inputs()),
+              MatrixXd::Zero(a.outputs() + b.outputs(), n),
+              MatrixXd(a.outputs() + b.outputs(), a.inputs())};
   g.A.topLeftCorner(a.order(), a.order()) = a.A;
   g.A.bottomRightCorner(b.order(), b.order()) = b.A;
   g.B << a.B, b.B;
@@ -80,11 +80,11 @@ StateSpace stack_outputs(const StateSpace& a, const StateSpace& b) {
   return g;
 }
 
-StateSpace block_diagonal(const StateSpace& a, const StateSpace& b) {
+LtiSystem block_diagonal(const LtiSystem& a, const LtiSystem& b) {
   const int n = a.order() + b.order();
-  StateSpace g{MatrixXd::Zero(n, n), MatrixXd::Zero(n, a.inputs() + b.inputs()),
-               MatrixXd::Zero(a.outputs() + b.outputs(), n),
-               MatrixXd::Zero(a.outputs() + b.outputs(), a.inputs() + b.inputs())};
+  LtiSystem g{MatrixXd::Zero(n, n), MatrixXd::Zero(n, a.inputs() + b.inputs()),
+              MatrixXd::Zero(a.outputs() + b.outputs(), n),
+              MatrixXd::Zero(a.outputs() + b.outputs(), a.inputs() + b.inputs())};
   g.A.topLeftCorner(a.order(), a.order()) = a.A;
   g.A.bottomRightCorner(b.order(), b.order()) = b.A;
   g.B.topLeftCorner(a.order(), a.inputs()) = a.B;
@@ -96,30 +96,30 @@ StateSpace block_diagonal(const StateSpace& a, const StateSpace& b) {
   return g;
 }
 
-StateSpace transfer_matrix(const std::vector<std::vector<StateSpace>>& entries) {
+LtiSystem transfer_matrix(const std::vector<std::vector<LtiSystem>>& entries) {
   if (entries.empty() || entries.front().empty())
     throw std::invalid_argument("transfer matrix: no entries");
-  StateSpace result;
+  LtiSystem result;
   for (std::size_t i = 0; i < entries.size(); ++i) {
     if (entries[i].size() != entries.front().size())
       throw std::invalid_argument("transfer matrix: row " + std::to_string(i + 1) + " has " +
                                   std::to_string(entries[i].size()) + " entries, expected " +
                                   std::to_string(entries.front().size()));
-    StateSpace row = entries[i].front();
+    LtiSystem row = entries[i].front();
     for (std::size_t j = 1; j < entries[i].size(); ++j) row = stack_inputs(row, entries[i][j]);
     result = i == 0 ? row : stack_outputs(result, row);
   }
   return result;
 }
 
-StateSpace series(const StateSpace& first, const StateSpace& second) {
+LtiSystem series(const LtiSystem& first, const LtiSystem& second) {
   if (first.outputs() != second.inputs())
     throw std::invalid_argument("series: " + std::to_string(first.outputs()) +
                                 " outputs feed a block with " + std::to_string(second.inputs()) +
                                 " inputs");
   const int n1 = first.order(), n = n1 + second.order();
-  StateSpace g{MatrixXd::Zero(n, n), MatrixXd(n, first.inputs()), MatrixXd(second.outputs(), n),
-               second.D * first.D};
+  LtiSystem g{MatrixXd::Zero(n, n), MatrixXd(n, first.inputs()), MatrixXd(second.outputs(), n),
+              second.D * first.D};
   g.A.topLeftCorner(n1, n1) = first.A;
   g.A.bottomLeftCorner(second.order(), n1) = second.B * first.C;
   g.A.bottomRightCorner(second.order(), second.order()) = second.A;
@@ -128,34 +128,34 @@ StateSpace series(const StateSpace& first, const StateSpace& second) {
   return g;
 }
 
-StateSpace parallel(const StateSpace& a, const StateSpace& b) {
+LtiSystem parallel(const LtiSystem& a, const LtiSystem& b) {
   if (a.inputs() != b.inputs() || a.outputs() != b.outputs())
     throw std::invalid_argument("parallel: sizes differ");
-  StateSpace g = stack_outputs(a, b);
+  LtiSystem g = stack_outputs(a, b);
   g.C = (MatrixXd(a.outputs(), g.order()) << a.C, b.C).finished();
   g.D = a.D + b.D;
   return g;
 }
 
-StateSpace repeat_diagonal(const StateSpace& g, int k) {
+LtiSystem repeat_diagonal(const LtiSystem& g, int k) {
   if (k < 1) throw std::invalid_argument("repeat_diagonal: need at least one copy");
-  StateSpace r = g;
+  LtiSystem r = g;
   for (int i = 1; i < k; ++i) r = block_diagonal(r, g);
   return r;
 }
 
-StateSpace scaled(const StateSpace& g, double k) {
-  StateSpace r = g;
+LtiSystem scaled(const LtiSystem& g, double k) {
+  LtiSystem r = g;
   r.C *= k;
   r.D *= k;
   return r;
 }
 
-StateSpace subsystem(const StateSpace& g, const std::vector<int>& outputs,
-                     const std::vector<int>& inputs) {
-  StateSpace r{g.A, MatrixXd(g.order(), static_cast<int>(inputs.size())),
-               MatrixXd(static_cast<int>(outputs.size()), g.order()),
-               MatrixXd(static_cast<int>(outputs.size()), static_cast<int>(inputs.size()))};
+LtiSystem subsystem(const LtiSystem& g, const std::vector<int>& outputs,
+                    const std::vector<int>& inputs) {
+  LtiSystem r{g.A, MatrixXd(g.order(), static_cast<int>(inputs.size())),
+              MatrixXd(static_cast<int>(outputs.size()), g.order()),
+              MatrixXd(static_cast<int>(outputs.size()), static_cast<int>(inputs.size()))};
   for (std::size_t j = 0; j < inputs.size(); ++j) r.B.col(static_cast<int>(j)) = g.B.col(inputs[j]);
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     r.C.row(static_cast<int>(i)) = g.C.row(outputs[i]);
@@ -165,12 +165,12 @@ StateSpace subsystem(const StateSpace& g, const std::vector<int>& outputs,
   return r;
 }
 
-StateSpace from_linear_model(const core::LinearModel& L) {
+LtiSystem from_linear_model(const core::LinearModel& L) {
   return {L.A, L.B, L.C, L.D};
 }
 
-StateSpace channels(const core::LinearModel& L, const std::vector<std::string>& outputs,
-                    const std::vector<std::string>& inputs) {
+LtiSystem channels(const core::LinearModel& L, const std::vector<std::string>& outputs,
+                   const std::vector<std::string>& inputs) {
   auto find = [](const std::vector<std::string>& names, const std::string& n, const char* what) {
     for (std::size_t i = 0; i < names.size(); ++i)
       if (names[i] == n) return static_cast<int>(i);
@@ -185,7 +185,7 @@ StateSpace channels(const core::LinearModel& L, const std::vector<std::string>& 
   return subsystem(from_linear_model(L), o, i);
 }
 
-Eigen::MatrixXcd frequency_response(const StateSpace& g, double omega) {
+Eigen::MatrixXcd frequency_response(const LtiSystem& g, double omega) {
   const std::complex<double> s(0.0, omega);
   Eigen::MatrixXcd M = -g.A.cast<std::complex<double>>();
   M.diagonal().array() += s;
@@ -196,19 +196,19 @@ Eigen::MatrixXcd frequency_response(const StateSpace& g, double omega) {
   return r;
 }
 
-Eigen::VectorXcd poles(const StateSpace& g) {
+Eigen::VectorXcd poles(const LtiSystem& g) {
   if (g.order() == 0) return {};
   return Eigen::EigenSolver<MatrixXd>(g.A, false).eigenvalues();
 }
 
-bool is_stable(const StateSpace& g, double margin) {
+bool is_stable(const LtiSystem& g, double margin) {
   const Eigen::VectorXcd p = poles(g);
   for (auto z : p)
     if (z.real() >= -margin) return false;
   return true;
 }
 
-StateSpace positive_feedback(const StateSpace& P, const StateSpace& K, int n_y, int n_u) {
+LtiSystem positive_feedback(const LtiSystem& P, const LtiSystem& K, int n_y, int n_u) {
   const int nw = P.inputs() - n_u, nz = P.outputs() - n_y;
   if (nw < 0 || nz < 0 || K.inputs() != n_y || K.outputs() != n_u)
     throw std::invalid_argument("positive_feedback: the controller is " +
@@ -227,8 +227,8 @@ StateSpace positive_feedback(const StateSpace& P, const StateSpace& K, int n_y, 
   const MatrixXd Y_x = lu.solve(C2), Y_k = lu.solve(D22 * K.C), Y_w = lu.solve(D21);
   // u = Ck xk + Dk y.
   const MatrixXd U_x = K.D * Y_x, U_k = K.C + K.D * Y_k, U_w = K.D * Y_w;
-  StateSpace g{MatrixXd(np + nk, np + nk), MatrixXd(np + nk, nw), MatrixXd(nz, np + nk),
-               MatrixXd(nz, nw)};
+  LtiSystem g{MatrixXd(np + nk, np + nk), MatrixXd(np + nk, nw), MatrixXd(nz, np + nk),
+              MatrixXd(nz, nw)};
   g.A << P.A + B2 * U_x, B2 * U_k, K.B * Y_x, K.A + K.B * Y_k;
   g.B << B1 + B2 * U_w, K.B * Y_w;
   g.C << C1 + D12 * U_x, D12 * U_k;
@@ -236,7 +236,7 @@ StateSpace positive_feedback(const StateSpace& P, const StateSpace& K, int n_y, 
   return g;
 }
 
-PeakGain peak_gain(const StateSpace& g, const std::vector<double>& omega) {
+PeakGain peak_gain(const LtiSystem& g, const std::vector<double>& omega) {
   PeakGain p;
   for (double w : omega) {
     const Eigen::MatrixXcd G = frequency_response(g, w);
@@ -270,11 +270,11 @@ std::vector<double> poly_from_roots(const Eigen::VectorXcd& roots) {
   return out;
 }
 
-Polynomials to_polynomials(const StateSpace& g) {
+Polynomials to_polynomials(const LtiSystem& g) {
   if (g.inputs() != 1 || g.outputs() != 1)
     throw std::invalid_argument("to_polynomials: the system is not SISO");
   const std::vector<double> den = poly_from_roots(poles(g));
-  StateSpace closed = g;
+  LtiSystem closed = g;
   closed.A = g.A - g.B * g.C;
   const std::vector<double> shifted = poly_from_roots(poles(closed));
   std::vector<double> num(den.size());

@@ -16,7 +16,7 @@ namespace {
 
 using Eigen::MatrixXd;
 
-StateSpace random_stable(int n, int m, int p, unsigned seed) {
+LtiSystem random_stable(int n, int m, int p, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> N(0.0, 1.0);
   auto rnd = [&](int r, int c) {
@@ -33,13 +33,15 @@ StateSpace random_stable(int n, int m, int p, unsigned seed) {
 
 TEST(Riccati, ResidualAndStabilisingSolution) {
   for (unsigned seed : {1u, 2u, 3u}) {
-    StateSpace g = random_stable(6, 2, 3, seed);
+    LtiSystem g = random_stable(6, 2, 3, seed);
     g.A += 1.2 * MatrixXd::Identity(6, 6);  // some unstable poles
     const MatrixXd G = g.B * g.B.transpose(), Q = g.C.transpose() * g.C;
     const MatrixXd X = solve_care(g.A, G, Q);
-    EXPECT_LT(care_residual(g.A, G, Q, X), 1e-9 * (Q.norm() + X.norm() * X.norm() * G.norm())) << seed;
+    EXPECT_LT(care_residual(g.A, G, Q, X), 1e-9 * (Q.norm() + X.norm() * X.norm() * G.norm()))
+        << seed;
     EXPECT_LT((X - X.transpose()).norm(), 1e-12 * X.norm());
-    EXPECT_GT(Eigen::SelfAdjointEigenSolver<MatrixXd>(X).eigenvalues().minCoeff(), -1e-10 * X.norm());
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<MatrixXd>(X).eigenvalues().minCoeff(),
+              -1e-10 * X.norm());
     const auto ev = Eigen::EigenSolver<MatrixXd>(g.A - G * X).eigenvalues();
     EXPECT_LT(ev.real().maxCoeff(), 0.0) << seed;
   }
@@ -48,7 +50,8 @@ TEST(Riccati, ResidualAndStabilisingSolution) {
 TEST(Riccati, ScalarClosedForm) {
   // a x + x a - g x^2 + q = 0  =>  x = (a + sqrt(a^2 + g q)) / g.
   const double a = 2.0, g = 3.0, q = 5.0;
-  const MatrixXd X = solve_care(MatrixXd::Constant(1, 1, a), MatrixXd::Constant(1, 1, g), MatrixXd::Constant(1, 1, q));
+  const MatrixXd X = solve_care(MatrixXd::Constant(1, 1, a), MatrixXd::Constant(1, 1, g),
+                                MatrixXd::Constant(1, 1, q));
   EXPECT_NEAR(X(0, 0), (a + std::sqrt(a * a + g * q)) / g, 1e-13);
 }
 
@@ -63,7 +66,7 @@ TEST(LoopShaping, FirstOrderClosedForm) {
   // G = 1/(s + a): X = Z = sqrt(a^2 + 1) - a (scalar Riccati -2 a x - x^2 + 1 = 0), so
   // gamma_min = sqrt(1 + X Z) (McFarlane & Glover 1992).
   for (double a : {0.5, 1.0, 3.0}) {
-    const StateSpace G = transfer_function({1.0}, {1.0, a});
+    const LtiSystem G = transfer_function({1.0}, {1.0, a});
     const LoopShaping r = ncf_loop_shaping(G, 1.1);
     const double x = std::sqrt(a * a + 1) - a;
     EXPECT_NEAR(r.gamma_min, std::sqrt(1 + x * x), 1e-12) << a;
@@ -77,7 +80,7 @@ TEST(LoopShaping, MarginAgainstDirectClosedLoop) {
   // the closed loop, independently of the Riccati equations.
   const std::vector<double> grid = log_grid(1e-3, 1e4, 3000);
   for (unsigned seed : {4u, 5u}) {
-    StateSpace G = random_stable(5, 2, 2, seed);
+    LtiSystem G = random_stable(5, 2, 2, seed);
     const LoopShaping r = ncf_loop_shaping(G, 1.2);
     const double direct = ncf_closed_loop_norm(G, r.controller, grid);
     EXPECT_GE(direct, r.gamma_min * (1 - 1e-6)) << seed;
@@ -87,9 +90,9 @@ TEST(LoopShaping, MarginAgainstDirectClosedLoop) {
     EXPECT_LT(r.residual_Z, 1e-8 * (1 + r.Z.norm() * r.Z.norm()));
   }
   // The thesis's quarter-car shaped plant, W1 ks gamma/(cs s + ks) with W1 = 10 (s+80)/(s+8).
-  const StateSpace plant = series(series(transfer_function({10000.0}, {1.0, 141.42, 10000.0}),
-                                         transfer_function({12e3}, {4e3, 12e3})),
-                                  transfer_function({10.0, 800.0}, {1.0, 8.0}));
+  const LtiSystem plant = series(series(transfer_function({10000.0}, {1.0, 141.42, 10000.0}),
+                                        transfer_function({12e3}, {4e3, 12e3})),
+                                 transfer_function({10.0, 800.0}, {1.0, 8.0}));
   const LoopShaping r = ncf_loop_shaping(plant, 1.1);
   const double direct = ncf_closed_loop_norm(plant, r.controller, grid);
   EXPECT_GE(direct, r.gamma_min * (1 - 1e-6));
@@ -100,7 +103,7 @@ TEST(LoopShaping, GammaMinFromHankelNorm) {
   // gamma_min = (1 - ||[N~ M~]||_H^2)^-1/2 with the normalised left coprime factors of G
   // (Glover & McFarlane); the Hankel norm from the Gramians of [N~ M~] (Lyapunov equations
   // solved here with a Kronecker product), independent of SB10ID and of X Z.
-  const StateSpace G = random_stable(4, 1, 1, 7);
+  const LtiSystem G = random_stable(4, 1, 1, 7);
   const LoopShaping r = ncf_loop_shaping(G, 1.1);
   // [N~ M~] = (A + H C, [B, H], C, [0, I]) with H = -Z C^T (D = 0).
   const MatrixXd H = -r.Z * G.C.transpose();
@@ -116,7 +119,8 @@ TEST(LoopShaping, GammaMinFromHankelNorm) {
         K.block(j * n, i * n, n, n) += A(j, i) * MatrixXd::Identity(n, n);  // A (x) I
       }
     for (int i = 0; i < n; ++i) K.block(i * n, i * n, n, n) += A;  // I (x) A
-    const Eigen::VectorXd p = K.fullPivLu().solve(-Eigen::Map<const Eigen::VectorXd>(Q.data(), n * n));
+    const Eigen::VectorXd p =
+        K.fullPivLu().solve(-Eigen::Map<const Eigen::VectorXd>(Q.data(), n * n));
     return MatrixXd(Eigen::Map<const MatrixXd>(p.data(), n, n));
   };
   const MatrixXd P = lyap(Af, Bf * Bf.transpose());
@@ -130,7 +134,7 @@ TEST(LoopShaping, GammaMinFromHankelNorm) {
 TEST(BalancedTruncation, ErrorBound) {
   const std::vector<double> grid = log_grid(1e-3, 1e4, 2000);
   for (unsigned seed : {11u, 12u, 13u}) {
-    const StateSpace g = random_stable(10, 2, 2, seed);
+    const LtiSystem g = random_stable(10, 2, 2, seed);
     for (int order : {2, 4, 6}) {
       const BalancedTruncation bt = balanced_truncation(g, order);
       ASSERT_EQ(bt.system.order(), order);
@@ -148,14 +152,15 @@ TEST(BalancedTruncation, ErrorBound) {
 
 TEST(MinimalRealisation, RemovesUncontrollableAndUnobservableModes) {
   // 1/(s+1) realised with an extra uncontrollable mode and an extra unobservable mode.
-  StateSpace g{MatrixXd(3, 3), MatrixXd(3, 1), MatrixXd(1, 3), MatrixXd::Zero(1, 1)};
+  LtiSystem g{MatrixXd(3, 3), MatrixXd(3, 1), MatrixXd(1, 3), MatrixXd::Zero(1, 1)};
   g.A << -1, 0, 0, 0, -2, 0, 0, 0, -3;
   g.B << 1, 0, 1;
   g.C << 1, 1, 0;
-  const StateSpace m = minimal_realisation(g);
+  const LtiSystem m = minimal_realisation(g);
   EXPECT_EQ(m.order(), 1);
   for (double w : {0.1, 1.0, 10.0})
-    EXPECT_NEAR(std::abs(frequency_response(m, w)(0, 0) - 1.0 / std::complex<double>(1.0, w)), 0.0, 1e-14);
+    EXPECT_NEAR(std::abs(frequency_response(m, w)(0, 0) - 1.0 / std::complex<double>(1.0, w)), 0.0,
+                1e-14);
 }
 
 }  // namespace

@@ -17,14 +17,14 @@ using cd = std::complex<double>;
 TEST(Structure, QuarterCarTable51Row1) {
   const double ms = 250, ks = 12e3, cs = 4e3, wn = 100, delta = 0.7071;
   const auto L = test::linear_vehicle("quarter_car", "", {"zr", "u"}, {"zs_ddot", "D"});
-  const StateSpace T31 = channels(L, {"zs_ddot", "D"}, {"zr"});
+  const LtiSystem T31 = channels(L, {"zs_ddot", "D"}, {"zr"});
   const Structure s = controller_structure(T31, {0}, -1);
   ASSERT_EQ(s.U2.outputs(), 1);
   ASSERT_EQ(s.U2.inputs(), 2);
   EXPECT_TRUE(s.coprime_identity);
   EXPECT_EQ(s.U2.order(), 1);
   EXPECT_EQ(s.zeros_at_origin, 2);
-  const StateSpace P22 = channels(L, {"zs_ddot", "D"}, {"u"});
+  const LtiSystem P22 = channels(L, {"zs_ddot", "D"}, {"u"});
   for (double w : log_grid(1e-2, 1e4, 60)) {
     const cd jw(0, w);
     const Eigen::MatrixXcd U = frequency_response(s.U2, w);
@@ -47,12 +47,12 @@ TEST(Structure, HalfCarEq67) {
                l2 = 1.35;
   const std::vector<std::string> y = {"zs_ddot", "zpsi_ddot", "D1", "D2"};
   const auto L = test::linear_vehicle("half_car", "", {"zr1", "zr2", "u1", "u2"}, y);
-  const StateSpace T31 = channels(L, y, {"zr1", "zr2"});
+  const LtiSystem T31 = channels(L, y, {"zr1", "zr2"});
   const Structure s = controller_structure(T31, {0, 1}, -1);
   ASSERT_EQ(s.U2.outputs(), 2);
   ASSERT_EQ(s.U2.inputs(), 4);
   EXPECT_EQ(s.U2.order(), 2);
-  const StateSpace P22 = channels(L, y, {"u1", "u2"});
+  const LtiSystem P22 = channels(L, y, {"u1", "u2"});
   const double wn = 100, delta = 0.7071;
   for (double w : log_grid(1e-2, 1e4, 60)) {
     const cd jw(0, w);
@@ -75,7 +75,7 @@ TEST(Structure, QuarterCarThreeMeasurementsEq512) {
   // N M^-1 is proper only this way): U2 = [I, -L] is (5.12) itself.
   const double ms = 250, ks = 12e3, cs = 4e3;
   const auto L = test::linear_vehicle("quarter_car", "", {"zr"}, {"zs_ddot", "D", "zu_ddot"});
-  const StateSpace T31 = channels(L, {"zs_ddot", "D", "zu_ddot"}, {"zr"});
+  const LtiSystem T31 = channels(L, {"zs_ddot", "D", "zu_ddot"}, {"zr"});
   const Structure s = controller_structure(T31, {2}, -1);
   ASSERT_EQ(s.U2.outputs(), 2);
   for (double w : log_grid(1e-1, 1e3, 30)) {

@@ -26,20 +26,20 @@ double care_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& G, const E
 
 /// Minimal realisation (controllable and observable part) by SLICOT TB01PD; tol <= 0 uses
 /// SLICOT's default rank tolerance.
-StateSpace minimal_realisation(const StateSpace& g, double tol = 0.0);
+LtiSystem minimal_realisation(const LtiSystem& g, double tol = 0.0);
 
 /// Balanced truncation by SLICOT AB09MD (square-root Balance & Truncate of the stable part;
 /// unstable poles are kept). The H-infinity error of the stable part is bounded by
 /// 2 * (sum of the discarded Hankel singular values).
 struct BalancedTruncation {
-  StateSpace system;
+  LtiSystem system;
   Eigen::VectorXd hankel_singular_values;  ///< of the stable part, decreasing
   int unstable_order = 0;
   double error_bound = 0.0;  ///< 2 * sum of the discarded Hankel singular values
 };
 /// order < 0: the minimal order of the stable part (Hankel singular values above
 /// SLICOT's default tolerance).
-BalancedTruncation balanced_truncation(const StateSpace& g, int order);
+BalancedTruncation balanced_truncation(const LtiSystem& g, int order);
 
 /// McFarlane-Glover loop shaping of the shaped plant Gs = (A, B, C, D) (controllers.md §11).
 /// The controller is SLICOT SB10ID's central controller for gamma = factor * gamma_min,
@@ -47,18 +47,18 @@ BalancedTruncation balanced_truncation(const StateSpace& g, int order);
 /// from the two Riccati equations of the normalised coprime factorisation (McFarlane & Glover
 /// 1992; Zhou, Doyle & Glover Thm 18.? / §18.2), solved here by SB02MD.
 struct LoopShaping {
-  StateSpace controller;  ///< K_inf, positive feedback
+  LtiSystem controller;  ///< K_inf, positive feedback
   double gamma_min = 0.0, gamma = 0.0;
   /// Achieved margin 1 / ||[I; K] (I - Gs K)^-1 [I, Gs]||_inf on the frequency grid.
   double achieved_margin = 0.0;
   Eigen::MatrixXd X, Z;  ///< the Riccati solutions
   double residual_X = 0.0, residual_Z = 0.0;
 };
-LoopShaping ncf_loop_shaping(const StateSpace& shaped, double factor = 1.1);
+LoopShaping ncf_loop_shaping(const LtiSystem& shaped, double factor = 1.1);
 
 /// ||[I; K] (I - G K)^-1 [I, G]||_inf on `omega` (positive feedback; = 1/b(G, K)).
 /// Throws std::runtime_error if the loop is not internally stable.
-double ncf_closed_loop_norm(const StateSpace& G, const StateSpace& K,
+double ncf_closed_loop_norm(const LtiSystem& G, const LtiSystem& K,
                             const std::vector<double>& omega);
 
 /// The proper transfer matrix N M^-1 of a system T = [M; N] with square M (rows `m_rows`),
@@ -66,13 +66,13 @@ double ncf_closed_loop_norm(const StateSpace& G, const StateSpace& K,
 /// decomposition (LAPACK DGGES, finite eigenvalues first) and a generalised Sylvester
 /// decoupling (DTGSYL); the infinite part contributes only a constant. Throws if M is
 /// singular or N M^-1 is improper.
-StateSpace right_ratio(const StateSpace& T, const std::vector<int>& m_rows,
-                       const std::vector<int>& n_rows);
+LtiSystem right_ratio(const LtiSystem& T, const std::vector<int>& m_rows,
+                      const std::vector<int>& n_rows);
 
 /// The controller structure U2 of Theorem 4.2 computed numerically (analysis.md §5.2).
 struct Structure {
-  StateSpace U2;                 ///< (p3 - r3) x p3, columns in the order of the measurements
-  StateSpace L;                  ///< N M^-1 (minimal)
+  LtiSystem U2;                  ///< (p3 - r3) x p3, columns in the order of the measurements
+  LtiSystem L;                   ///< N M^-1 (minimal)
   bool coprime_identity = true;  ///< L stable, M~ = I (else a normalised left coprime factor)
   Eigen::VectorXd hankel_singular_values;
   double reduction_bound = 0.0;  ///< H-inf bound of the reduction error of U2
@@ -81,6 +81,6 @@ struct Structure {
 /// T31: the map from the road inputs w1 to the measurements y. `m_rows`: the r3 measurements
 /// forming M (the accelerations; analysis.md §5.2 step 3). order < 0: no reduction beyond a
 /// minimal realisation. Throws std::runtime_error with the reason when a step fails.
-Structure controller_structure(const StateSpace& T31, const std::vector<int>& m_rows, int order);
+Structure controller_structure(const LtiSystem& T31, const std::vector<int>& m_rows, int order);
 
 }  // namespace vsim::controllers

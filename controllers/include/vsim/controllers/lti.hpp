@@ -13,7 +13,7 @@
 
 namespace vsim::controllers {
 
-struct StateSpace {
+struct LtiSystem {
   Eigen::MatrixXd A, B, C, D;
 
   int order() const { return static_cast<int>(A.rows()); }
@@ -24,55 +24,55 @@ struct StateSpace {
 };
 
 /// A static gain (no states).
-StateSpace static_gain(const Eigen::MatrixXd& K);
+LtiSystem static_gain(const Eigen::MatrixXd& K);
 
 /// SISO transfer function num/den (descending powers of s), proper; controllable canonical
 /// form. Throws std::invalid_argument for an improper or empty function.
-StateSpace transfer_function(std::vector<double> num, std::vector<double> den);
+LtiSystem transfer_function(std::vector<double> num, std::vector<double> den);
 
 /// A matrix of SISO transfer functions (rows of entries), realised entry by entry.
-StateSpace transfer_matrix(const std::vector<std::vector<StateSpace>>& entries);
+LtiSystem transfer_matrix(const std::vector<std::vector<LtiSystem>>& entries);
 
 /// y -> first -> second: the product second * first.
-StateSpace series(const StateSpace& first, const StateSpace& second);
+LtiSystem series(const LtiSystem& first, const LtiSystem& second);
 /// Same input, outputs summed.
-StateSpace parallel(const StateSpace& a, const StateSpace& b);
+LtiSystem parallel(const LtiSystem& a, const LtiSystem& b);
 /// Inputs and outputs stacked: diag(a, b).
-StateSpace block_diagonal(const StateSpace& a, const StateSpace& b);
+LtiSystem block_diagonal(const LtiSystem& a, const LtiSystem& b);
 /// Same input, outputs stacked: [a; b].
-StateSpace stack_outputs(const StateSpace& a, const StateSpace& b);
+LtiSystem stack_outputs(const LtiSystem& a, const LtiSystem& b);
 /// Outputs summed, inputs stacked: [a, b].
-StateSpace stack_inputs(const StateSpace& a, const StateSpace& b);
+LtiSystem stack_inputs(const LtiSystem& a, const LtiSystem& b);
 /// k copies of g on the diagonal.
-StateSpace repeat_diagonal(const StateSpace& g, int k);
-StateSpace scaled(const StateSpace& g, double k);
+LtiSystem repeat_diagonal(const LtiSystem& g, int k);
+LtiSystem scaled(const LtiSystem& g, double k);
 
 /// The sub-system from the chosen inputs to the chosen outputs.
-StateSpace subsystem(const StateSpace& g, const std::vector<int>& outputs,
-                     const std::vector<int>& inputs);
-StateSpace from_linear_model(const core::LinearModel& L);
+LtiSystem subsystem(const LtiSystem& g, const std::vector<int>& outputs,
+                    const std::vector<int>& inputs);
+LtiSystem from_linear_model(const core::LinearModel& L);
 /// The channels of a linear model by name; throws std::runtime_error naming an unknown one.
-StateSpace channels(const core::LinearModel& L, const std::vector<std::string>& outputs,
-                    const std::vector<std::string>& inputs);
+LtiSystem channels(const core::LinearModel& L, const std::vector<std::string>& outputs,
+                   const std::vector<std::string>& inputs);
 
 /// G(j omega).
-Eigen::MatrixXcd frequency_response(const StateSpace& g, double omega);
+Eigen::MatrixXcd frequency_response(const LtiSystem& g, double omega);
 /// Eigenvalues of A.
-Eigen::VectorXcd poles(const StateSpace& g);
+Eigen::VectorXcd poles(const LtiSystem& g);
 /// All poles have real part below -margin.
-bool is_stable(const StateSpace& g, double margin = 0.0);
+bool is_stable(const LtiSystem& g, double margin = 0.0);
 
 /// The lower LFT with positive feedback u = K y (controllers.md §1.1): the plant P has inputs
 /// [w; u] and outputs [z; y], the last `n_u` inputs and `n_y` outputs being u and y. The
 /// result maps w to z; its state is [x_P; x_K]. Throws std::runtime_error if I - D_yu D_K is
 /// singular (an algebraic loop without a solution).
-StateSpace positive_feedback(const StateSpace& P, const StateSpace& K, int n_y, int n_u);
+LtiSystem positive_feedback(const LtiSystem& P, const LtiSystem& K, int n_y, int n_u);
 
 /// Largest singular value of G(j omega) over the grid, and where it occurs.
 struct PeakGain {
   double value = 0.0, omega = 0.0;
 };
-PeakGain peak_gain(const StateSpace& g, const std::vector<double>& omega);
+PeakGain peak_gain(const LtiSystem& g, const std::vector<double>& omega);
 
 /// Polynomial helpers (descending powers).
 std::vector<double> poly_multiply(const std::vector<double>& a, const std::vector<double>& b);
@@ -83,7 +83,7 @@ std::vector<double> poly_multiply(const std::vector<double>& a, const std::vecto
 struct Polynomials {
   std::vector<double> num, den;
 };
-Polynomials to_polynomials(const StateSpace& siso);
+Polynomials to_polynomials(const LtiSystem& siso);
 /// Coefficients of prod(s - r_i) (real for roots in conjugate pairs).
 std::vector<double> poly_from_roots(const Eigen::VectorXcd& roots);
 

@@ -1,0 +1,513 @@
+// vsim design structure | loopshape | compose: the thesis's controller design chain
+// (Ch. 4, 8.1, 11): U2 from the linearised model, H-infinity loop shaping of W1 U2 P22, and
+// K = K1 U2 checked against the linearised plant (positive feedback, u = K y).
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "linear_common.hpp"
+#include "vsim/controllers/design.hpp"
+#include "vsim/controllers/design_file.hpp"
+#include "vsim/controllers/passivity.hpp"
+
+namespace vsim::app {
+namespace {
+
+namespace fs = std::filesystem;
+using controllers::LtiSystem;
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+std::string concat_csv(const std::vector<std::vector<std::string>>& parts) {
+  std::string s;
+  for (const auto& p : parts)
+    for (const auto& x : p) s += (s.empty() ? "" : ",") + x;
+  return s;
+}
+
+/// Linear model with the given inputs and outputs (names checked by prepare_linear_problem).
+core::LinearModel linear_model(const LinearOptions& base,
+                               const std::vector<std::vector<std::string>>& inputs,
+                               const std::vector<std::vector<std::string>>& outputs,
+                               std::string* point = nullptr) {
+  LinearOptions o = base;
+  o.inputs = concat_csv(inputs);
+  o.outputs = concat_csv(outputs);
+  const LinearProblem p = prepare_linear_problem(o);
+  if (point) *point = p.point_description;
+  return linearise(p);
+}
+
+void add_plant_options(CLI::App* cmd, LinearOptions& o) {
+  cmd->add_option("--plant", o.model, "model file (.urdf) the design is for")->required();
+  cmd->add_option("--params", o.params, "parameter set to apply (e.g. hard)");
+  cmd->add_option("--set", o.sets, "override a parameter: name=value (repeatable)");
+  cmd->add_option("--at", o.at,
+                  "operating point: equilibrium (default), nominal or a FILE (as vsim linearise)");
+  cmd->add_option("--input-value", o.operating_inputs,
+                  "operating value of an input: name=value (repeatable)");
+}
+
+std::string model_name(const std::string& file) {
+  return fs::path(file).stem().string();
+}
+
+std::string fmt(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", x);
+  return b;
+}
+
+std::string poly_text(const std::vector<double>& p) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < p.size(); ++i) s += (i ? ", " : "") + fmt(p[i]);
+  return s + "]";
+}
+
+std::string roots_text(const std::vector<double>& p) {
+  // Roots by the companion matrix (leading zeros dropped).
+  std::size_t k = 0;
+  while (k < p.size() && std::abs(p[k]) < 1e-300) ++k;
+  const int n = static_cast<int>(p.size() - k) - 1;
+  if (n <= 0) return "none";
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(n, n);
+  for (int j = 0; j < n; ++j) C(0, j) = -p[k + 1 + static_cast<std::size_t>(j)] / p[k];
+  for (int i = 1; i < n; ++i) C(i, i - 1) = 1;
+  const Eigen::VectorXcd r = Eigen::EigenSolver<Eigen::MatrixXd>(C, false).eigenvalues();
+  std::string s;
+  for (auto z : r) {
+    if (z.imag() < -1e-12 * std::abs(z)) continue;
+    s += (s.empty() ? "" : ", ") + fmt(z.real());
+    if (z.imag() > 1e-12 * std::abs(z)) s += " +- " + fmt(z.imag()) + "j";
+  }
+  return s;
+}
+
+/// Prints every entry of g as num/den with its zeros and poles, after a minimal realisation of
+/// the entry.
+void print_entries(const LtiSystem& g, const std::vector<std::string>& rows,
+                   const std::vector<std::string>& cols) {
+  for (int i = 0; i < g.outputs(); ++i)
+    for (int j = 0; j < g.inputs(); ++j) {
+      const LtiSystem e =
+          controllers::minimal_realisation(controllers::subsystem(g, {i}, {j}), 1e-10);
+      const controllers::Polynomials p = controllers::to_polynomials(e);
+      std::vector<double> num = p.num;
+      while (num.size() > 1 &&
+             std::abs(num.front()) <= 1e-12 * (std::abs(num.back()) + 1e-300) * 1e6)
+        num.erase(num.begin());
+      if (e.order() == 0) {
+        std::printf("  %s <- %s: %s\n", rows[static_cast<std::size_t>(i)].c_str(),
+                    cols[static_cast<std::size_t>(j)].c_str(), fmt(e.D(0, 0)).c_str());
+        continue;
+      }
+      std::printf("  %s <- %s: num %s / den %s\n", rows[static_cast<std::size_t>(i)].c_str(),
+                  cols[static_cast<std::size_t>(j)].c_str(), poly_text(num).c_str(),
+                  poly_text(p.den).c_str());
+      std::printf("      zeros %s; poles %s\n", roots_text(num).c_str(), roots_text(p.den).c_str());
+    }
+}
+
+std::vector<std::string> numbered(const std::string& stem, int n) {
+  std::vector<std::string> v;
+  for (int i = 1; i <= n; ++i) v.push_back(stem + std::to_string(i));
+  return v;
+}
+
+/// max over the grid of ||A(jw) B(jw)|| / (||A(jw)|| ||B(jw)||), and where.
+std::pair<double, double> annihilation_residual(const LtiSystem& U, const LtiSystem& T,
+                                                const std::vector<double>& grid) {
+  double worst = 0, at = 0;
+  for (double w : grid) {
+    const Eigen::MatrixXcd u = controllers::frequency_response(U, w),
+                           t = controllers::frequency_response(T, w);
+    const double den = u.norm() * t.norm();
+    if (den <= 0) continue;
+    const double r = (u * t).norm() / den;
+    if (r > worst) worst = r, at = w;
+  }
+  return {worst, at};
+}
+
+LtiSystem read_weight(const std::string& text, int channels) {
+  if (fs::exists(text)) {
+    const auto d = controllers::read_design_file(text);
+    return d.system;
+  }
+  LtiSystem w;
+  if (!text.empty() && text.front() == '{') {
+    w = controllers::parse_block_text(text, "--weight");
+  } else {
+    const auto slash = text.find('/');
+    if (slash == std::string::npos)
+      throw std::runtime_error("--weight " + text +
+                               ": expected NUM/DEN coefficient lists (e.g. 10,800/1,8 for "
+                               "10(s+80)/(s+8)), a YAML block or a controller file");
+    auto coeffs = [&](const std::string& s) {
+      std::vector<double> v;
+      for (const auto& c : split_list(s)) {
+        char* end = nullptr;
+        const double x = std::strtod(c.c_str(), &end);
+        if (end == c.c_str() || *end)
+          throw std::runtime_error("--weight " + text + ": '" + c + "' is not a number");
+        v.push_back(x);
+      }
+      if (v.empty()) throw std::runtime_error("--weight " + text + ": empty coefficient list");
+      return v;
+    };
+    try {
+      w = controllers::transfer_function(coeffs(text.substr(0, slash)),
+                                         coeffs(text.substr(slash + 1)));
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error("--weight " + text + ": " + e.what());
+    }
+  }
+  if (w.inputs() == 1 && w.outputs() == 1 && channels > 1)
+    w = controllers::repeat_diagonal(w, channels);
+  if (w.inputs() != channels || w.outputs() != channels)
+    throw std::runtime_error("--weight: W1 is " + std::to_string(w.outputs()) + "x" +
+                             std::to_string(w.inputs()) + ", the shaped plant needs " +
+                             std::to_string(channels) + "x" + std::to_string(channels) +
+                             " (or a scalar)");
+  return w;
+}
+
+std::vector<double> design_grid() {
+  return controllers::log_grid(1e-2, 1e4, 400);
+}
+
+void add_structure(CLI::App* design) {
+  struct Options : LinearOptions {
+    std::string road, measure, control, pivot, out, name;
+    int order = -1;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = design->add_subcommand(
+      "structure",
+      "U2 of Theorem 4.2 numerically (analysis.md 5.2): factor s^k out of the road transmission "
+      "P21 (road -> measurements), L = N M^-1 with M the acceleration rows, a left coprime "
+      "factorisation L = M~^-1 N~, U2 = [-N~, M~]; reduced by balanced truncation. Writes a "
+      "controller-structure file and checks U2 P21 = 0 over frequency.");
+  add_linear_options(cmd, *o, false);
+  cmd->add_option("--road", o->road,
+                  "road inputs w1 whose responses must stay passive, comma-separated")
+      ->required();
+  cmd->add_option("--measure", o->measure,
+                  "measured outputs y, comma-separated (the columns of U2)")
+      ->required();
+  cmd->add_option("--control", o->control,
+                  "actuator inputs u, comma-separated (for the transformed plant U2 P22)")
+      ->required();
+  cmd->add_option("--pivot", o->pivot,
+                  "measurements forming the square block M, one per road input (default: the first "
+                  "measurements whose name ends in _ddot)");
+  cmd->add_option("--order", o->order, "order of U2 after balanced truncation (default: minimal)");
+  cmd->add_option("-o,--output", o->out, "controller-structure file to write (YAML)")->required();
+  cmd->add_option("--name", o->name, "name in the file (default: the file's stem)");
+  cmd->callback([o]() {
+    const auto road = split_list(o->road), meas = split_list(o->measure),
+               ctrl = split_list(o->control);
+    std::string point;
+    const core::LinearModel L = linear_model(*o, {road, ctrl}, {meas}, &point);
+    std::vector<int> pivot;
+    if (o->pivot.empty()) {
+      for (std::size_t i = 0; i < meas.size() && pivot.size() < road.size(); ++i)
+        if (meas[i].size() > 5 && meas[i].compare(meas[i].size() - 5, 5, "_ddot") == 0)
+          pivot.push_back(static_cast<int>(i));
+      if (pivot.size() != road.size())
+        throw std::runtime_error(
+            "--pivot: " + std::to_string(road.size()) +
+            " road inputs need as many acceleration measurements (*_ddot) for M; found " +
+            std::to_string(pivot.size()) + " in --measure " + o->measure +
+            "; name them with --pivot");
+    } else {
+      for (const auto& n : split_list(o->pivot)) {
+        const auto it = std::find(meas.begin(), meas.end(), n);
+        if (it == meas.end())
+          throw std::runtime_error("--pivot " + n + ": not one of the measurements " + join(meas));
+        pivot.push_back(static_cast<int>(it - meas.begin()));
+      }
+    }
+    const LtiSystem T31 = controllers::channels(L, meas, road),
+                    P22 = controllers::channels(L, meas, ctrl);
+    const controllers::Structure s = controllers::controller_structure(T31, pivot, o->order);
+    const auto [res, at] = annihilation_residual(s.U2, T31, design_grid());
+    const auto w = numbered("w", s.U2.outputs());
+    std::vector<std::string> pv;
+    for (int i : pivot) pv.push_back(meas[static_cast<std::size_t>(i)]);
+    std::printf("U2 of %s about the %s point: %d x %d, order %d\n", model_name(o->model).c_str(),
+                point.c_str(), s.U2.outputs(), s.U2.inputs(), s.U2.order());
+    std::printf("  road inputs %s; T31 = s^%d T^ (F = s^%d I); M rows %s\n", join(road).c_str(),
+                s.zeros_at_origin, s.zeros_at_origin, join(pv).c_str());
+    std::printf("  L = N M^-1 has order %d, %s\n", s.L.order(),
+                s.coprime_identity ? "stable: M~ = I, U2 = [-L, I]"
+                                   : "unstable: normalised left coprime factors");
+    std::printf("  Hankel singular values:");
+    for (Eigen::Index i = 0; i < s.hankel_singular_values.size(); ++i)
+      std::printf(" %.4g", s.hankel_singular_values[i]);
+    std::printf("\n  reduction error bound (H-inf, 2 sum of discarded) %.3g\n", s.reduction_bound);
+    std::printf("  residual max_w |U2 P21| / (|U2| |P21|) = %.3g at %.4g rad/s (1e-2..1e4 rad/s)\n",
+                res, at);
+    std::printf("U2 entries (row <- measurement):\n");
+    print_entries(s.U2, w, meas);
+    const LtiSystem shaped =
+        controllers::minimal_realisation(controllers::series(P22, s.U2), 1e-10);
+    std::printf("transformed plant U2 P22 (%s <- %s), order %d:\n", join(w).c_str(),
+                join(ctrl).c_str(), shaped.order());
+    print_entries(shaped, w, ctrl);
+    controllers::DesignFile f;
+    f.name = o->name.empty() ? fs::path(o->out).stem().string() : o->name;
+    f.model = model_name(o->model);
+    f.description = "U2 (controller structure) of " + f.model + " for road inputs " + join(road) +
+                    "; compose with a K1 (vsim design loopshape, compose)";
+    f.comments = {
+        "Written by vsim design structure (analysis.md 5.2). A structure stage: its outputs",
+        "w1.. are the filtered signals K1 acts on, not model inputs; run it through",
+        "vsim design compose to get a controller for the loop.",
+        "road: " + join(road),
+        "control: " + join(ctrl),
+        "residual max |U2 P21|/(|U2||P21|): " + fmt(res)};
+    f.inputs = meas;
+    f.outputs = w;
+    f.blocks = {{"U2", s.U2}};
+    f.controller = "U2";
+    write_atomic(o->out, controllers::format_design_file(f));
+    std::printf("wrote %s\n", o->out.c_str());
+  });
+}
+
+void add_loopshape(CLI::App* design) {
+  struct Options : LinearOptions {
+    std::string structure, control, weight, out, name;
+    double factor = 1.1;
+    int order = -1;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = design->add_subcommand(
+      "loopshape",
+      "McFarlane-Glover H-infinity loop shaping (controllers.md 11) of the transformed plant "
+      "U2 P22 with the weight W1 (shaped plant U2 P22 W1): K_inf by SLICOT SB10ID for "
+      "gamma = factor * gamma_min, K1 = W1 K_inf in positive feedback, reduced by balanced "
+      "truncation; prints the achieved stability margin and writes K1.");
+  add_plant_options(cmd, *o);
+  cmd->add_option("--structure", o->structure,
+                  "controller-structure file from vsim design structure")
+      ->required();
+  cmd->add_option("--control", o->control, "actuator inputs u, comma-separated")->required();
+  cmd->add_option("--weight", o->weight,
+                  "W1: NUM/DEN coefficients in descending powers (10,800/1,8 is 10(s+80)/(s+8); "
+                  "used on every channel), a YAML block ({tf: ...}, {zpk: ...}, {ss: ...}) or a "
+                  "controller file")
+      ->required();
+  cmd->add_option("--factor", o->factor, "gamma / gamma_min (>= 1; default 1.1)");
+  cmd->add_option("--order", o->order, "order of K1 after balanced truncation (default: full)");
+  cmd->add_option("-o,--output", o->out, "controller file to write for K1 (YAML)")->required();
+  cmd->add_option("--name", o->name, "name in the file (default: the file's stem)");
+  cmd->callback([o]() {
+    const controllers::LoadedDesign U = controllers::read_design_file(o->structure);
+    const auto ctrl = split_list(o->control);
+    const core::LinearModel L = linear_model(*o, {ctrl}, {U.inputs});
+    const LtiSystem P22 = controllers::channels(L, U.inputs, ctrl);
+    const LtiSystem Pt =
+        controllers::minimal_realisation(controllers::series(P22, U.system), 1e-10);
+    const LtiSystem W1 = read_weight(o->weight, Pt.inputs());
+    const LtiSystem Gs = controllers::minimal_realisation(controllers::series(W1, Pt), 1e-10);
+    const controllers::LoopShaping r = controllers::ncf_loop_shaping(Gs, o->factor);
+    LtiSystem K1 = controllers::series(r.controller, W1);  // u = W1 K_inf w
+    const int full = K1.order();
+    double bound = 0;
+    if (o->order >= 0 && o->order < K1.order()) {
+      const auto bt = controllers::balanced_truncation(K1, o->order);
+      K1 = bt.system;
+      bound = bt.error_bound;
+    }
+    // Closed loop of the final K1 with U2 P22 (positive feedback), and for an unreduced K1 its
+    // margin b(Gs, K_inf) computed directly from the closed loop.
+    const bool stable =
+        controllers::is_stable(controllers::positive_feedback(Pt, K1, Pt.outputs(), Pt.inputs()));
+    double final_margin = 0.0;
+    if (K1.order() == full) final_margin = r.achieved_margin;
+    std::printf("H-infinity loop shaping of U2 P22 W1 (%s), shaped plant order %d\n",
+                fs::path(o->structure).filename().string().c_str(), Gs.order());
+    std::printf("  gamma_min %.6g (maximum margin eps_max = 1/gamma_min = %.6g)\n", r.gamma_min,
+                1 / r.gamma_min);
+    std::printf(
+        "  gamma %.6g (factor %.4g): achieved margin eps = %.6g (direct: 1/||[I;K](I-GK)^-1[I "
+        "G]||_inf)\n",
+        r.gamma, o->factor, r.achieved_margin);
+    std::printf("  Riccati residuals X %.2g, Z %.2g\n", r.residual_X, r.residual_Z);
+    std::printf("  K1 = W1 K_inf: order %d", full);
+    if (K1.order() != full)
+      std::printf(" -> %d by balanced truncation (error bound %.3g)", K1.order(), bound);
+    else if (final_margin > 0)
+      std::printf(" (not reduced; margin %.6g)", final_margin);
+    std::printf("\n  closed loop K1 with U2 P22 (positive feedback): %s\n",
+                stable ? "stable" : "UNSTABLE");
+    if (!stable)
+      throw std::runtime_error("the (reduced) K1 does not stabilise U2 P22; try a higher --order");
+    const auto w = U.outputs;
+    std::printf("K1 entries (actuator <- filtered signal):\n");
+    print_entries(K1, ctrl, w);
+    controllers::DesignFile f;
+    f.name = o->name.empty() ? fs::path(o->out).stem().string() : o->name;
+    f.model = U.model;
+    f.description =
+        "K1 = W1 K_inf (H-infinity loop shaping, positive feedback) for the structure " + U.name;
+    f.comments = {
+        "Written by vsim design loopshape (controllers.md 11). A stage: its inputs are the",
+        "structure's outputs; vsim design compose makes K = K1 U2.",
+        "weight: " + o->weight + "; gamma_min " + fmt(r.gamma_min) + ", gamma " + fmt(r.gamma) +
+            ", achieved margin " + fmt(r.achieved_margin)};
+    f.inputs = w;
+    f.outputs = ctrl;
+    f.blocks = {{"K1", K1}};
+    f.controller = "K1";
+    write_atomic(o->out, controllers::format_design_file(f));
+    std::printf("wrote %s\n", o->out.c_str());
+  });
+}
+
+void add_compose(CLI::App* design) {
+  struct Options : LinearOptions {
+    std::string structure, k1, road, loads, responses, out, name;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = design->add_subcommand(
+      "compose",
+      "K = K1 U2 (u = K1 (U2 y), positive feedback) checked against the linearised plant: "
+      "closed-loop eigenvalues, road-response invariance (max relative difference from the "
+      "passive responses over frequency) and the d.c. gains of the load paths, passive vs "
+      "active. Writes the controller file for the loop.");
+  add_plant_options(cmd, *o);
+  cmd->add_option("--structure", o->structure, "controller-structure file (vsim design structure)")
+      ->required();
+  cmd->add_option("--k1", o->k1, "K1 file (vsim design loopshape)")->required();
+  cmd->add_option("--road", o->road,
+                  "road inputs whose responses must be invariant, comma-separated")
+      ->required();
+  cmd->add_option("--loads", o->loads, "load inputs whose d.c. gains to report, comma-separated");
+  cmd->add_option("--responses", o->responses,
+                  "outputs for the comparisons (default: all the model declares)");
+  cmd->add_option("-o,--output", o->out, "controller file to write (YAML)")->required();
+  cmd->add_option("--name", o->name, "name in the file (default: the file's stem)");
+  cmd->callback([o]() {
+    const controllers::LoadedDesign U = controllers::read_design_file(o->structure);
+    const controllers::LoadedDesign K1 = controllers::read_design_file(o->k1);
+    if (K1.inputs != U.outputs)
+      throw std::runtime_error(o->k1 + ": K1's inputs (" + join(K1.inputs) +
+                               ") are not the structure's outputs (" + join(U.outputs) + ")");
+    const LtiSystem K = controllers::series(U.system, K1.system);
+    const auto road = split_list(o->road), loads = split_list(o->loads);
+    std::vector<std::string> resp = split_list(o->responses);
+    if (resp.empty()) {
+      const auto v = vehicles::load_vehicle(o->model, {o->params, parse_sets(o->sets)});
+      for (const auto& out : v.model->outputs) resp.push_back(out.name);
+    }
+    const core::LinearModel L = linear_model(*o, {road, loads, K1.outputs}, {resp, U.inputs});
+    const LtiSystem P = controllers::from_linear_model(L);
+    const int ny = static_cast<int>(U.inputs.size()), nu = static_cast<int>(K1.outputs.size());
+    const LtiSystem cl = controllers::positive_feedback(P, K, ny, nu);
+    const Eigen::VectorXcd ev = controllers::poles(cl);
+    double maxre = -1e300;
+    for (auto z : ev) maxre = std::max(maxre, z.real());
+    const int nr = static_cast<int>(road.size()), nl = static_cast<int>(loads.size()),
+              nz = static_cast<int>(resp.size());
+    std::vector<int> zrows, rcols, lcols;
+    for (int i = 0; i < nz; ++i) zrows.push_back(i);
+    for (int j = 0; j < nr; ++j) rcols.push_back(j);
+    for (int j = 0; j < nl; ++j) lcols.push_back(nr + j);
+    const LtiSystem open_road = controllers::subsystem(P, zrows, rcols),
+                    closed_road = controllers::subsystem(cl, zrows, rcols);
+    double worst = 0, at = 0;
+    for (double w : design_grid()) {
+      const Eigen::MatrixXcd a = controllers::frequency_response(open_road, w),
+                             b = controllers::frequency_response(closed_road, w);
+      const double r = (b - a).norm() / std::max(a.norm(), 1e-300);
+      if (r > worst) worst = r, at = w;
+    }
+    std::printf("K = K1 U2 for %s: %d states, %d measurements -> %d actuators\n",
+                model_name(o->model).c_str(), K.order(), ny, nu);
+    std::printf(
+        "  closed loop (positive feedback u = K y): %d eigenvalues, largest real part %.6g -> %s\n",
+        static_cast<int>(ev.size()), maxre, maxre < 0 ? "stable" : "UNSTABLE");
+    std::printf(
+        "  road-response invariance (%s -> %s): max relative difference %.3g at %.4g rad/s "
+        "(1e-2..1e4 rad/s)\n",
+        join(road).c_str(), join(resp).c_str(), worst, at);
+    if (nl > 0) {
+      std::printf("  d.c. gains of the load paths (passive -> active):\n");
+      auto dc = [](const LtiSystem& g) -> Eigen::MatrixXd {
+        Eigen::FullPivLU<Eigen::MatrixXd> lu(g.A);
+        if (g.order() > 0 && !lu.isInvertible()) return Eigen::MatrixXd();
+        return g.order() ? Eigen::MatrixXd(g.D - g.C * lu.solve(g.B)) : g.D;
+      };
+      const Eigen::MatrixXd a = dc(controllers::subsystem(P, zrows, lcols)),
+                            b = dc(controllers::subsystem(cl, zrows, lcols));
+      for (int i = 0; i < nz; ++i)
+        for (int j = 0; j < nl; ++j) {
+          if (a.size() == 0 || b.size() == 0) {
+            std::printf("    %s <- %s: n/a (free integrator)\n",
+                        resp[static_cast<std::size_t>(i)].c_str(),
+                        loads[static_cast<std::size_t>(j)].c_str());
+            continue;
+          }
+          const double pa = a(i, j), pb = b(i, j);
+          std::printf("    %-12s <- %-8s %12.5g -> %12.5g",
+                      resp[static_cast<std::size_t>(i)].c_str(),
+                      loads[static_cast<std::size_t>(j)].c_str(), pa, pb);
+          if (std::abs(pa) > 1e-14 * (a.norm() + 1e-300)) std::printf("  (x %.4g)", pb / pa);
+          std::printf("\n");
+        }
+    }
+    if (maxre >= 0)
+      throw std::runtime_error(
+          "K = K1 U2 does not stabilise the linearised plant; nothing written");
+    controllers::DesignFile f;
+    f.name = o->name.empty() ? fs::path(o->out).stem().string() : o->name;
+    f.model = model_name(o->model);
+    f.description = "K = K1 U2 (" + U.name + ", " + K1.name + "), positive feedback u = K y";
+    f.comments = {
+        "Written by vsim design compose. Closed loop with the linearised plant: largest real "
+        "part " +
+            fmt(maxre) + ";",
+        "road-response invariance: max relative difference " + fmt(worst) + "."};
+    f.inputs = U.inputs;
+    f.outputs = K1.outputs;
+    f.blocks = {{"U2", U.system}, {"K1", K1.system}};
+    f.controller = "{series: [U2, K1]}";
+    write_atomic(o->out, controllers::format_design_file(f));
+    std::printf("wrote %s\n", o->out.c_str());
+  });
+}
+
+}  // namespace
+
+void add_design_command(CLI::App& app) {
+  auto* design = app.add_subcommand("design",
+                                    "Controller design from a model file (thesis Ch. 4, 8.1, 11): "
+                                    "structure (U2), loopshape (K1), compose (K = K1 U2)");
+  design->require_subcommand(1);
+  add_structure(design);
+  add_loopshape(design);
+  add_compose(design);
+}
+
+}  // namespace vsim::app
