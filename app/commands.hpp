@@ -25,5 +25,6 @@ void add_equilibrium_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_design_command(CLI::App& app);
+void add_geometry_command(CLI::App& app);
 
 }  // namespace vsim::app

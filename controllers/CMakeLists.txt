@@ -5,7 +5,7 @@
 # (vsim::core::Strut) because the models need it.
 find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
 find_package(LAPACK REQUIRED)
-add_library(vsim_controllers src/passivity.cpp src/lti.cpp src/design.cpp src/design_file.cpp)
+add_library(vsim_controllers src/passivity.cpp src/lti.cpp src/design.cpp src/design_file.cpp src/geometry.cpp)
 add_library(vsim::controllers ALIAS vsim_controllers)
 target_include_directories(vsim_controllers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vsim_controllers PUBLIC vsim::core PRIVATE yaml-cpp ${SLICOT_LIBRARY} LAPACK::LAPACK gfortran vsim_warnings)

@@ -50,7 +50,9 @@ class DesignCli : public ::testing::Test {
 TEST_F(DesignCli, HalfCarChainStabilisesAndKeepsRoadResponses) {
   const std::string hc = kModels + "half_car.urdf";
   const fs::path u2 = dir / "U2.yaml", k1 = dir / "K1.yaml", k = dir / "K.yaml";
-  CliRun r = vsim("design structure " + hc + " --road zr1,zr2 --measure zs_ddot,zpsi_ddot,D1,D2 --control u1,u2 -o " + u2.string());
+  CliRun r =
+      vsim("design structure " + hc +
+           " --road zr1,zr2 --measure zs_ddot,zpsi_ddot,D1,D2 --control u1,u2 -o " + u2.string());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("residual"), std::string::npos);
   r = vsim("design loopshape --plant " + hc + " --structure " + u2.string() +
@@ -100,7 +102,8 @@ TEST_F(DesignCli, HalfCarChainStabilisesAndKeepsRoadResponses) {
 TEST_F(DesignCli, Errors) {
   const std::string qc = kModels + "quarter_car.urdf";
   const fs::path u2 = dir / "U2.yaml";
-  CliRun r = vsim("design structure " + qc + " --road zr --measure zs_ddot,Dx --control u -o " + u2.string());
+  CliRun r = vsim("design structure " + qc + " --road zr --measure zs_ddot,Dx --control u -o " +
+                  u2.string());
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("Dx"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(u2));
@@ -108,18 +111,26 @@ TEST_F(DesignCli, Errors) {
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("--pivot"), std::string::npos) << r.out;
   // D over zs'' is proper, zs'' over D is not: choosing D for M is refused.
-  r = vsim("design structure " + qc + " --road zr --measure zs_ddot,D --pivot D --control u -o " + u2.string());
+  r = vsim("design structure " + qc + " --road zr --measure zs_ddot,D --pivot D --control u -o " +
+           u2.string());
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("improper"), std::string::npos) << r.out;
-  ASSERT_EQ(vsim("design structure " + qc + " --road zr --measure zs_ddot,D --control u -o " + u2.string()).code, 0);
-  r = vsim("design loopshape --plant " + qc + " --structure " + u2.string() + " --control u --weight 10,x/1,8 -o " + (dir / "K1.yaml").string());
+  ASSERT_EQ(vsim("design structure " + qc + " --road zr --measure zs_ddot,D --control u -o " +
+                 u2.string())
+                .code,
+            0);
+  r = vsim("design loopshape --plant " + qc + " --structure " + u2.string() +
+           " --control u --weight 10,x/1,8 -o " + (dir / "K1.yaml").string());
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("'x' is not a number"), std::string::npos) << r.out;
-  r = vsim("design loopshape --plant " + qc + " --structure " + u2.string() + " --control u --weight 1,2,3/1,8 -o " + (dir / "K1.yaml").string());
+  r = vsim("design loopshape --plant " + qc + " --structure " + u2.string() +
+           " --control u --weight 1,2,3/1,8 -o " + (dir / "K1.yaml").string());
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("improper"), std::string::npos) << r.out;
-  std::ofstream(dir / "bad.yaml") << "vsim_controller: 1\nname: bad\ninputs: [a]\noutputs: [b]\ncontroller: {tf: [[{num: [1], den: [oops]}]]}\n";
-  r = vsim("design loopshape --plant " + qc + " --structure " + (dir / "bad.yaml").string() + " --control u --weight 1/1 -o " + (dir / "K1.yaml").string());
+  std::ofstream(dir / "bad.yaml") << "vsim_controller: 1\nname: bad\ninputs: [a]\noutputs: "
+                                     "[b]\ncontroller: {tf: [[{num: [1], den: [oops]}]]}\n";
+  r = vsim("design loopshape --plant " + qc + " --structure " + (dir / "bad.yaml").string() +
+           " --control u --weight 1/1 -o " + (dir / "K1.yaml").string());
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("bad.yaml:5"), std::string::npos) << r.out;
 }
