@@ -297,7 +297,7 @@ void add_structure(CLI::App* design) {
 void add_loopshape(CLI::App* design) {
   struct Options : LinearOptions {
     std::string structure, control, weight, out, name;
-    double factor = 1.1;
+    double factor = 1.0;
     int order = -1;
   };
   auto o = std::make_shared<Options>();
@@ -317,7 +317,8 @@ void add_loopshape(CLI::App* design) {
                   "used on every channel), a YAML block ({tf: ...}, {zpk: ...}, {ss: ...}) or a "
                   "controller file")
       ->required();
-  cmd->add_option("--factor", o->factor, "gamma / gamma_min (>= 1; default 1.1)");
+  cmd->add_option("--factor", o->factor,
+                  "gamma / gamma_min (>= 1; default 1: the optimal controller, as the thesis)");
   cmd->add_option("--order", o->order, "order of K1 after balanced truncation (default: full)");
   cmd->add_option("-o,--output", o->out, "controller file to write for K1 (YAML)")->required();
   cmd->add_option("--name", o->name, "name in the file (default: the file's stem)");

@@ -54,7 +54,7 @@ struct LoopShaping {
   Eigen::MatrixXd X, Z;  ///< the Riccati solutions
   double residual_X = 0.0, residual_Z = 0.0;
 };
-LoopShaping ncf_loop_shaping(const LtiSystem& shaped, double factor = 1.1);
+LoopShaping ncf_loop_shaping(const LtiSystem& shaped, double factor = 1.0);
 
 /// ||[I; K] (I - G K)^-1 [I, G]||_inf on `omega` (positive feedback; = 1/b(G, K)).
 /// Throws std::runtime_error if the loop is not internally stable.

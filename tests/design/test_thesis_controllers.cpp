@@ -1,0 +1,61 @@
+// The whole chain against the thesis's printed controllers: U2 from the linearised model, the
+// optimal McFarlane-Glover controller for W1 U2 P22 (factor 1), K1 = W1 K_inf reduced by
+// balanced truncation to 3rd order per channel. Ex. 5.1(b) (controllers.md §4.3, printed to 4
+// significant digits) and Ex. 6.1 Kc (§5.2, the C-code coefficients of App. E.2).
+#include <gtest/gtest.h>
+
+#include "design_models.hpp"
+#include "vsim/controllers/design.hpp"
+
+namespace vsim::controllers {
+namespace {
+
+void expect_poly(const std::vector<double>& got, const std::vector<double>& printed, double rel,
+                 const char* what) {
+  ASSERT_EQ(got.size(), printed.size()) << what;
+  for (std::size_t i = 0; i < got.size(); ++i)
+    EXPECT_NEAR(got[i], printed[i], rel * std::abs(printed[i])) << what << " coefficient " << i;
+}
+
+LtiSystem k1_for(const LtiSystem& T31, const LtiSystem& P22, const std::vector<int>& pivot,
+                 int order) {
+  const Structure s = controller_structure(T31, pivot, -1);
+  const LtiSystem Pt = minimal_realisation(series(P22, s.U2), 1e-10);
+  const LtiSystem W1 = repeat_diagonal(transfer_function({10, 800}, {1, 8}), Pt.inputs());
+  const LtiSystem Gs = minimal_realisation(series(W1, Pt), 1e-10);
+  const LoopShaping r = ncf_loop_shaping(Gs, 1.0);
+  EXPECT_NEAR(r.achieved_margin, 1.0 / r.gamma_min, 1e-3 / r.gamma_min);
+  return balanced_truncation(series(r.controller, W1), order).system;
+}
+
+TEST(ThesisControllers, QuarterCarEx51bK1) {
+  const auto L = test::linear_vehicle("quarter_car", "", {"zr", "u"}, {"zs_ddot", "D"});
+  const LtiSystem K1 =
+      k1_for(channels(L, {"zs_ddot", "D"}, {"zr"}), channels(L, {"zs_ddot", "D"}, {"u"}), {0}, 3);
+  const Polynomials p = to_polynomials(K1);
+  // K1 = -23.87 (s + 25.37)(s + 72.55 +- 75.70j) / [(s + 8.10)(s + 92.22 +- 108.18j)].
+  expect_poly(p.num, {-23.87, -4069.12, -3.50297e5, -6.65776e6}, 2e-3, "num");
+  expect_poly(p.den, {1, 192.54, 21701.4, 163680}, 2e-3, "den");
+}
+
+TEST(ThesisControllers, HalfCarEx61Kc) {
+  const std::vector<std::string> y = {"zs_ddot", "zpsi_ddot", "D1", "D2"};
+  const auto L = test::linear_vehicle("half_car", "", {"zr1", "zr2", "u1", "u2"}, y);
+  const LtiSystem K1 =
+      k1_for(channels(L, y, {"zr1", "zr2"}), channels(L, y, {"u1", "u2"}), {0, 1}, 6);
+  ASSERT_EQ(K1.outputs(), 2);
+  // K1 = diag(Kc, Kc): the off-diagonal entries vanish, each diagonal entry is Kc (6.11) with
+  // the App. E.2 coefficients b = [-24.8061, -4.2929e3, -3.6509e5, -7.3904e6],
+  // a = [1, 210.9647, 2.5073e4, 1.8891e5].
+  for (int i = 0; i < 2; ++i) {
+    const Polynomials p = to_polynomials(minimal_realisation(subsystem(K1, {i}, {i}), 1e-9));
+    expect_poly(p.num, {-24.8061, -4.2929e3, -3.6509e5, -7.3904e6}, 2e-4, "num");
+    expect_poly(p.den, {1, 210.9647, 2.5073e4, 1.8891e5}, 2e-4, "den");
+    for (double w : {0.1, 10.0, 100.0})
+      EXPECT_LT(std::abs(frequency_response(K1, w)(i, 1 - i)),
+                1e-6 * std::abs(frequency_response(K1, w)(i, i)));
+  }
+}
+
+}  // namespace
+}  // namespace vsim::controllers
