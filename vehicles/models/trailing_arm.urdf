@@ -73,6 +73,20 @@
     <vsim:set name="A_x" value="0.5302"/><vsim:set name="A_z" value="-0.1322"/>
     <vsim:set name="B_x" value="-0.5052"/><vsim:set name="B_z" value="-0.2590"/>
   </vsim:parameter_set>
+  <vsim:parameter_set name="passivity_soft_outboard" doc="passivity_soft with outboard brakes (torque reactions on the arms, Fig. 3.8(a))">
+    <vsim:set name="k1" value="4e3"/><vsim:set name="k2" value="4e3"/>
+    <vsim:set name="c1" value="1e3"/><vsim:set name="c2" value="1e3"/>
+    <vsim:set name="A_x" value="0.5302"/><vsim:set name="A_z" value="-0.1322"/>
+    <vsim:set name="B_x" value="-0.5052"/><vsim:set name="B_z" value="-0.2590"/>
+    <vsim:set name="outboard1" value="1"/><vsim:set name="outboard2" value="1"/>
+  </vsim:parameter_set>
+  <vsim:parameter_set name="passivity_hard_outboard" doc="passivity_hard with outboard brakes (torque reactions on the arms, Fig. 3.8(a))">
+    <vsim:set name="k1" value="400e3"/><vsim:set name="k2" value="400e3"/>
+    <vsim:set name="c1" value="100e3"/><vsim:set name="c2" value="100e3"/>
+    <vsim:set name="A_x" value="0.5302"/><vsim:set name="A_z" value="-0.1322"/>
+    <vsim:set name="B_x" value="-0.5052"/><vsim:set name="B_z" value="-0.2590"/>
+    <vsim:set name="outboard1" value="1"/><vsim:set name="outboard2" value="1"/>
+  </vsim:parameter_set>
 
   <link name="world"/>
   <link name="body">
@@ -156,6 +170,12 @@
   <vsim:output name="phi2" type="joint_sum" joints="body.r tail_pin spin2" unit="rad"/>
   <vsim:output name="phi4" type="joint_sum" joints="body.r lead_pin" unit="rad"/>
   <vsim:output name="phi5" type="joint_sum" joints="body.r tail_pin" unit="rad"/>
+  <!-- Wheel rotations relative to the body carrying the torque reaction (passivity torque ports,
+       analysis.md §2.4-2.5): relative to the arm (outboard) and to the body (driving, inboard). -->
+  <vsim:output name="phi1_arm" type="joint_position" joint="spin1" unit="rad"/>
+  <vsim:output name="phi2_arm" type="joint_position" joint="spin2" unit="rad"/>
+  <vsim:output name="phi1_body" type="joint_sum" joints="lead_pin spin1" unit="rad"/>
+  <vsim:output name="phi2_body" type="joint_sum" joints="tail_pin spin2" unit="rad"/>
   <vsim:output name="Fr1" type="element" element="tyre1" quantity="force" unit="N"/>
   <vsim:output name="Fr2" type="element" element="tyre2" quantity="force" unit="N"/>
   <vsim:output name="zs_ddot" type="joint_acceleration" joint="body.t2" unit="m/s^2"/>
