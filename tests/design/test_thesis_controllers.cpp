@@ -59,3 +59,38 @@ TEST(ThesisControllers, HalfCarEx61Kc) {
 
 }  // namespace
 }  // namespace vsim::controllers
+
+namespace vsim::controllers {
+namespace {
+
+TEST(ThesisControllers, TrailingArmEq91) {
+  // Ch. 9 (controllers.md §10.1): the numerical U2 of the trailing arm after reduction to 2nd
+  // order, printed with den = s^2 + 7.7537 s + 15.0193 and rows
+  // [0.0788 s + 0.3026, -0.0385 s - 0.1437, -1, 0], [0.0766 s + 0.3068, 0.0356 s + 0.1401, 0, -1]
+  // in the G.1 conventions (zs'' downward). vsim's zs'' is upward, and its M~ = I normalisation
+  // differs by W = -I, so the thesis's row is -(vsim row) with the zs'' column negated.
+  const std::vector<std::string> y = {"zs_ddot", "phi3_ddot", "D1", "D2"};
+  const auto L = test::linear_vehicle("trailing_arm", "", {"zr1", "zr2"}, y);
+  const Structure s = controller_structure(channels(L, y, {"zr1", "zr2"}), {0, 1}, 2);
+  ASSERT_EQ(s.U2.order(), 2);
+  const double rows[2][2][2] = {{{0.0788, 0.3026}, {-0.0385, -0.1437}},
+                                {{0.0766, 0.3068}, {0.0356, 0.1401}}};
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      Polynomials p = to_polynomials(minimal_realisation(subsystem(s.U2, {i}, {j}), 1e-9));
+      const double sign = j == 0 ? 1.0 : -1.0;  // -(row) and zs'' negated
+      ASSERT_EQ(p.den.size(), 3u);
+      expect_poly(p.den, {1, 7.7537, 15.0193}, 2e-3, "den");
+      ASSERT_GE(p.num.size(), 2u);
+      const std::size_t n = p.num.size();
+      EXPECT_NEAR(sign * p.num[n - 2], rows[i][j][0], 2e-3 * std::abs(rows[i][j][0])) << i << j;
+      EXPECT_NEAR(sign * p.num[n - 1], rows[i][j][1], 2e-3 * std::abs(rows[i][j][1])) << i << j;
+    }
+    // The strut-deflection columns: -1 on the own strut in the thesis, +1 here (W = -I).
+    EXPECT_NEAR(s.U2.D(i, 2 + i), 1.0, 1e-9);
+    EXPECT_NEAR(s.U2.D(i, 3 - i), 0.0, 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace vsim::controllers
