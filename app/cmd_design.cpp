@@ -111,9 +111,12 @@ void print_entries(const LtiSystem& g, const std::vector<std::string>& rows,
           controllers::minimal_realisation(controllers::subsystem(g, {i}, {j}), 1e-10);
       const controllers::Polynomials p = controllers::to_polynomials(e);
       std::vector<double> num = p.num;
-      while (num.size() > 1 &&
-             std::abs(num.front()) <= 1e-12 * (std::abs(num.back()) + 1e-300) * 1e6)
-        num.erase(num.begin());
+      // Leading coefficients that are rounding noise of the two characteristic polynomials
+      // (to_polynomials) are dropped for display.
+      double scale = 0;
+      for (double c : num) scale = std::max(scale, std::abs(c));
+      for (double c : p.den) scale = std::max(scale, std::abs(c));
+      while (num.size() > 1 && std::abs(num.front()) <= 1e-11 * scale) num.erase(num.begin());
       if (e.order() == 0) {
         std::printf("  %s <- %s: %s\n", rows[static_cast<std::size_t>(i)].c_str(),
                     cols[static_cast<std::size_t>(j)].c_str(), fmt(e.D(0, 0)).c_str());
