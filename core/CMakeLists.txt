@@ -2,6 +2,7 @@ add_library(vsim_core
   src/algorithms.cpp
   src/constraints.cpp
   src/dae.cpp
+  src/dae_feedback.cpp
   src/elements.cpp
   src/linearise.cpp
   src/model.cpp

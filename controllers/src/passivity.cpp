@@ -36,7 +36,7 @@ Eigen::MatrixXcd port_admittance(const core::LinearModel& hard, const core::Line
   // Mixed immittance [v_load; F_road] = G [F_load; v_road] (analysis.md §2.2 step 2):
   // load columns from the hard model, road columns from the soft one, with v = s z.
   const Eigen::MatrixXcd G11 = s * Hh.topLeftCorner(nl, nl);
-  const Eigen::MatrixXcd G12 = Hs.topRightCorner(nl, nr);         // s z / (s zr)
+  const Eigen::MatrixXcd G12 = Hs.topRightCorner(nl, nr);  // s z / (s zr)
   const Eigen::MatrixXcd G21 = Hh.bottomLeftCorner(nr, nl);
   const Eigen::MatrixXcd G22 = Hs.bottomRightCorner(nr, nr) / s;  // F / (s zr)
   // Admittance (step 3): Y11 = G11^-1, Y12 = -G11^-1 G12, Y21 = G21 G11^-1,

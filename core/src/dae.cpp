@@ -8,8 +8,11 @@
 
 #include "vsim/core/algorithms.hpp"
 #include "vsim/core/element.hpp"
+#include "vsim/core/outputs.hpp"
 
 namespace vsim::core {
+
+MultibodyDae::~MultibodyDae() = default;
 
 MultibodyDae::MultibodyDae(const Model& model) : model_(model), data_(model) {
   if (!model.finalized()) throw Error("model '" + model.name + "' is not finalized");
@@ -34,8 +37,8 @@ void MultibodyDae::evaluate(const double* y, const Eigen::VectorXd& u) {
   }
 }
 
-void MultibodyDae::residual(const double* y, const double* yp, const Eigen::VectorXd& u,
-                            double* res) {
+void MultibodyDae::plant_residual(const double* y, const double* yp, const Eigen::VectorXd& u,
+                                  double* res) {
   const int nv = model_.nv(), nx = model_.nx();
   evaluate(y, u);
   a_ = Eigen::Map<const Eigen::VectorXd>(yp + nv, nv);
@@ -64,8 +67,9 @@ void MultibodyDae::evaluate_constraint_terms(bool with_bias) {
   evaluate_constraints(model_, data_, ct_, with_bias);
 }
 
-void MultibodyDae::jacobian(const double* y, const Eigen::VectorXd& u, double cj, double* Jp) {
-  const int nv = model_.nv(), n = size();
+void MultibodyDae::plant_jacobian(const double* y, const Eigen::VectorXd& u, double cj,
+                                  double* Jp) {
+  const int nv = model_.nv(), n = model_.ny();
   Eigen::Map<Eigen::MatrixXd> J(Jp, n, n);
   J.setZero();
   evaluate(y, u);
@@ -98,7 +102,8 @@ void MultibodyDae::jacobian(const double* y, const Eigen::VectorXd& u, double cj
   J.block(ao, nv, na, nv) = ct_.A;
 }
 
-void MultibodyDae::consistent_rates(const double* y, const Eigen::VectorXd& u, double* yp) {
+void MultibodyDae::plant_consistent_rates(const double* y, const Eigen::VectorXd& u,
+                                          double* yp) {
   const int nv = model_.nv(), nx = model_.nx();
   evaluate(y, u);
   a_.setZero();

@@ -38,10 +38,10 @@ int residual_fn(realtype t, N_Vector y, N_Vector yp, N_Vector r, void* user) {
                                                           N_VGetArrayPointer(r));
 }
 
-int jacobian_fn(realtype t, realtype cj, N_Vector y, N_Vector, N_Vector, SUNMatrix J, void* user,
-                N_Vector, N_Vector, N_Vector) {
+int jacobian_fn(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector, SUNMatrix J,
+                void* user, N_Vector, N_Vector, N_Vector) {
   return static_cast<Simulator*>(user)->jacobian_callback(t, cj, N_VGetArrayPointer(y),
-                                                          SM_DATA_D(J));
+                                                          N_VGetArrayPointer(yp), SM_DATA_D(J));
 }
 
 }  // namespace
@@ -51,14 +51,16 @@ void ida_error_handler(int, const char* module, const char* function, char* msg,
   sim->last_error_ = std::string(module) + "/" + function + ": " + msg;
 }
 
-Simulator::Simulator(const Model& model, InputSchedule inputs, SolverOptions options)
+Simulator::Simulator(const Model& model, InputSchedule inputs, SolverOptions options,
+                     Feedback* feedback)
     : dae_(model), schedule_(std::move(inputs)), options_(options), ida_(std::make_unique<Ida>()) {
+  dae_.set_feedback(feedback);
   if (schedule_.size() != model.inputs.size())
     throw Error("input schedule has " + std::to_string(schedule_.size()) + " signals, model has " +
                 std::to_string(model.inputs.size()) + " inputs");
   if (!(options_.rtol > 0) || !(options_.atol > 0))
     throw Error("solver tolerances rtol and atol must be positive");
-  const auto n = static_cast<sunindextype>(model.ny());
+  const auto n = static_cast<sunindextype>(dae_.size());
   if (n == 0) throw Error("model '" + model.name + "' has no states to integrate");
   check(SUNContext_Create(nullptr, &ida_->ctx), "SUNContext_Create");
   ida_->y = N_VNew_Serial(n, ida_->ctx);
@@ -84,33 +86,55 @@ void Simulator::check(int flag, const char* where) const {
 
 int Simulator::residual_callback(double t, const double* y, const double* yp, double* res) {
   schedule_.values(t, u_cb_);
+  dae_.set_time(t);
   dae_.residual(y, yp, u_cb_, res);
   for (int i = 0; i < dae_.size(); ++i)
     if (!std::isfinite(res[i])) return 1;  // recoverable: IDA cuts the step
   return 0;
 }
 
-int Simulator::jacobian_callback(double t, double cj, const double* y, double* J) {
+int Simulator::jacobian_callback(double t, double cj, const double* y, const double* yp,
+                                 double* J) {
   schedule_.values(t, u_cb_);
-  dae_.jacobian(y, u_cb_, cj, J);
+  dae_.set_time(t);
+  dae_.jacobian(y, yp, u_cb_, cj, J);
   return 0;
 }
 
 void Simulator::start_segment(double t) {
   const auto bps = schedule_.breakpoints(t, std::numeric_limits<double>::infinity());
   segment_end_ = bps.empty() ? std::numeric_limits<double>::infinity() : bps.front();
+  // A sampled controller's sample instants end segments too; a coinciding breakpoint and sample
+  // are one stop.
+  if (next_sample_ < segment_end_ * (1 + 1e-12)) segment_end_ = next_sample_;
   schedule_.begin_segment(t, segment_end_);
   schedule_.values(t, u_);
 }
 
 void Simulator::initialize(double t0, const Eigen::VectorXd& y0, const std::vector<bool>& keep_q,
                            const std::vector<bool>& keep_v) {
-  if (y0.size() != dae_.size())
+  Feedback* fb = dae_.feedback();
+  const int n0 = dae_.model().ny();
+  if (y0.size() != dae_.size() && !(fb && y0.size() == n0))
     throw Error("initial state has " + std::to_string(y0.size()) + " entries, the model needs " +
                 std::to_string(dae_.size()));
   t_ = t0;
-  y_ = y0;
+  y_ = Eigen::VectorXd::Zero(dae_.size());
+  y_.head(y0.size()) = y0;
+  next_sample_ = std::numeric_limits<double>::infinity();
   start_segment(t0);
+  dae_.set_time(t0);
+  if (fb && y0.size() == n0) {
+    // Controller states for the first measurements, taken with the states at zero.
+    Eigen::VectorXd m0;
+    dae_.make_consistent(y_.data(), u_, yp_.data(), keep_q, keep_v);
+    dae_.closed_loop_inputs(y_.data(), yp_.data(), u_, u_plant_, &m0);
+    fb->initial_states(t0, m0.data(), y_.data() + n0);
+  }
+  if (fb && fb->sample_period() > 0) {
+    take_sample();
+    start_segment(t0);
+  }
   dae_.make_consistent(y_.data(), u_, yp_.data(), keep_q, keep_v);
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->y), y_.size()) = y_;
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->yp), y_.size()) = yp_;
@@ -166,6 +190,8 @@ void Simulator::advance_to(double t_out) {
     if (hits_breakpoint) {
       // Restart on the next input segment with rates consistent with the new inputs.
       t_ = segment_end_;
+      dae_.set_time(t_);
+      if (next_sample_ <= t_ * (1 + 1e-12) + 1e-15) take_sample();
       start_segment(t_);
       // With constraints this also re-solves the multipliers for the new inputs.
       dae_.make_consistent(y_.data(), u_, yp_.data());
@@ -187,8 +213,26 @@ void Simulator::advance_to(double t_out) {
 
 const Eigen::VectorXd& Simulator::rates() {
   schedule_.values(t_, u_);
+  dae_.set_time(t_);
   dae_.consistent_rates(y_.data(), u_, rates_.data());
   return rates_;
+}
+
+const Eigen::VectorXd& Simulator::plant_inputs() {
+  const Eigen::VectorXd& yp = rates();
+  dae_.closed_loop_inputs(y_.data(), yp.data(), u_, u_plant_);
+  return u_plant_;
+}
+
+void Simulator::take_sample() {
+  // The measurements at the sample instant, with the rates of the held commands.
+  Feedback* fb = dae_.feedback();
+  schedule_.values(t_, u_);
+  dae_.consistent_rates(y_.data(), u_, rates_.data());
+  Eigen::VectorXd m;
+  dae_.closed_loop_inputs(y_.data(), rates_.data(), u_, u_plant_, &m);
+  fb->sample(t_, y_.data() + dae_.model().ny(), m.data());
+  next_sample_ = t_ + fb->sample_period();
 }
 
 SolverStats Simulator::stats() const {

@@ -17,6 +17,7 @@
 // -G^T lambda and -A^T lambda_A are the generalised constraint forces.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -26,9 +27,12 @@
 #include "vsim/core/constraints.hpp"
 
 #include "vsim/core/data.hpp"
+#include "vsim/core/feedback.hpp"
 #include "vsim/core/model.hpp"
 
 namespace vsim::core {
+
+class OutputEvaluator;
 
 /// A choice of dependent coordinates: `dependent_q` (one per position constraint) are solved
 /// from g(q) = 0, `dependent_v` (one per position and speed constraint) from [G; A] v = 0.
@@ -40,22 +44,52 @@ struct CoordinatePartition {
 class MultibodyDae {
  public:
   explicit MultibodyDae(const Model& model);
+  ~MultibodyDae();
+  MultibodyDae(const MultibodyDae&) = delete;
+  MultibodyDae& operator=(const MultibodyDae&) = delete;
 
   const Model& model() const { return model_; }
-  int size() const { return model_.ny(); }
+  /// model().ny(), plus the feedback's states when one is attached (they come last in y).
+  int size() const { return model_.ny() + nc_; }
   Data& data() { return data_; }
+
+  /// Closes the loop through `feedback` (a controller; not owned, must outlive this DAE), or
+  /// opens it again with nullptr. Throws Error when a measured output depends directly on a
+  /// commanded input (an algebraic loop through the plant) or an index is out of range.
+  /// See feedback.hpp for the extended residual.
+  void set_feedback(Feedback* feedback);
+  Feedback* feedback() const { return fb_; }
+  /// Time passed to the feedback (the residual of an autonomous plant does not need it).
+  void set_time(double t) { t_ = t; }
+  /// Index of the first feedback state in y (= model().ny()).
+  int feedback_offset() const { return model_.ny(); }
+  /// The inputs the plant sees at (y, y'): u with the commanded entries replaced by the
+  /// feedback's commands (u itself without feedback). Also the measurements, if wanted.
+  void closed_loop_inputs(const double* y, const double* yp, const Eigen::VectorXd& u,
+                          Eigen::VectorXd& u_plant, Eigen::VectorXd* measured = nullptr);
 
   /// F(y, y') for inputs u. Leaves data() holding the kinematics and element values of y.
   void residual(const double* y, const double* yp, const Eigen::VectorXd& u, double* res);
+
+  /// As jacobian(y, u, cj, J), with the rates y' at which IDA forms the Newton matrix (the
+  /// feedback coupling through acceleration measurements depends on them).
+  void jacobian(const double* y, const double* yp, const Eigen::VectorXd& u, double cj,
+                double* J);
 
   /// J = dF/dy + cj dF/dy' (column-major n x n, overwritten). The mass matrix and the element
   /// stiffness/damping terms are exact; dropped are dM/dq v', the derivatives of the
   /// velocity-product and gravity terms with respect to q and v, the strut's f dG/dq and the
   /// lever-arm terms of point springs, line forces and moments (see
   /// docs/decisions.md: IDA needs only a Newton matrix; the accuracy is set by the residual).
+  /// With a feedback attached, its coupling is added: the controller's own matrices (exact
+  /// for LTI controllers), times the measurement sensitivities dm/dy, dm/dy' and the plant's
+  /// dF/du_commanded, which are central differences (of the measurement map and the plant
+  /// residual only). Rates y' = 0 are assumed for the acceleration terms of dm/dy here.
   void jacobian(const double* y, const Eigen::VectorXd& u, double cj, double* J);
 
   /// Consistent y' for y: q' = v, v' = M^-1 (Q - C), x' = f. Leaves data() evaluated at y.
+  /// With a feedback whose commands depend directly on measured accelerations, v' and the
+  /// commands solve an implicit equation: Newton on the commands (see decisions.md).
   /// With constraints v' comes from the KKT system (see make_consistent), q' = v - G^T mu and
   /// the multipliers' rates are zero.
   void consistent_rates(const double* y, const Eigen::VectorXd& u, double* yp);
@@ -102,6 +136,18 @@ class MultibodyDae {
   Eigen::MatrixXd kkt_;
   Eigen::VectorXd kkt_rhs_, kkt_sol_;
 
+  Feedback* fb_ = nullptr;
+  int nc_ = 0;
+  double t_ = 0.0;
+  std::unique_ptr<OutputEvaluator> measure_;
+  Eigen::VectorXd ybuf_, ypbuf_, m_, uc_, uf_, xcdot_, jyp_;
+  Eigen::MatrixXd jplant_;
+
+  void plant_residual(const double* y, const double* yp, const Eigen::VectorXd& u, double* res);
+  void plant_jacobian(const double* y, const Eigen::VectorXd& u, double cj, double* J);
+  void plant_consistent_rates(const double* y, const Eigen::VectorXd& u, double* yp);
+  /// Measurements at (y, y') with data_ evaluated at y; into m_.
+  void measure(const double* y, const double* yp);
   void evaluate_constraint_terms(bool with_bias);
   /// Solves the KKT system at the current data_ (evaluated) into a_ and the multipliers.
   void solve_kkt(const Eigen::VectorXd& u);

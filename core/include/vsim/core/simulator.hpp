@@ -3,6 +3,7 @@
 // exactly with IDASetStopTime, after which IDA is re-initialised with consistent rates.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -33,13 +34,17 @@ struct SolverStats {
 
 class Simulator {
  public:
-  Simulator(const Model& model, InputSchedule inputs, SolverOptions options);
+  /// `feedback`: a controller in the loop (not owned; may be null). Its states are the last
+  /// entries of y; the inputs it commands ignore the schedule.
+  Simulator(const Model& model, InputSchedule inputs, SolverOptions options,
+            Feedback* feedback = nullptr);
   ~Simulator();
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
 
-  /// Starts at t0 from y0 = [q, v, x] (and multipliers, ignored); the rates are computed, not
-  /// guessed. With constraints y0 is first made consistent (MultibodyDae::make_consistent),
+  /// Starts at t0 from y0 = [q, v, x] (and multipliers, ignored; and, with a feedback, its
+  /// states: when y0 has only model().ny() entries they come from Feedback::initial_states);
+  /// the rates are computed, not guessed. With constraints y0 is first made consistent (MultibodyDae::make_consistent),
   /// changing preferably coordinates not marked in keep_q / keep_v (size nv or empty).
   void initialize(double t0, const Eigen::VectorXd& y0, const std::vector<bool>& keep_q = {},
                   const std::vector<bool>& keep_v = {});
@@ -50,8 +55,11 @@ class Simulator {
   const Eigen::VectorXd& y() const { return y_; }
   /// Exact y' at the current (t, y) from the equations of motion (not IDA's interpolant).
   const Eigen::VectorXd& rates();
-  /// Input values at the current time.
+  /// Input values at the current time (the schedule's; see plant_inputs() for the commanded).
   const Eigen::VectorXd& inputs() const { return u_; }
+  /// The inputs the plant sees at the current time: the schedule's, with the feedback's
+  /// commands in place of the commanded inputs.
+  const Eigen::VectorXd& plant_inputs();
   MultibodyDae& dae() { return dae_; }
   /// Largest |g| (m) and largest |G v|, |A v| (m/s) at the current state.
   std::pair<double, double> constraint_violation() { return dae_.constraint_violation(y_.data()); }
@@ -60,7 +68,7 @@ class Simulator {
 
   // Used by the IDA callbacks.
   int residual_callback(double t, const double* y, const double* yp, double* res);
-  int jacobian_callback(double t, double cj, const double* y, double* J);
+  int jacobian_callback(double t, double cj, const double* y, const double* yp, double* J);
 
  private:
   void start_segment(double t);
@@ -73,7 +81,9 @@ class Simulator {
   struct Ida;
   std::unique_ptr<Ida> ida_;
   double t_ = 0.0, segment_end_ = 0.0;
-  Eigen::VectorXd y_, yp_, u_, u_cb_, rates_;
+  Eigen::VectorXd y_, yp_, u_, u_cb_, rates_, u_plant_;
+  double next_sample_ = std::numeric_limits<double>::infinity();
+  void take_sample();
   long reinits_ = 0;
   SolverStats totals_;
   std::string last_error_;

@@ -1,0 +1,155 @@
+#include "vsim/controllers/controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vsim::controllers {
+
+std::vector<std::string> Controller::state_names() const {
+  std::vector<std::string> n;
+  for (int i = 0; i < num_states(); ++i) n.push_back("x" + std::to_string(i + 1));
+  return n;
+}
+
+void Controller::jacobians(double t, const double* x, const double* y, StateSpace& J) const {
+  if (const StateSpace* lin = linear()) {
+    J = *lin;
+    return;
+  }
+  const int nx = num_states(), ny = num_inputs(), nu = num_outputs();
+  J.A.resize(nx, nx);
+  J.B.resize(nx, ny);
+  J.C.resize(nu, nx);
+  J.D.resize(nu, ny);
+  Eigen::VectorXd xv = Eigen::Map<const Eigen::VectorXd>(x, nx);
+  Eigen::VectorXd yv = Eigen::Map<const Eigen::VectorXd>(y, ny);
+  Eigen::VectorXd fp(nx), fm(nx), gp(nu), gm(nu);
+  auto column = [&](Eigen::VectorXd& z, int j, Eigen::MatrixXd& F, Eigen::MatrixXd& G) {
+    const double z0 = z[j], h = 1e-6 * std::max(1.0, std::fabs(z0));
+    z[j] = z0 + h;
+    derivatives(t, xv.data(), yv.data(), fp.data());
+    outputs(t, xv.data(), yv.data(), gp.data());
+    z[j] = z0 - h;
+    derivatives(t, xv.data(), yv.data(), fm.data());
+    outputs(t, xv.data(), yv.data(), gm.data());
+    z[j] = z0;
+    F.col(j) = (fp - fm) / (2 * h);
+    G.col(j) = (gp - gm) / (2 * h);
+  };
+  for (int j = 0; j < nx; ++j) column(xv, j, J.A, J.C);
+  for (int j = 0; j < ny; ++j) column(yv, j, J.B, J.D);
+}
+
+void Controller::initial_states(double, const double*, double* x0) const {
+  for (int i = 0; i < num_states(); ++i) x0[i] = 0.0;
+}
+
+ControllerRegistry& ControllerRegistry::instance() {
+  static ControllerRegistry r;
+  return r;
+}
+
+bool ControllerRegistry::add(const std::string& name, ControllerFactory factory) {
+  if (name.empty()) throw ControllerError("controller registry: empty controller name");
+  if (!factory) throw ControllerError("controller registry: '" + name + "' has no factory");
+  if (factories_.count(name))
+    throw ControllerError("controller registry: '" + name + "' is registered twice");
+  factories_[name] = std::move(factory);
+  return true;
+}
+
+bool ControllerRegistry::contains(const std::string& name) const {
+  return factories_.count(name) > 0;
+}
+
+std::vector<std::string> ControllerRegistry::names() const {
+  std::vector<std::string> n;
+  for (const auto& [k, v] : factories_) n.push_back(k);
+  return n;
+}
+
+std::unique_ptr<Controller> ControllerRegistry::create(const std::string& name,
+                                                       const ControllerParameters& p) const {
+  const auto it = factories_.find(name);
+  if (it == factories_.end()) {
+    std::string list;
+    for (const auto& [k, v] : factories_) list += (list.empty() ? "" : ", ") + k;
+    throw ControllerError("no registered controller '" + name +
+                          "'; registered: " + (list.empty() ? "none" : list));
+  }
+  auto c = it->second(p);
+  if (!c) throw ControllerError("registered controller '" + name + "' returned nothing");
+  return c;
+}
+
+namespace {
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& n : v) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+}  // namespace
+
+LoopController::LoopController(const core::Model& model, const ControllerSpec& spec)
+    : spec_(spec), controller_(spec.controller) {
+  const std::string where = spec.file.empty() ? "controller '" + spec.name + "'" : spec.file;
+  if (!controller_) throw ControllerError(where + ": no controller");
+  auto line = [&](int l) { return l > 0 ? ":" + std::to_string(l) : std::string(); };
+  std::vector<std::string> outs, ins;
+  for (const auto& o : model.outputs) outs.push_back(o.name);
+  for (const auto& i : model.inputs) ins.push_back(i.name);
+  for (const auto& n : spec.inputs) {
+    const int o = model.find_output(n);
+    if (o < 0)
+      throw ControllerError(where + line(spec.inputs_line) + ": key 'inputs': model '" +
+                            model.name + "' has no output '" + n +
+                            "'; its outputs are: " + join(outs));
+    measured_.push_back(o);
+  }
+  for (const auto& n : spec.outputs) {
+    const int i = model.find_input(n);
+    if (i < 0)
+      throw ControllerError(where + line(spec.outputs_line) + ": key 'outputs': model '" +
+                            model.name + "' has no input '" + n +
+                            "'; its inputs are: " + join(ins));
+    if (std::find(commanded_.begin(), commanded_.end(), i) != commanded_.end())
+      throw ControllerError(where + line(spec.outputs_line) + ": key 'outputs': input '" + n +
+                            "' is commanded twice");
+    commanded_.push_back(i);
+  }
+  if (controller_->num_inputs() != static_cast<int>(measured_.size()) ||
+      controller_->num_outputs() != static_cast<int>(commanded_.size()))
+    throw ControllerError(where + ": the controller has " +
+                          std::to_string(controller_->num_inputs()) + " inputs and " +
+                          std::to_string(controller_->num_outputs()) + " outputs, the file names " +
+                          std::to_string(measured_.size()) + " inputs and " +
+                          std::to_string(commanded_.size()) + " outputs");
+}
+
+std::vector<std::string> LoopController::state_names() const {
+  std::vector<std::string> n = controller_->state_names();
+  for (auto& s : n) s = "ctrl:" + s;
+  return n;
+}
+
+void LoopController::evaluate(double t, const double* x, const double* m, double* xdot,
+                              double* u) const {
+  if (xdot) controller_->derivatives(t, x, m, xdot);
+  if (u) controller_->outputs(t, x, m, u);
+}
+
+void LoopController::jacobians(double t, const double* x, const double* m, Eigen::MatrixXd& A,
+                               Eigen::MatrixXd& B, Eigen::MatrixXd& C, Eigen::MatrixXd& D) const {
+  StateSpace J;
+  controller_->jacobians(t, x, m, J);
+  A = std::move(J.A);
+  B = std::move(J.B);
+  C = std::move(J.C);
+  D = std::move(J.D);
+}
+
+void LoopController::initial_states(double t0, const double* m0, double* x0) const {
+  controller_->initial_states(t0, m0, x0);
+}
+
+}  // namespace vsim::controllers
