@@ -136,6 +136,7 @@ std::vector<fs::path> run_with_compare(const scenarios::Scenario& sc,
     c.parameters.insert(c.parameters.end(), sc.compare.parameters.begin(), sc.compare.parameters.end());
     c.parameter_lines.insert(c.parameter_lines.end(), sc.compare.parameter_lines.begin(),
                              sc.compare.parameter_lines.end());
+    if (sc.compare.controller_set) c.controller = sc.compare.controller;
     scenarios::RunOptions cro = ro;
     cro.parameter_set.clear();
     cro.out_dir = r.out_dir / sc.compare.label;

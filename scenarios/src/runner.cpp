@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "vsim/controllers/controller_file.hpp"
 #include "vsim/core/element.hpp"
 #include "vsim/core/linearise.hpp"
 #include "vsim/core/outputs.hpp"
@@ -92,6 +93,30 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   vehicles::Vehicle vehicle = vehicles::load_vehicle(sc.model, lo);
   const core::Model& model = *vehicle.model;
 
+  // Controller in the loop.
+  std::unique_ptr<controllers::LoopController> loop;
+  if (!sc.controller.empty()) {
+    const std::string where = file + ":" + std::to_string(sc.controller_line) + ": key 'controller'";
+    if (!fs::exists(sc.controller))
+      throw ScenarioError(where + ": the file '" + sc.controller.string() +
+                          "' does not exist (paths are relative to the scenario file)");
+    try {
+      auto spec = controllers::load_controller(sc.controller, [&](const std::string& n) {
+        const auto* p = vehicle.find_parameter(n);
+        return p ? std::optional<double>(p->value) : std::nullopt;
+      });
+      const std::string stem = sc.model.stem().string();
+      if (!spec.model.empty() && spec.model != stem && !sc.allow_other_model)
+        throw ScenarioError(where + ": the controller '" + spec.name + "' (" +
+                            sc.controller.string() + ") is for model '" + spec.model +
+                            "', the scenario's model is '" + stem +
+                            "' (set allow_other_model: true to run it anyway)");
+      loop = std::make_unique<controllers::LoopController>(model, spec);
+    } catch (const controllers::ControllerError& e) {
+      throw ScenarioError(e.what());
+    }
+  }
+
   // Inputs.
   core::InputSchedule schedule(model.inputs.size());
   std::vector<std::string> input_names;
@@ -102,17 +127,35 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
       throw ScenarioError(file + ":" + std::to_string(spec.line) + ": key 'inputs." + spec.name +
                           "': model '" + model.name + "' has no input '" + spec.name +
                           "'; its inputs are: " + list_names(input_names));
+    if (loop) {
+      const auto& cmd = loop->commanded_inputs();
+      if (std::find(cmd.begin(), cmd.end(), i) != cmd.end())
+        throw ScenarioError(file + ":" + std::to_string(spec.line) + ": key 'inputs." +
+                            spec.name + "': the input is commanded by the controller '" +
+                            loop->spec().name + "' (" + loop->spec().file +
+                            "); remove it from the scenario's inputs");
+    }
     schedule.set(static_cast<std::size_t>(i), spec.signal);
   }
+  std::vector<std::string> ctrl_states;
+  if (loop) ctrl_states = loop->state_names();
 
   // Signals: model outputs, or inputs by name.
   std::vector<std::string> signals = sc.signals;
-  if (signals.empty())
+  if (signals.empty()) {
     for (const auto& o : model.outputs) signals.push_back(o.name);
+    // With a controller, its commands too.
+    if (loop)
+      for (int i : loop->commanded_inputs()) signals.push_back(model.inputs[i].name);
+  }
   std::vector<int> output_sel, input_sel;
-  std::vector<int> column_source;  // >= 0: position in output_sel, < 0: -(input index) - 1
+  // >= 0: position in output_sel, < 0: -(input index) - 1, <= kStateBase: controller state
+  std::vector<int> column_source;
+  constexpr int kStateBase = -1000000;
   for (const auto& s : signals) {
-    if (const int o = model.find_output(s); o >= 0) {
+    if (auto it = std::find(ctrl_states.begin(), ctrl_states.end(), s); it != ctrl_states.end()) {
+      column_source.push_back(kStateBase - static_cast<int>(it - ctrl_states.begin()));
+    } else if (const int o = model.find_output(s); o >= 0) {
       column_source.push_back(static_cast<int>(output_sel.size()));
       output_sel.push_back(o);
     } else if (const int i = model.find_input(s); i >= 0) {
@@ -205,7 +248,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   for (const auto& in : model.inputs) ss << ",u:" << in.name;
   ss << "\n";
 
-  core::Simulator sim(model, schedule, sc.solver);
+  core::Simulator sim(model, schedule, sc.solver, loop.get());
   std::vector<SignalStats> stats(signals.size());
   std::vector<double> outs;
   char buf[32];
@@ -214,6 +257,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     const auto [gpos, gvel] = sim.constraint_violation();
     max_pos_violation = std::max(max_pos_violation, gpos);
     max_vel_violation = std::max(max_vel_violation, gvel);
+    const Eigen::VectorXd& u_plant = sim.plant_inputs();  // the commands in place
     const Eigen::VectorXd& yp = sim.rates();  // also evaluates the elements at y
     evaluator.evaluate(sim.dae(), sim.y(), yp, outs);
     std::snprintf(buf, sizeof buf, "%.12g", sim.time());
@@ -222,7 +266,11 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     for (std::size_t c = 0; c < signals.size(); ++c) {
       const int src = column_source[c];
       // + 0.0 turns -0 into 0 so the files do not show "-0".
-      const double v = (src >= 0 ? outs[static_cast<std::size_t>(src)] : sim.inputs()[-src - 1]) + 0.0;
+      const double v =
+          (src >= 0            ? outs[static_cast<std::size_t>(src)]
+           : src > kStateBase ? u_plant[-src - 1]
+                              : sim.y()[model.ny() + (kStateBase - src)]) +
+          0.0;
       std::snprintf(buf, sizeof buf, ",%.12g", v);
       os << buf;
       stats[c].add(t, v);
@@ -234,8 +282,8 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
       std::snprintf(buf, sizeof buf, ",%.12g", sim.y()[d] + 0.0);
       ss << buf;
     }
-    for (Eigen::Index i = 0; i < sim.inputs().size(); ++i) {
-      std::snprintf(buf, sizeof buf, ",%.12g", sim.inputs()[i] + 0.0);
+    for (Eigen::Index i = 0; i < u_plant.size(); ++i) {
+      std::snprintf(buf, sizeof buf, ",%.12g", u_plant[i] + 0.0);
       ss << buf;
     }
     ss << "\n";
@@ -273,6 +321,9 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   j["model_file"] = sc.model.string();
   j["parameter_set"] = vehicle.active_set;
   j["label"] = sc.label;
+  j["controller"] = loop ? nlohmann::ordered_json(loop->spec().name) : nlohmann::ordered_json();
+  j["controller_file"] = loop ? nlohmann::ordered_json(sc.controller.string())
+                              : nlohmann::ordered_json();
   nlohmann::ordered_json params;
   for (const auto& p : vehicle.parameters) params[p.name] = p.value;
   j["parameters"] = params;
@@ -284,7 +335,9 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     const auto& st = stats[c];
     nlohmann::ordered_json e;
     const int src = column_source[c];
-    e["unit"] = src >= 0 ? model.outputs[output_sel[src]].unit : model.inputs[-src - 1].unit;
+    e["unit"] = src >= 0            ? model.outputs[output_sel[src]].unit
+                : src > kStateBase ? model.inputs[-src - 1].unit
+                                   : std::string();
     e["min"] = st.min;
     e["t_min"] = st.t_min;
     e["max"] = st.max;

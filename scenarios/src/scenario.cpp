@@ -216,7 +216,8 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
     throw ScenarioError(display_name + ":1: expected a mapping of scenario keys");
   r.mapping(root, "",
             {"name", "description", "model", "parameter_set", "parameters", "duration", "output",
-             "inputs", "solver", "initial", "label", "render", "plots", "compare"},
+             "inputs", "solver", "initial", "label", "render", "plots", "compare", "controller",
+             "allow_other_model"},
             {"model", "duration"});
   Scenario s;
   s.file = display_name;
@@ -231,7 +232,7 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
   s.label = root["label"] ? r.string(root["label"], "label")
                           : (s.parameter_set.empty() ? "default" : s.parameter_set);
   if (auto c = root["compare"]) {
-    r.mapping(c, "compare", {"label", "parameter_set", "parameters"}, {"label"});
+    r.mapping(c, "compare", {"label", "parameter_set", "parameters", "controller"}, {"label"});
     s.compare.present = true;
     s.compare.line = c.Mark().line + 1;
     s.compare.label = r.string(c["label"], "compare.label");
@@ -242,6 +243,27 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
       s.compare.parameter_set = r.string(c["parameter_set"], "compare.parameter_set");
     if (auto p = c["parameters"])
       read_parameters(r, p, "compare.parameters", s.compare.parameters, s.compare.parameter_lines);
+    if (c["controller"]) {
+      s.compare.controller_set = true;
+      const std::string v = r.string(c["controller"], "compare.controller");
+      if (v != "none") {
+        const std::filesystem::path f = v;
+        s.compare.controller = f.is_absolute() ? f : base_dir / f;
+      }
+    }
+  }
+  if (auto c = root["controller"]) {
+    const std::string v = r.string(c, "controller");
+    s.controller_line = c.Mark().line + 1;
+    if (v != "none") {
+      const std::filesystem::path f = v;
+      s.controller = f.is_absolute() ? f : base_dir / f;
+    }
+  }
+  if (auto a = root["allow_other_model"]) {
+    if (!a.IsScalar() || (a.Scalar() != "true" && a.Scalar() != "false"))
+      r.expected(a, "allow_other_model", "true or false");
+    s.allow_other_model = a.Scalar() == "true";
   }
   if (auto rn = root["render"]) read_render(r, rn, s.render);
   if (auto pl = root["plots"]) {

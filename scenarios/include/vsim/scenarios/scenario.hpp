@@ -59,6 +59,10 @@ struct CompareSpec {
   std::string parameter_set;
   std::vector<std::pair<std::string, std::string>> parameters;
   std::vector<int> parameter_lines;
+  /// `controller:` in the compare section: replaces the main run's controller (an empty path
+  /// is `controller: none`, the passive twin).
+  bool controller_set = false;
+  std::filesystem::path controller;
   int line = 0;
 };
 
@@ -81,6 +85,12 @@ struct Scenario {
   RenderSpec render;
   std::vector<PlotSpec> plots;
   CompareSpec compare;
+  /// `controller:` a controller file (resolved against the scenario's folder) in the loop;
+  /// empty: passive (`controller: none` or no key).
+  std::filesystem::path controller;
+  int controller_line = 0;
+  /// `allow_other_model: true` runs a controller whose `model:` names another model.
+  bool allow_other_model = false;
   int signals_line = 0, inputs_line = 0, initial_line = 0, model_line = 0;
 };
 

@@ -1,0 +1,27 @@
+// Controller files (YAML, docs/controller-format.md): signals, parameters, blocks.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "vsim/controllers/controller.hpp"
+
+namespace vsim::controllers {
+
+/// Looks up a model parameter by name (nullopt: unknown); used by ${...} in controller files.
+using ParameterLookup = std::function<std::optional<double>(const std::string&)>;
+
+/// Reads a controller file. Errors (ControllerError) name the file, the line, the key or block
+/// and what was expected: unknown or missing keys, malformed numbers and expressions, sizes
+/// that do not fit, improper transfer functions, unknown block names, cycles.
+ControllerSpec load_controller(const std::filesystem::path& file,
+                               const ParameterLookup& model_parameters = {});
+/// As load_controller, from text; relative plug-in paths resolve against `base_dir`.
+ControllerSpec load_controller_from_string(const std::string& yaml,
+                                           const std::string& display_name,
+                                           const std::filesystem::path& base_dir,
+                                           const ParameterLookup& model_parameters = {});
+
+}  // namespace vsim::controllers

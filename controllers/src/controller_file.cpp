@@ -1,0 +1,401 @@
+#include "vsim/controllers/controller_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "vsim/controllers/blocks.hpp"
+#include "vsim/controllers/plugin.hpp"
+#include "vsim/vehicles/expression.hpp"
+
+namespace vsim::controllers {
+namespace {
+
+const std::set<std::string> kBlockKinds = {"gain",     "tf",   "zpk",   "ss",     "series",
+                                           "parallel", "diag", "stack", "plugin", "registered"};
+
+class Reader {
+ public:
+  Reader(std::string file, std::filesystem::path base, ParameterLookup model)
+      : file_(std::move(file)), base_(std::move(base)), model_(std::move(model)) {}
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& key,
+                         const std::string& message) const {
+    const int line = n.Mark().line >= 0 ? n.Mark().line + 1 : 1;
+    throw ControllerError(file_ + ":" + std::to_string(line) + ": " +
+                          (key.empty() ? "" : key + ": ") + message);
+  }
+  static std::string found(const YAML::Node& n) {
+    if (!n.IsDefined() || n.IsNull()) return "nothing";
+    if (n.IsScalar()) return "\"" + n.Scalar() + "\"";
+    if (n.IsSequence()) return "a list";
+    return "a mapping";
+  }
+  [[noreturn]] void expected(const YAML::Node& n, const std::string& key,
+                             const std::string& what) const {
+    fail(n, key, "expected " + what + ", found " + found(n));
+  }
+  void mapping(const YAML::Node& n, const std::string& key, const std::set<std::string>& allowed,
+               const std::set<std::string>& required = {}) const {
+    if (!n.IsMap()) expected(n, key, "a mapping");
+    std::map<std::string, int> seen;
+    for (const auto& kv : n) {
+      const std::string k = kv.first.Scalar();
+      const std::string full = key.empty() ? "key '" + k + "'" : key + " key '" + k + "'";
+      if (auto it = seen.find(k); it != seen.end())
+        fail(kv.first, full, "given twice (first on line " + std::to_string(it->second) + ")");
+      seen[k] = kv.first.Mark().line + 1;
+      if (!allowed.count(k)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(kv.first, full, "unknown key; expected one of: " + list);
+      }
+    }
+    for (const auto& r : required)
+      if (!n[r]) fail(n, key, "missing required key '" + r + "'");
+  }
+
+  std::optional<double> lookup(const std::string& name) const {
+    if (auto it = params_.find(name); it != params_.end()) return it->second;
+    if (model_) return model_(name);
+    return std::nullopt;
+  }
+  double number(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar() || n.Scalar().empty()) expected(n, key, "a number or \"${expression}\"");
+    const std::string& s = n.Scalar();
+    if (auto v = vehicles::parse_number(s)) {
+      if (!std::isfinite(*v)) expected(n, key, "a finite number");
+      return *v;
+    }
+    auto look = [this](const std::string& name) { return lookup(name); };
+    try {
+      const std::string text = vehicles::substitute_expressions(s, look);
+      const double v = vehicles::evaluate_expression(text, look);
+      if (!std::isfinite(v)) fail(n, key, "the expression '" + s + "' is not finite");
+      return v;
+    } catch (const vehicles::ExpressionError& e) {
+      fail(n, key, std::string("cannot evaluate '") + s + "': " + e.what() +
+                       " (names are the controller's parameters and the model's)");
+    }
+  }
+  std::string string(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar() || n.Scalar().empty()) expected(n, key, "a string");
+    return n.Scalar();
+  }
+  std::vector<double> numbers(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsSequence() || n.size() == 0) expected(n, key, "a non-empty list of numbers");
+    std::vector<double> v;
+    for (std::size_t i = 0; i < n.size(); ++i)
+      v.push_back(number(n[i], key + "[" + std::to_string(i) + "]"));
+    return v;
+  }
+  Eigen::MatrixXd matrix(const YAML::Node& n, const std::string& key, bool allow_empty) const {
+    if (n.IsScalar()) return Eigen::MatrixXd::Constant(1, 1, number(n, key));
+    if (!n.IsSequence()) expected(n, key, "a matrix (a list of rows)");
+    if (n.size() == 0) {
+      if (allow_empty) return Eigen::MatrixXd(0, 0);
+      expected(n, key, "a non-empty matrix");
+    }
+    Eigen::MatrixXd m;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string rk = key + " row " + std::to_string(i + 1);
+      const auto row = numbers(n[i], rk);
+      if (i == 0) m.resize(static_cast<Eigen::Index>(n.size()), static_cast<Eigen::Index>(row.size()));
+      if (static_cast<Eigen::Index>(row.size()) != m.cols())
+        fail(n[i], rk, "has " + std::to_string(row.size()) + " entries, row 1 has " +
+                           std::to_string(m.cols()));
+      for (std::size_t j = 0; j < row.size(); ++j)
+        m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = row[j];
+    }
+    return m;
+  }
+
+  void read_parameters(const YAML::Node& p) {
+    if (!p.IsMap()) expected(p, "key 'parameters'", "a mapping of names to numbers or expressions");
+    mapping(p, "parameters", [&] {
+      std::set<std::string> s;
+      for (const auto& kv : p) s.insert(kv.first.Scalar());
+      return s;
+    }());
+    for (const auto& kv : p) {
+      const std::string k = kv.first.Scalar();
+      params_[k] = number(kv.second, "parameter '" + k + "'");
+    }
+  }
+
+  void set_blocks(const YAML::Node& b) {
+    if (!b.IsMap()) expected(b, "key 'blocks'", "a mapping of block names to blocks");
+    std::map<std::string, int> seen;
+    for (const auto& kv : b) {
+      const std::string k = kv.first.Scalar();
+      if (seen.count(k))
+        fail(kv.first, "block '" + k + "'",
+             "given twice (first on line " + std::to_string(seen[k]) + ")");
+      seen[k] = kv.first.Mark().line + 1;
+      if (kBlockKinds.count(k))
+        fail(kv.first, "block '" + k + "'", "a block kind cannot be used as a block name");
+      blocks_[k] = kv.second;
+    }
+  }
+
+  std::shared_ptr<Controller> block(const YAML::Node& n, const std::string& where) {
+    if (n.IsScalar()) {
+      const std::string name = n.Scalar();
+      if (auto it = built_.find(name); it != built_.end()) return it->second;
+      const auto b = blocks_.find(name);
+      if (b == blocks_.end()) {
+        std::string list;
+        for (const auto& [k, v] : blocks_) list += (list.empty() ? "" : ", ") + k;
+        fail(n, where, "no block named '" + name + "'; blocks: " + (list.empty() ? "none" : list));
+      }
+      if (active_.count(name)) fail(n, where, "block '" + name + "' refers to itself (a cycle)");
+      active_.insert(name);
+      auto c = block(b->second, "block '" + name + "'");
+      active_.erase(name);
+      built_[name] = c;
+      return c;
+    }
+    if (!n.IsMap() || n.size() != 1)
+      expected(n, where,
+               "a block: a block name or a mapping with one of gain, tf, zpk, ss, series, "
+               "parallel, diag, stack, plugin, registered");
+    mapping(n, where, kBlockKinds);
+    const auto kv = *n.begin();
+    const std::string kind = kv.first.Scalar();
+    const YAML::Node v = kv.second;
+    const std::string w = where + " (" + kind + ")";
+    try {
+      if (kind == "gain") return std::make_shared<LtiController>(gain(v, w));
+      if (kind == "tf") return std::make_shared<LtiController>(realise(tf_matrix(v, w)));
+      if (kind == "zpk") return std::make_shared<LtiController>(realise(zpk(v, w)));
+      if (kind == "ss") return std::make_shared<LtiController>(ss(v, w));
+      if (kind == "plugin") return plugin(v, w);
+      if (kind == "registered") return registered(v, w);
+      // compositions
+      if (!v.IsSequence() || v.size() == 0) expected(v, w, "a non-empty list of blocks");
+      std::vector<std::shared_ptr<Controller>> parts;
+      std::vector<std::string> names;
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        parts.push_back(block(v[i], w + " part " + std::to_string(i + 1)));
+        names.push_back(v[i].IsScalar() ? v[i].Scalar() : kind + std::to_string(i + 1));
+      }
+      const Composition c = kind == "series"     ? Composition::Series
+                            : kind == "parallel" ? Composition::Parallel
+                            : kind == "diag"     ? Composition::Diag
+                                                 : Composition::Stack;
+      return compose(c, parts, names);
+    } catch (const ControllerError& e) {
+      const std::string msg = e.what();
+      if (msg.rfind(file_ + ":", 0) == 0) throw;
+      fail(v, w, msg);
+    }
+  }
+
+  StateSpace gain(const YAML::Node& v, const std::string& w) const {
+    StateSpace s;
+    s.D = matrix(v, w, false);
+    s.A.resize(0, 0);
+    s.B.resize(0, s.D.cols());
+    s.C.resize(s.D.rows(), 0);
+    return s;
+  }
+
+  TransferFunction tf_entry(const YAML::Node& e, const std::string& w) const {
+    if (e.IsScalar()) return {{number(e, w)}, {1.0}};
+    mapping(e, w, {"num", "den"}, {"num", "den"});
+    TransferFunction tf{numbers(e["num"], w + " num"), numbers(e["den"], w + " den")};
+    return tf;
+  }
+  std::vector<std::vector<TransferFunction>> tf_matrix(const YAML::Node& v,
+                                                       const std::string& w) const {
+    if (v.IsMap()) return {{tf_entry(v, w)}};  // a single SISO {num, den}
+    if (!v.IsSequence() || v.size() == 0)
+      expected(v, w, "a list of rows of transfer functions, or one {num, den}");
+    std::vector<std::vector<TransferFunction>> m;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string rk = w + " row " + std::to_string(i + 1);
+      if (!v[i].IsSequence() || v[i].size() == 0)
+        expected(v[i], rk, "a list of entries (numbers or {num, den})");
+      if (i > 0 && v[i].size() != v[0].size())
+        fail(v[i], rk, "has " + std::to_string(v[i].size()) + " entries, row 1 has " +
+                           std::to_string(v[0].size()));
+      std::vector<TransferFunction> row;
+      for (std::size_t j = 0; j < v[i].size(); ++j) {
+        const std::string ek = rk + " entry " + std::to_string(j + 1);
+        try {
+          row.push_back(tf_entry(v[i][j], ek));
+          realise(row.back());  // proper and finite?
+        } catch (const ControllerError& e) {
+          const std::string msg = e.what();
+          if (msg.rfind(file_ + ":", 0) == 0) throw;
+          fail(v[i][j], ek, msg);
+        }
+      }
+      m.push_back(std::move(row));
+    }
+    return m;
+  }
+
+  std::vector<std::complex<double>> roots(const YAML::Node& n, const std::string& w) const {
+    std::vector<std::complex<double>> r;
+    if (!n) return r;
+    if (!n.IsSequence()) expected(n, w, "a list of roots (numbers or [re, im] pairs)");
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string k = w + "[" + std::to_string(i) + "]";
+      if (n[i].IsSequence()) {
+        if (n[i].size() != 2) expected(n[i], k, "a complex root [re, im]");
+        r.emplace_back(number(n[i][0], k), number(n[i][1], k));
+      } else {
+        r.emplace_back(number(n[i], k), 0.0);
+      }
+    }
+    return r;
+  }
+  TransferFunction zpk(const YAML::Node& v, const std::string& w) const {
+    mapping(v, w, {"zeros", "poles", "gain"}, {"gain"});
+    const auto z = roots(v["zeros"], w + " zeros"), p = roots(v["poles"], w + " poles");
+    try {
+      return zpk_to_tf(z, p, number(v["gain"], w + " gain"));
+    } catch (const ControllerError& e) {
+      fail(v, w, e.what());
+    }
+  }
+
+  StateSpace ss(const YAML::Node& v, const std::string& w) const {
+    mapping(v, w, {"A", "B", "C", "D"}, {"D"});
+    StateSpace s;
+    s.D = matrix(v["D"], w + " D", false);
+    const bool dyn = v["A"] || v["B"] || v["C"];
+    if (dyn && !(v["A"] && v["B"] && v["C"]))
+      fail(v, w, "A, B and C go together (give all three, or only D for a static gain)");
+    if (!dyn) return gain(v["D"], w + " D");
+    s.A = matrix(v["A"], w + " A", false);
+    s.B = matrix(v["B"], w + " B", false);
+    s.C = matrix(v["C"], w + " C", false);
+    auto dims = [](const Eigen::MatrixXd& m) {
+      return std::to_string(m.rows()) + "x" + std::to_string(m.cols());
+    };
+    const Eigen::Index n = s.A.rows();
+    if (s.A.cols() != n) fail(v["A"], w + " A", "must be square, is " + dims(s.A));
+    if (s.B.rows() != n)
+      fail(v["B"], w + " B", "must have " + std::to_string(n) + " rows (as A), is " + dims(s.B));
+    if (s.C.cols() != n)
+      fail(v["C"], w + " C",
+           "must have " + std::to_string(n) + " columns (as A), is " + dims(s.C));
+    if (s.D.rows() != s.C.rows() || s.D.cols() != s.B.cols())
+      fail(v["D"], w + " D",
+           "must be " + std::to_string(s.C.rows()) + "x" + std::to_string(s.B.cols()) +
+               " (rows of C x columns of B), is " + dims(s.D));
+    return s;
+  }
+
+  ControllerParameters block_parameters(const YAML::Node& p, const std::string& w) const {
+    ControllerParameters out;
+    if (!p) return out;
+    if (!p.IsMap()) expected(p, w + " parameters", "a mapping of names to numbers");
+    for (const auto& kv : p) out[kv.first.Scalar()] = number(kv.second, w + " parameter '" + kv.first.Scalar() + "'");
+    return out;
+  }
+  std::shared_ptr<Controller> plugin(const YAML::Node& v, const std::string& w) const {
+    mapping(v, w, {"library", "parameters", "rate"}, {"library"});
+    std::filesystem::path lib = string(v["library"], w + " library");
+    if (lib.is_relative()) lib = base_ / lib;
+    double rate = 0.0;
+    if (v["rate"]) {
+      rate = number(v["rate"], w + " rate");
+      if (!(rate > 0)) expected(v["rate"], w + " rate", "a positive sample rate in Hz");
+    }
+    const int line = v.Mark().line + 1;
+    return load_plugin(lib, block_parameters(v["parameters"], w), rate,
+                       file_ + ":" + std::to_string(line) + ": " + w);
+  }
+  std::shared_ptr<Controller> registered(const YAML::Node& v, const std::string& w) const {
+    mapping(v, w, {"name", "parameters"}, {"name"});
+    return ControllerRegistry::instance().create(string(v["name"], w + " name"),
+                                                 block_parameters(v["parameters"], w));
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+  std::filesystem::path base_;
+  ParameterLookup model_;
+  std::map<std::string, double> params_;
+  std::map<std::string, YAML::Node> blocks_;
+  std::map<std::string, std::shared_ptr<Controller>> built_;
+  std::set<std::string> active_;
+};
+
+std::vector<std::string> names(const Reader& r, const YAML::Node& n, const std::string& key) {
+  if (!n.IsSequence() || n.size() == 0) r.expected(n, key, "a non-empty list of signal names");
+  std::vector<std::string> v;
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    v.push_back(r.string(n[i], key + "[" + std::to_string(i) + "]"));
+    if (!seen.insert(v.back()).second) r.fail(n[i], key, "'" + v.back() + "' is listed twice");
+  }
+  return v;
+}
+
+}  // namespace
+
+ControllerSpec load_controller_from_string(const std::string& text,
+                                           const std::string& display_name,
+                                           const std::filesystem::path& base_dir,
+                                           const ParameterLookup& model_parameters) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ControllerError(display_name + ":" + std::to_string(e.mark.line + 1) +
+                          ": malformed YAML: " + e.msg);
+  }
+  Reader r(display_name, base_dir, model_parameters);
+  if (!root.IsMap()) throw ControllerError(display_name + ":1: expected a mapping of controller keys");
+  r.mapping(root, "",
+            {"vsim_controller", "name", "description", "model", "parameters", "inputs", "outputs",
+             "blocks", "controller"},
+            {"vsim_controller", "name", "inputs", "outputs", "controller"});
+  const double version = r.number(root["vsim_controller"], "key 'vsim_controller'");
+  if (version != 1.0)
+    r.fail(root["vsim_controller"], "key 'vsim_controller'",
+           "format version " + root["vsim_controller"].Scalar() + " is not supported (expected 1)");
+  ControllerSpec s;
+  s.file = display_name;
+  s.name = r.string(root["name"], "key 'name'");
+  if (root["description"]) s.description = r.string(root["description"], "key 'description'");
+  if (root["model"]) s.model = r.string(root["model"], "key 'model'");
+  if (auto p = root["parameters"]) r.read_parameters(p);
+  s.inputs = names(r, root["inputs"], "key 'inputs'");
+  s.outputs = names(r, root["outputs"], "key 'outputs'");
+  s.inputs_line = root["inputs"].Mark().line + 1;
+  s.outputs_line = root["outputs"].Mark().line + 1;
+  if (auto b = root["blocks"]) r.set_blocks(b);
+  s.controller = r.block(root["controller"], "key 'controller'");
+  const auto& c = *s.controller;
+  if (c.num_inputs() != static_cast<int>(s.inputs.size()) ||
+      c.num_outputs() != static_cast<int>(s.outputs.size()))
+    r.fail(root["controller"], "key 'controller'",
+           "the controller has " + std::to_string(c.num_inputs()) + " inputs and " +
+               std::to_string(c.num_outputs()) + " outputs; the file lists " +
+               std::to_string(s.inputs.size()) + " inputs and " +
+               std::to_string(s.outputs.size()) + " outputs");
+  return s;
+}
+
+ControllerSpec load_controller(const std::filesystem::path& file,
+                               const ParameterLookup& model_parameters) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ControllerError(file.string() + ": cannot open the controller file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return load_controller_from_string(ss.str(), file.string(), file.parent_path(),
+                                     model_parameters);
+}
+
+}  // namespace vsim::controllers
