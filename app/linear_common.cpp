@@ -1,5 +1,9 @@
 #include "linear_common.hpp"
 
+#include <algorithm>
+
+#include "vsim/controllers/controller_file.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
@@ -95,6 +99,10 @@ void add_linear_options(CLI::App* cmd, LinearOptions& o, bool channels) {
     cmd->add_option("--inputs", o.inputs, "comma-separated inputs (default: all the model declares)");
     cmd->add_option("--outputs", o.outputs, "comma-separated outputs (default: all the model declares)");
   }
+  cmd->add_option("--controller", o.controller,
+                  "controller file (YAML, docs/controller-format.md): the closed loop of model and "
+                  "controller, with the controller's states appended and the inputs it commands "
+                  "removed");
 }
 
 LinearProblem prepare_linear_problem(const LinearOptions& o) {
@@ -143,11 +151,33 @@ LinearProblem prepare_linear_problem(const LinearOptions& o) {
   };
   p.inputs = select(o.inputs, true);
   p.outputs = select(o.outputs, false);
+  if (!o.controller.empty()) {
+    const auto spec = controllers::load_controller(o.controller, [&](const std::string& n) {
+      const auto* par = p.vehicle.find_parameter(n);
+      return par ? std::optional<double>(par->value) : std::nullopt;
+    });
+    const std::string stem = fs::path(o.model).stem().string();
+    if (!spec.model.empty() && spec.model != stem)
+      throw std::runtime_error("--controller " + o.controller + ": the controller '" + spec.name +
+                               "' is for model '" + spec.model + "', not '" + stem + "'");
+    p.controller = std::make_shared<controllers::LoopController>(m, spec);
+    const auto& cmd = p.controller->commanded_inputs();
+    auto commanded = [&](int i) { return std::find(cmd.begin(), cmd.end(), i) != cmd.end(); };
+    if (o.inputs.empty()) {
+      p.inputs.erase(std::remove_if(p.inputs.begin(), p.inputs.end(), commanded), p.inputs.end());
+    } else {
+      for (int i : p.inputs)
+        if (commanded(i))
+          throw std::runtime_error("--inputs: '" + m.inputs[static_cast<std::size_t>(i)].name +
+                                   "' is commanded by the controller '" + spec.name +
+                                   "', so it is not an input of the closed loop");
+    }
+  }
   return p;
 }
 
 core::LinearModel linearise(const LinearProblem& p) {
-  return core::linearise(*p.vehicle.model, p.point, p.inputs, p.outputs);
+  return core::linearise(*p.vehicle.model, p.point, p.inputs, p.outputs, p.controller.get());
 }
 
 LinearFormat linear_format(const std::string& format, const std::string& out) {

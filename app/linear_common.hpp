@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "vsim/controllers/controller.hpp"
 #include "vsim/core/linearise.hpp"
 #include "vsim/render/plot.hpp"
 #include "vsim/vehicles/vehicle.hpp"
@@ -18,6 +19,7 @@ struct LinearOptions {
   std::string model, params, at = "equilibrium";
   std::vector<std::string> sets, operating_inputs;
   std::string inputs, outputs;  ///< comma-separated; empty: all the model declares
+  std::string controller;       ///< controller file: linearise the closed loop
 };
 
 /// Adds MODEL, --params, --set, --at, --input-value and (if `channels`) --inputs/--outputs.
@@ -28,6 +30,8 @@ struct LinearProblem {
   core::OperatingPoint point;
   std::string point_description;  ///< "equilibrium", "nominal" or the file
   std::vector<int> inputs, outputs;
+  /// The controller in the loop (--controller), or null.
+  std::shared_ptr<controllers::LoopController> controller;
 };
 
 LinearProblem prepare_linear_problem(const LinearOptions& o);

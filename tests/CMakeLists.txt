@@ -26,6 +26,7 @@ vsim_test_folder(app vsim::scenarios vsim::vehicles vsim::core vsim_reference
 if(TARGET test_app)
   add_dependencies(test_app vsim)
 endif()
+vsim_test_folder(controllers vsim::controllers vsim::vehicles vsim::core)
 vsim_test_folder(render vsim::render vsim::vehicles vsim::core)
 if(TARGET test_render)
   add_dependencies(test_render vsim)

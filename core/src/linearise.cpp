@@ -245,23 +245,57 @@ std::vector<double> preload_to_nominal(Model& model, const std::vector<int>& ele
 }
 
 LinearModel linearise(const Model& model, const OperatingPoint& op, const std::vector<int>& inputs,
-                      const std::vector<int>& outputs) {
+                      const std::vector<int>& outputs, Feedback* feedback) {
   const int no = static_cast<int>(outputs.size()), ni = static_cast<int>(inputs.size());
-  if (op.y.size() != model.ny() || op.u.size() != static_cast<Eigen::Index>(model.inputs.size()))
+  const int n0 = model.ny(), nc = feedback ? feedback->num_states() : 0;
+  if ((op.y.size() != n0 && op.y.size() != n0 + nc) ||
+      op.u.size() != static_cast<Eigen::Index>(model.inputs.size()))
     throw Error("operating point does not match model '" + model.name + "'");
-  const MinimalCoordinates mc = minimal_coordinates(model, op);
+  if (feedback)
+    for (int i : inputs)
+      for (int c : feedback->commanded_inputs())
+        if (i == c)
+          throw Error("input '" + model.inputs.at(static_cast<std::size_t>(i)).name +
+                      "' is commanded by the controller; it is not an input of the closed loop");
+  OperatingPoint plant_op{op.y.head(n0), op.u};
+  const MinimalCoordinates mc = minimal_coordinates(model, plant_op);
   MultibodyDae dae(model);
+  dae.set_feedback(feedback);
   OutputEvaluator ev(model, outputs);
-  Eigen::VectorXd y, yp;
+  Eigen::VectorXd y, yp, yplant, ypplant;
   std::vector<double> out;
-  const Eigen::VectorXd z0 = minimal_state(model, mc, mc.y0);
+  Eigen::VectorXd z0p = minimal_state(model, mc, mc.y0);
+  const auto np = static_cast<int>(z0p.size());
+  Eigen::VectorXd z0(np + nc);
+  z0.head(np) = z0p;
+  if (nc > 0) z0.tail(nc) = op.y.size() == n0 + nc ? Eigen::VectorXd(op.y.tail(nc))
+                                                  : Eigen::VectorXd::Zero(nc);
   const auto n = static_cast<int>(z0.size());
-  // g(z, u) = [z'; outputs]: one evaluation gives both the dynamics and the outputs.
+  // g(z, u) = [z'; outputs]: one evaluation gives both the dynamics and the outputs. With a
+  // controller z = [plant minimal state; controller states] and y' comes from the closed loop.
   auto g = [&](const Eigen::VectorXd& z, const Eigen::VectorXd& u) {
-    expand(dae, mc, z, u, y, yp);
+    if (nc == 0) {
+      expand(dae, mc, z, u, y, yp);
+    } else {
+      // The plant part expanded as without a controller, then the closed loop's rates.
+      y = mc.y0;
+      const int nv = model.nv(), nx = model.nx();
+      const auto niq = mc.independent_q.size(), niv = mc.independent_v.size();
+      for (std::size_t k = 0; k < niq; ++k) y[mc.independent_q[k]] = z[static_cast<Eigen::Index>(k)];
+      for (std::size_t k = 0; k < niv; ++k)
+        y[nv + mc.independent_v[k]] = z[static_cast<Eigen::Index>(niq + k)];
+      y.segment(2 * nv, nx) = z.segment(static_cast<Eigen::Index>(niq + niv), nx);
+      Eigen::VectorXd full(n0 + nc);
+      full.head(n0) = y;
+      full.tail(nc) = z.tail(nc);
+      yp.resize(n0 + nc);
+      dae.complete(full.data(), u, yp.data(), mc.partition);
+      y = full;
+    }
     ev.evaluate(dae, y, yp, out);
     Eigen::VectorXd r(n + no);
-    r.head(n) = minimal_rates(model, mc, y, yp);
+    r.head(np) = minimal_rates(model, mc, y, yp);
+    if (nc > 0) r.segment(np, nc) = yp.tail(nc);
     r.tail(no) = Eigen::Map<const Eigen::VectorXd>(out.data(), no);
     return r;
   };
@@ -270,6 +304,8 @@ LinearModel linearise(const Model& model, const OperatingPoint& op, const std::v
   for (int d : mc.independent_q) L.states.push_back(all[static_cast<std::size_t>(d)]);
   for (int d : mc.independent_v) L.states.push_back(all[static_cast<std::size_t>(model.nv() + d)]);
   for (int k = 0; k < model.nx(); ++k) L.states.push_back(all[static_cast<std::size_t>(2 * model.nv() + k)]);
+  if (feedback)
+    for (const auto& s : feedback->state_names()) L.states.push_back(s);
   for (int i : inputs) L.inputs.push_back(model.inputs.at(static_cast<std::size_t>(i)).name);
   for (int o : outputs) L.outputs.push_back(model.outputs.at(static_cast<std::size_t>(o)).name);
   L.A.resize(n, n);

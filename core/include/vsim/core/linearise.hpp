@@ -3,8 +3,8 @@
 // O(h^4)); the step rule is h_j = eps^(1/5) max(|z_j|, 1) and is tested in tests/core.
 //
 // The states are the model's independent coordinates, their rates and the element states
-// (actuators, and controllers once they are elements of the same DAE), so a controller in the
-// loop is linearised together with the plant without any change here.
+// (actuators), and with a controller in the loop (core::Feedback) the controller's states
+// after them: the closed loop, with the commanded inputs no longer inputs.
 #pragma once
 
 #include <complex>
@@ -61,8 +61,11 @@ double rate_norm(const Model& model, const OperatingPoint& op);
 MinimalCoordinates minimal_coordinates(const Model& model, const OperatingPoint& op);
 
 /// Linearises about `op` for the chosen input and output indices, in minimal coordinates.
+/// With a `feedback` (a controller in the loop) the result is the closed loop: its states are
+/// appended (op.y may hold them after the plant's; zero otherwise), the accelerations and
+/// rates are the closed loop's, and `inputs` must not contain the commanded inputs (Error).
 LinearModel linearise(const Model& model, const OperatingPoint& op, const std::vector<int>& inputs,
-                      const std::vector<int>& outputs);
+                      const std::vector<int>& outputs, Feedback* feedback = nullptr);
 
 /// Names of the DAE states: coordinate names, then "<name>_dot", then element state names.
 std::vector<std::string> state_names(const Model& model);
