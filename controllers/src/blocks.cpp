@@ -70,10 +70,14 @@ Eigen::MatrixXd hstack(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 
 const char* kind_name(Composition k) {
   switch (k) {
-    case Composition::Series: return "series";
-    case Composition::Parallel: return "parallel";
-    case Composition::Diag: return "diag";
-    case Composition::Stack: return "stack";
+    case Composition::Series:
+      return "series";
+    case Composition::Parallel:
+      return "parallel";
+    case Composition::Diag:
+      return "diag";
+    case Composition::Stack:
+      return "stack";
   }
   return "?";
 }
@@ -106,7 +110,8 @@ StateSpace realise(const TransferFunction& tf) {
   const double a0 = den[0];
   // den = s^n + a1 s^(n-1) + ... + an, num = b0 s^n + ... + bn (padded), both divided by a0.
   std::vector<double> a(static_cast<std::size_t>(n) + 1), b(static_cast<std::size_t>(n) + 1, 0.0);
-  for (int i = 0; i <= n; ++i) a[static_cast<std::size_t>(i)] = den[static_cast<std::size_t>(i)] / a0;
+  for (int i = 0; i <= n; ++i)
+    a[static_cast<std::size_t>(i)] = den[static_cast<std::size_t>(i)] / a0;
   const std::size_t pad = static_cast<std::size_t>(n) + 1 - num.size();
   for (std::size_t i = 0; i < num.size(); ++i) b[pad + i] = num[i] / a0;
   StateSpace ss;
@@ -122,6 +127,26 @@ StateSpace realise(const TransferFunction& tf) {
     ss.C(0, i) = b[static_cast<std::size_t>(i) + 1] - a[static_cast<std::size_t>(i) + 1] * b[0];
   }
   if (n > 0) ss.B(0, 0) = 1.0;
+  // Scaling (a diagonal similarity x = T z, T = diag(w^(n-1), ..., w, 1) with w = |an|^(1/n),
+  // the geometric mean of the root magnitudes): the companion form's entries a_i grow like w^i,
+  // its scaled entries stay near w. Same transfer function, far better conditioned (the
+  // closed-loop A of the thesis controllers would otherwise have condition numbers ~1e15).
+  const double an = std::fabs(a[static_cast<std::size_t>(n)]);
+  const double w = n > 0 && an > 0 ? std::pow(an, 1.0 / n) : 1.0;
+  if (n > 1 && std::isfinite(w) && w > 0) {
+    Eigen::VectorXd t(n);
+    for (int i = 0; i < n; ++i) t[i] = std::pow(w, n - 1 - i);
+    ss.A = t.cwiseInverse().asDiagonal() * ss.A * t.asDiagonal();
+    ss.B = t.cwiseInverse().asDiagonal() * ss.B;
+    ss.C = ss.C * t.asDiagonal();
+  }
+  // Then B and C of equal size (x = k z): the gain sits half in each.
+  const double bn = ss.B.norm(), cn = ss.C.norm();
+  if (n > 0 && bn > 0 && cn > 0) {
+    const double k = std::sqrt(cn / bn);
+    ss.B *= k;
+    ss.C /= k;
+  }
   return ss;
 }
 
@@ -159,7 +184,8 @@ StateSpace realise(const std::vector<std::vector<TransferFunction>>& entries) {
 }
 
 StateSpace ss_series(const StateSpace& a, const StateSpace& b) {
-  // x = [xa; xb]: xa' = Aa xa + Ba y, xb' = Ab xb + Bb (Ca xa + Da y), u = Cb xb + Db (Ca xa + Da y)
+  // x = [xa; xb]: xa' = Aa xa + Ba y, xb' = Ab xb + Bb (Ca xa + Da y), u = Cb xb + Db (Ca xa + Da
+  // y)
   StateSpace s;
   const Eigen::Index na = a.A.rows(), nb = b.A.rows();
   s.A = Eigen::MatrixXd::Zero(na + nb, na + nb);
@@ -213,8 +239,8 @@ Eigen::MatrixXcd evaluate_tf(const StateSpace& ss, std::complex<double> s) {
 LtiController::LtiController(StateSpace ss, std::vector<std::string> names)
     : ss_(std::move(ss)), names_(std::move(names)) {
   const Eigen::Index n = ss_.A.rows();
-  if (ss_.A.cols() != n || ss_.B.rows() != n || ss_.C.cols() != n ||
-      ss_.C.rows() != ss_.D.rows() || ss_.B.cols() != ss_.D.cols())
+  if (ss_.A.cols() != n || ss_.B.rows() != n || ss_.C.cols() != n || ss_.C.rows() != ss_.D.rows() ||
+      ss_.B.cols() != ss_.D.cols())
     throw ControllerError("state-space sizes do not agree: A " + std::to_string(ss_.A.rows()) +
                           "x" + std::to_string(ss_.A.cols()) + ", B " +
                           std::to_string(ss_.B.rows()) + "x" + std::to_string(ss_.B.cols()) +
@@ -351,7 +377,9 @@ void CompositeController::outputs(double t, const double* x, const double* y, do
   propagate(t, x, y, ins, outs);
   Eigen::Map<Eigen::VectorXd> uv(u, nu_);
   switch (kind_) {
-    case Composition::Series: uv = outs.back(); break;
+    case Composition::Series:
+      uv = outs.back();
+      break;
     case Composition::Parallel:
       uv.setZero();
       for (const auto& o : outs) uv += o;
@@ -401,10 +429,18 @@ std::shared_ptr<Controller> compose(Composition kind,
   for (std::size_t k = 1; k < parts.size(); ++k) {
     const StateSpace& b = *parts[k]->linear();
     switch (kind) {
-      case Composition::Series: s = ss_series(s, b); break;
-      case Composition::Parallel: s = ss_parallel(s, b); break;
-      case Composition::Diag: s = ss_diag(s, b); break;
-      case Composition::Stack: s = ss_stack(s, b); break;
+      case Composition::Series:
+        s = ss_series(s, b);
+        break;
+      case Composition::Parallel:
+        s = ss_parallel(s, b);
+        break;
+      case Composition::Diag:
+        s = ss_diag(s, b);
+        break;
+      case Composition::Stack:
+        s = ss_stack(s, b);
+        break;
     }
   }
   return std::make_shared<LtiController>(std::move(s), generic->state_names());

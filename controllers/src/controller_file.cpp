@@ -78,8 +78,9 @@ class Reader {
       if (!std::isfinite(v)) fail(n, key, "the expression '" + s + "' is not finite");
       return v;
     } catch (const vehicles::ExpressionError& e) {
-      fail(n, key, std::string("cannot evaluate '") + s + "': " + e.what() +
-                       " (names are the controller's parameters and the model's)");
+      fail(n, key,
+           std::string("cannot evaluate '") + s + "': " + e.what() +
+               " (names are the controller's parameters and the model's)");
     }
   }
   std::string string(const YAML::Node& n, const std::string& key) const {
@@ -104,10 +105,12 @@ class Reader {
     for (std::size_t i = 0; i < n.size(); ++i) {
       const std::string rk = key + " row " + std::to_string(i + 1);
       const auto row = numbers(n[i], rk);
-      if (i == 0) m.resize(static_cast<Eigen::Index>(n.size()), static_cast<Eigen::Index>(row.size()));
+      if (i == 0)
+        m.resize(static_cast<Eigen::Index>(n.size()), static_cast<Eigen::Index>(row.size()));
       if (static_cast<Eigen::Index>(row.size()) != m.cols())
-        fail(n[i], rk, "has " + std::to_string(row.size()) + " entries, row 1 has " +
-                           std::to_string(m.cols()));
+        fail(n[i], rk,
+             "has " + std::to_string(row.size()) + " entries, row 1 has " +
+                 std::to_string(m.cols()));
       for (std::size_t j = 0; j < row.size(); ++j)
         m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = row[j];
     }
@@ -221,8 +224,9 @@ class Reader {
       if (!v[i].IsSequence() || v[i].size() == 0)
         expected(v[i], rk, "a list of entries (numbers or {num, den})");
       if (i > 0 && v[i].size() != v[0].size())
-        fail(v[i], rk, "has " + std::to_string(v[i].size()) + " entries, row 1 has " +
-                           std::to_string(v[0].size()));
+        fail(v[i], rk,
+             "has " + std::to_string(v[i].size()) + " entries, row 1 has " +
+                 std::to_string(v[0].size()));
       std::vector<TransferFunction> row;
       for (std::size_t j = 0; j < v[i].size(); ++j) {
         const std::string ek = rk + " entry " + std::to_string(j + 1);
@@ -284,8 +288,7 @@ class Reader {
     if (s.B.rows() != n)
       fail(v["B"], w + " B", "must have " + std::to_string(n) + " rows (as A), is " + dims(s.B));
     if (s.C.cols() != n)
-      fail(v["C"], w + " C",
-           "must have " + std::to_string(n) + " columns (as A), is " + dims(s.C));
+      fail(v["C"], w + " C", "must have " + std::to_string(n) + " columns (as A), is " + dims(s.C));
     if (s.D.rows() != s.C.rows() || s.D.cols() != s.B.cols())
       fail(v["D"], w + " D",
            "must be " + std::to_string(s.C.rows()) + "x" + std::to_string(s.B.cols()) +
@@ -297,7 +300,8 @@ class Reader {
     ControllerParameters out;
     if (!p) return out;
     if (!p.IsMap()) expected(p, w + " parameters", "a mapping of names to numbers");
-    for (const auto& kv : p) out[kv.first.Scalar()] = number(kv.second, w + " parameter '" + kv.first.Scalar() + "'");
+    for (const auto& kv : p)
+      out[kv.first.Scalar()] = number(kv.second, w + " parameter '" + kv.first.Scalar() + "'");
     return out;
   }
   std::shared_ptr<Controller> plugin(const YAML::Node& v, const std::string& w) const {
@@ -344,8 +348,7 @@ std::vector<std::string> names(const Reader& r, const YAML::Node& n, const std::
 
 }  // namespace
 
-ControllerSpec load_controller_from_string(const std::string& text,
-                                           const std::string& display_name,
+ControllerSpec load_controller_from_string(const std::string& text, const std::string& display_name,
                                            const std::filesystem::path& base_dir,
                                            const ParameterLookup& model_parameters) {
   YAML::Node root;
@@ -356,7 +359,8 @@ ControllerSpec load_controller_from_string(const std::string& text,
                           ": malformed YAML: " + e.msg);
   }
   Reader r(display_name, base_dir, model_parameters);
-  if (!root.IsMap()) throw ControllerError(display_name + ":1: expected a mapping of controller keys");
+  if (!root.IsMap())
+    throw ControllerError(display_name + ":1: expected a mapping of controller keys");
   r.mapping(root, "",
             {"vsim_controller", "name", "description", "model", "parameters", "inputs", "outputs",
              "blocks", "controller"},
@@ -383,8 +387,8 @@ ControllerSpec load_controller_from_string(const std::string& text,
     r.fail(root["controller"], "key 'controller'",
            "the controller has " + std::to_string(c.num_inputs()) + " inputs and " +
                std::to_string(c.num_outputs()) + " outputs; the file lists " +
-               std::to_string(s.inputs.size()) + " inputs and " +
-               std::to_string(s.outputs.size()) + " outputs");
+               std::to_string(s.inputs.size()) + " inputs and " + std::to_string(s.outputs.size()) +
+               " outputs");
   return s;
 }
 
@@ -394,8 +398,7 @@ ControllerSpec load_controller(const std::filesystem::path& file,
   if (!in) throw ControllerError(file.string() + ": cannot open the controller file");
   std::ostringstream ss;
   ss << in.rdbuf();
-  return load_controller_from_string(ss.str(), file.string(), file.parent_path(),
-                                     model_parameters);
+  return load_controller_from_string(ss.str(), file.string(), file.parent_path(), model_parameters);
 }
 
 }  // namespace vsim::controllers

@@ -61,8 +61,8 @@ TEST(Realise, SecondOrderUnderdampedStepResponse) {
   const double wn = 100, d = 0.5, wd = wn * std::sqrt(1 - d * d);
   const StateSpace ss = realise(TransferFunction{{wn * wn}, {1, 2 * d * wn, wn * wn}});
   for (double t : {0.005, 0.01, 0.03, 0.1}) {
-    const double ref =
-        1 - std::exp(-d * wn * t) * (std::cos(wd * t) + d / std::sqrt(1 - d * d) * std::sin(wd * t));
+    const double ref = 1 - std::exp(-d * wn * t) *
+                               (std::cos(wd * t) + d / std::sqrt(1 - d * d) * std::sin(wd * t));
     EXPECT_NEAR(step_response(ss, t), ref, 1e-10) << t;
   }
 }
@@ -77,9 +77,8 @@ TEST(Realise, BiproperLeadStepResponse) {
 
 TEST(Realise, ThesisK1MatchesItsExpandedPolynomials) {
   // Ex. 5.1(b) K1 from its zpk form against the expanded coefficients of controllers.md §4.3.
-  const TransferFunction tf =
-      zpk_to_tf({-25.37, {-72.55, 75.70}, {-72.55, -75.70}}, {-8.10, {-92.22, 108.18}, {-92.22, -108.18}},
-                -23.87);
+  const TransferFunction tf = zpk_to_tf({-25.37, {-72.55, 75.70}, {-72.55, -75.70}},
+                                        {-8.10, {-92.22, 108.18}, {-92.22, -108.18}}, -23.87);
   const Polynomial num = {-23.87, -4069.12, -3.50297e5, -6.65776e6};
   const Polynomial den = {1, 192.54, 21701.4, 163680};
   for (std::size_t i = 0; i < 4; ++i) {
@@ -88,7 +87,8 @@ TEST(Realise, ThesisK1MatchesItsExpandedPolynomials) {
   }
   const StateSpace ss = realise(tf);
   for (cd s : {cd(0, 1), cd(0, 30), cd(-2, 100)})
-    EXPECT_LT(std::abs(evaluate_tf(ss, s)(0, 0) - tf_value(tf, s)), 1e-10 * std::abs(tf_value(tf, s)));
+    EXPECT_LT(std::abs(evaluate_tf(ss, s)(0, 0) - tf_value(tf, s)),
+              1e-10 * std::abs(tf_value(tf, s)));
 }
 
 TEST(Realise, RejectsImproperAndZeroDenominator) {
@@ -112,7 +112,8 @@ TEST(Compose, SeriesParallelDiagStackAgainstHandMultipliedTransferFunctions) {
     const cd a = 1.0 / (s + 1.0), b = (s + 2.0) / (s + 5.0);
     // series a then b: b*a = (s + 2)/((s + 1)(s + 5))
     const auto ser = compose(Composition::Series, {A, B});
-    EXPECT_LT(std::abs(evaluate_tf(*ser->linear(), s)(0, 0) - (s + 2.0) / ((s + 1.0) * (s + 5.0))), 1e-12);
+    EXPECT_LT(std::abs(evaluate_tf(*ser->linear(), s)(0, 0) - (s + 2.0) / ((s + 1.0) * (s + 5.0))),
+              1e-12);
     EXPECT_LT(std::abs(evaluate_tf(*ser->linear(), s)(0, 0) - a * b), 1e-12);
     const auto par = compose(Composition::Parallel, {A, B, C});
     EXPECT_LT(std::abs(evaluate_tf(*par->linear(), s)(0, 0) - (a + b + 3.0)), 1e-12);
@@ -147,8 +148,8 @@ TEST(Compose, GenericCompositeAgreesWithStateSpaceAlgebra) {
 }
 
 TEST(Compose, SizeMismatchNamesThePart) {
-  auto two = std::make_shared<LtiController>(realise(
-      std::vector<std::vector<TransferFunction>>{{{{1}, {1}}, {{1}, {1}}}}));  // 1x2
+  auto two = std::make_shared<LtiController>(
+      realise(std::vector<std::vector<TransferFunction>>{{{{1}, {1}}, {{1}, {1}}}}));  // 1x2
   auto one = std::make_shared<LtiController>(realise(TransferFunction{{1}, {1, 1}}));
   try {
     compose(Composition::Series, {one, two}, {"lag", "sum"});

@@ -25,9 +25,9 @@ TransferFunction zpk_to_tf(const std::vector<std::complex<double>>& zeros,
                            const std::vector<std::complex<double>>& poles, double gain);
 
 /// Controllable canonical realisation of a proper SISO transfer function (leading zero
-/// coefficients dropped; den normalised to monic). It has deg(den) states, which is minimal when
-/// num and den have no common root (no cancellation is attempted). Throws ControllerError for
-/// an improper or zero-denominator function.
+/// coefficients dropped; den normalised to monic), diagonally scaled for conditioning. It has
+/// deg(den) states, which is minimal when num and den have no common root (no cancellation is
+/// attempted). Throws ControllerError for an improper or zero-denominator function.
 StateSpace realise(const TransferFunction& tf);
 
 /// A matrix of SISO transfer functions (entries[i][j]: input j -> output i), each entry

@@ -19,8 +19,7 @@ using ParameterLookup = std::function<std::optional<double>(const std::string&)>
 ControllerSpec load_controller(const std::filesystem::path& file,
                                const ParameterLookup& model_parameters = {});
 /// As load_controller, from text; relative plug-in paths resolve against `base_dir`.
-ControllerSpec load_controller_from_string(const std::string& yaml,
-                                           const std::string& display_name,
+ControllerSpec load_controller_from_string(const std::string& yaml, const std::string& display_name,
                                            const std::filesystem::path& base_dir,
                                            const ParameterLookup& model_parameters = {});
 
