@@ -365,3 +365,31 @@ TEST(ClosedLoop, NewtonMatrixMatchesDifferencedResidual) {
   // The quarter car is linear, so the plant's dropped terms vanish and the match is close.
   EXPECT_LT((J - Jfd).cwiseAbs().maxCoeff(), 1e-5 * Jfd.cwiseAbs().maxCoeff());
 }
+
+TEST(LoadResponse, ListingControllersStiffenTheirModels) {
+  // The trailing-arm (Ch. 9) and double-wishbone (Ch. 8.2) controllers were designed in the
+  // listing signs; mapped onto the ISO signals they must stiffen the struts (controllers.md
+  // §10.3 sign check): static strut deflections under loads much smaller than passive.
+  struct Case {
+    const char *model, *file;
+    std::vector<std::string> loads, outs;
+  };
+  for (const Case& c : {Case{"trailing_arm", "trailing_arm.yaml", {"Fs", "Ts"}, {"D1", "D2"}},
+                        Case{"double_wishbone_full",
+                             "double_wishbone_full.yaml",
+                             {"Fs", "Ttheta", "Tphi"},
+                             {"D1", "D2", "D3", "D4"}}}) {
+    const auto l = load(c.model, c.file);
+    const auto& m = *l.vehicle.model;
+    const auto op = core::static_equilibrium(
+        m,
+        core::nominal_point(m, Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m.inputs.size()))));
+    const auto in = indices(m, c.loads, true), out = indices(m, c.outs, false);
+    // Near d.c. (the trailing arm rolls freely forward: A has a zero eigenvalue).
+    const Eigen::MatrixXd Gp =
+        core::frequency_response(core::linearise(m, op, in, out), 1e-3).cwiseAbs();
+    const Eigen::MatrixXd Gc =
+        core::frequency_response(core::linearise(m, op, in, out, l.loop.get()), 1e-3).cwiseAbs();
+    EXPECT_LT(Gc.maxCoeff(), 0.1 * Gp.maxCoeff()) << c.model;
+  }
+}
