@@ -392,6 +392,15 @@ ControllerSpec load_controller_from_string(const std::string& text, const std::s
   return s;
 }
 
+std::string controller_model(const std::filesystem::path& file) {
+  try {
+    const YAML::Node root = YAML::LoadFile(file.string());
+    if (root.IsMap() && root["model"] && root["model"].IsScalar()) return root["model"].Scalar();
+  } catch (const YAML::Exception&) {
+  }
+  return "";
+}
+
 ControllerSpec load_controller(const std::filesystem::path& file,
                                const ParameterLookup& model_parameters) {
   std::ifstream in(file, std::ios::binary);

@@ -81,14 +81,15 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   lo.parameter_set = opt.parameter_set.empty() ? sc.parameter_set : opt.parameter_set;
   for (std::size_t i = 0; i < sc.parameters.size(); ++i) {
     const int line = i < sc.parameter_lines.size() ? sc.parameter_lines[i] : 0;
-    lo.overrides.push_back({sc.parameters[i].first, sc.parameters[i].second,
-                            file + ":" + std::to_string(line) + ": key 'parameters." +
-                                sc.parameters[i].first + "'"});
+    lo.overrides.push_back(
+        {sc.parameters[i].first, sc.parameters[i].second,
+         file + ":" + std::to_string(line) + ": key 'parameters." + sc.parameters[i].first + "'"});
   }
   for (const auto& [n, v] : opt.overrides) lo.overrides.push_back({n, v, ""});
   if (!fs::exists(sc.model))
     throw ScenarioError(file + ":" + std::to_string(sc.model_line) + ": key 'model': the file '" +
-                        sc.model.string() + "' does not exist (paths are relative to the "
+                        sc.model.string() +
+                        "' does not exist (paths are relative to the "
                         "scenario file)");
   vehicles::Vehicle vehicle = vehicles::load_vehicle(sc.model, lo);
   const core::Model& model = *vehicle.model;
@@ -96,16 +97,22 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   // Controller in the loop.
   std::unique_ptr<controllers::LoopController> loop;
   if (!sc.controller.empty()) {
-    const std::string where = file + ":" + std::to_string(sc.controller_line) + ": key 'controller'";
+    const std::string where =
+        file + ":" + std::to_string(sc.controller_line) + ": key 'controller'";
     if (!fs::exists(sc.controller))
       throw ScenarioError(where + ": the file '" + sc.controller.string() +
                           "' does not exist (paths are relative to the scenario file)");
+    const std::string stem = sc.model.stem().string();
+    const std::string intended = controllers::controller_model(sc.controller);
+    if (!intended.empty() && intended != stem && !sc.allow_other_model)
+      throw ScenarioError(where + ": the controller file '" + sc.controller.string() +
+                          "' is for model '" + intended + "', the scenario's model is '" + stem +
+                          "' (set allow_other_model: true to run it anyway)");
     try {
       auto spec = controllers::load_controller(sc.controller, [&](const std::string& n) {
         const auto* p = vehicle.find_parameter(n);
         return p ? std::optional<double>(p->value) : std::nullopt;
       });
-      const std::string stem = sc.model.stem().string();
       if (!spec.model.empty() && spec.model != stem && !sc.allow_other_model)
         throw ScenarioError(where + ": the controller '" + spec.name + "' (" +
                             sc.controller.string() + ") is for model '" + spec.model +
@@ -130,10 +137,9 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     if (loop) {
       const auto& cmd = loop->commanded_inputs();
       if (std::find(cmd.begin(), cmd.end(), i) != cmd.end())
-        throw ScenarioError(file + ":" + std::to_string(spec.line) + ": key 'inputs." +
-                            spec.name + "': the input is commanded by the controller '" +
-                            loop->spec().name + "' (" + loop->spec().file +
-                            "); remove it from the scenario's inputs");
+        throw ScenarioError(file + ":" + std::to_string(spec.line) + ": key 'inputs." + spec.name +
+                            "': the input is commanded by the controller '" + loop->spec().name +
+                            "' (" + loop->spec().file + "); remove it from the scenario's inputs");
     }
     schedule.set(static_cast<std::size_t>(i), spec.signal);
   }
@@ -151,10 +157,14 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   std::vector<int> output_sel, input_sel;
   // >= 0: position in output_sel, < 0: -(input index) - 1, <= kStateBase: controller state
   std::vector<int> column_source;
-  constexpr int kStateBase = -1000000;
+  constexpr int kStateBase = -1000000, kNoState = std::numeric_limits<int>::min();
   for (const auto& s : signals) {
     if (auto it = std::find(ctrl_states.begin(), ctrl_states.end(), s); it != ctrl_states.end()) {
       column_source.push_back(kStateBase - static_cast<int>(it - ctrl_states.begin()));
+    } else if (!loop && s.rfind("ctrl:", 0) == 0) {
+      // A controller state in a run without a controller (the passive compare twin): zeros,
+      // so both runs have the same columns.
+      column_source.push_back(kNoState);
     } else if (const int o = model.find_output(s); o >= 0) {
       column_source.push_back(static_cast<int>(output_sel.size()));
       output_sel.push_back(o);
@@ -163,10 +173,10 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     } else {
       std::vector<std::string> outs;
       for (const auto& x : model.outputs) outs.push_back(x.name);
-      throw ScenarioError(file + ":" + std::to_string(sc.signals_line) + ": key 'output.signals': '" +
-                          s + "' is neither an output nor an input of model '" + model.name +
-                          "'; outputs: " + list_names(outs) + "; inputs: " +
-                          list_names(input_names));
+      throw ScenarioError(
+          file + ":" + std::to_string(sc.signals_line) + ": key 'output.signals': '" + s +
+          "' is neither an output nor an input of model '" + model.name +
+          "'; outputs: " + list_names(outs) + "; inputs: " + list_names(input_names));
     }
   }
   core::OutputEvaluator evaluator(model, output_sel);
@@ -181,11 +191,10 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
         std::vector<std::string> coords;
         for (int k = 0; k < model.nv(); ++k) coords.push_back(model.dof_name(k));
         const auto l = lines.find(name);
-        throw ScenarioError(file + ":" +
-                            std::to_string(l != lines.end() ? l->second : sc.initial_line) +
-                            ": key 'initial." + part + "." + name + "': model '" + model.name +
-                            "' has no coordinate '" + name + "'; its coordinates are: " +
-                            list_names(coords));
+        throw ScenarioError(
+            file + ":" + std::to_string(l != lines.end() ? l->second : sc.initial_line) +
+            ": key 'initial." + part + "." + name + "': model '" + model.name +
+            "' has no coordinate '" + name + "'; its coordinates are: " + list_names(coords));
       }
       y0[offset + d] = value;
     }
@@ -220,7 +229,8 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   std::error_code ec;
   const bool existed = fs::exists(out_dir);
   fs::create_directories(out_dir, ec);
-  if (ec) throw ScenarioError(out_dir.string() + ": cannot create the output directory: " + ec.message());
+  if (ec)
+    throw ScenarioError(out_dir.string() + ": cannot create the output directory: " + ec.message());
   // A failed run removes the directory again if it created it and left it empty.
   struct DirGuard {
     fs::path dir;
@@ -258,7 +268,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     max_pos_violation = std::max(max_pos_violation, gpos);
     max_vel_violation = std::max(max_vel_violation, gvel);
     const Eigen::VectorXd& u_plant = sim.plant_inputs();  // the commands in place
-    const Eigen::VectorXd& yp = sim.rates();  // also evaluates the elements at y
+    const Eigen::VectorXd& yp = sim.rates();              // also evaluates the elements at y
     evaluator.evaluate(sim.dae(), sim.y(), yp, outs);
     std::snprintf(buf, sizeof buf, "%.12g", sim.time());
     os << buf;
@@ -266,11 +276,11 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     for (std::size_t c = 0; c < signals.size(); ++c) {
       const int src = column_source[c];
       // + 0.0 turns -0 into 0 so the files do not show "-0".
-      const double v =
-          (src >= 0            ? outs[static_cast<std::size_t>(src)]
-           : src > kStateBase ? u_plant[-src - 1]
-                              : sim.y()[model.ny() + (kStateBase - src)]) +
-          0.0;
+      const double v = (src >= 0           ? outs[static_cast<std::size_t>(src)]
+                        : src > kStateBase ? u_plant[-src - 1]
+                        : src == kNoState  ? 0.0
+                                           : sim.y()[model.ny() + (kStateBase - src)]) +
+                       0.0;
       std::snprintf(buf, sizeof buf, ",%.12g", v);
       os << buf;
       stats[c].add(t, v);
@@ -322,8 +332,8 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   j["parameter_set"] = vehicle.active_set;
   j["label"] = sc.label;
   j["controller"] = loop ? nlohmann::ordered_json(loop->spec().name) : nlohmann::ordered_json();
-  j["controller_file"] = loop ? nlohmann::ordered_json(sc.controller.string())
-                              : nlohmann::ordered_json();
+  j["controller_file"] =
+      loop ? nlohmann::ordered_json(sc.controller.string()) : nlohmann::ordered_json();
   nlohmann::ordered_json params;
   for (const auto& p : vehicle.parameters) params[p.name] = p.value;
   j["parameters"] = params;
@@ -335,7 +345,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     const auto& st = stats[c];
     nlohmann::ordered_json e;
     const int src = column_source[c];
-    e["unit"] = src >= 0            ? model.outputs[output_sel[src]].unit
+    e["unit"] = src >= 0           ? model.outputs[output_sel[src]].unit
                 : src > kStateBase ? model.inputs[-src - 1].unit
                                    : std::string();
     e["min"] = st.min;

@@ -18,6 +18,11 @@ using ParameterLookup = std::function<std::optional<double>(const std::string&)>
 /// that do not fit, improper transfer functions, unknown block names, cycles.
 ControllerSpec load_controller(const std::filesystem::path& file,
                                const ParameterLookup& model_parameters = {});
+/// The `model:` key of a controller file ("" when absent or unreadable), read without
+/// evaluating anything: to report a controller meant for another model before its expressions
+/// fail on that model's parameters.
+std::string controller_model(const std::filesystem::path& file);
+
 /// As load_controller, from text; relative plug-in paths resolve against `base_dir`.
 ControllerSpec load_controller_from_string(const std::string& yaml, const std::string& display_name,
                                            const std::filesystem::path& base_dir,
