@@ -43,10 +43,35 @@ std::vector<std::string> Strut::quantity_names() const {
   return {"length", "deflection", "rate", "force", "actuator_extension", "spring_deflection"};
 }
 
+namespace {
+// s tanh(x/s) and its derivative; the identity for s = inf.
+double smooth_limit(double x, double s) {
+  return std::isinf(s) ? x : s * std::tanh(x / s);
+}
+double smooth_limit_slope(double x, double s) {
+  if (std::isinf(s)) return 1.0;
+  const double t = std::tanh(x / s);
+  return 1.0 - t * t;
+}
+}  // namespace
+
 void Strut::rest_states(const Eigen::VectorXd& u, double* x) const {
   if (p_.actuator_input < 0) return;
-  x[0] = u[p_.actuator_input];
+  x[0] = smooth_limit(u[p_.actuator_input], p_.stroke);
   x[1] = 0.0;
+}
+
+double Strut::actuator_acceleration(double u, double e, double ed, double* d_u, double* d_e,
+                                    double* d_ed) const {
+  const double wn = p_.wn, dl = p_.delta;
+  const double us = smooth_limit(u, p_.stroke), dus = smooth_limit_slope(u, p_.stroke);
+  const double r = wn * (us - e) / (2 * dl);
+  const double rs = smooth_limit(r, p_.rate_limit), drs = smooth_limit_slope(r, p_.rate_limit);
+  // e'' = 2 delta wn (rs - e'); without limits wn^2 (u - e) - 2 delta wn e'.
+  if (d_u) *d_u = 2 * dl * wn * drs * wn * dus / (2 * dl);
+  if (d_e) *d_e = -2 * dl * wn * drs * wn / (2 * dl);
+  if (d_ed) *d_ed = -2 * dl * wn;
+  return 2 * dl * wn * (rs - ed);
 }
 
 void Strut::finalize(const Model& model) {
@@ -58,6 +83,8 @@ void Strut::finalize(const Model& model) {
     throw Error("strut '" + name() + "' has negative stiffness or damping");
   if (p_.actuator_input >= 0 && (!(p_.wn > 0) || !(p_.delta > 0)))
     throw Error("strut '" + name() + "': actuator wn and delta must be positive");
+  if (!(p_.stroke > 0) || !(p_.rate_limit > 0))
+    throw Error("strut '" + name() + "': actuator stroke and rate limit must be positive");
   nominal_length_ =
       (nominal_point_position(model, p_.point2) - nominal_point_position(model, p_.point1)).norm();
   if (nominal_length_ < 1e-9)
@@ -81,15 +108,14 @@ void Strut::evaluate(const Model& model, Data& data, const double* x, const Eige
   const Point& P1 = model.points[p_.point1];
   const Point& P2 = model.points[p_.point2];
   const auto [r1, r2, len, n] = geometry(model, data);
-  const double rate =
-      n.dot(body_point_velocity(data, P2.body, P2.position) -
-            body_point_velocity(data, P1.body, P1.position));
+  const double rate = n.dot(body_point_velocity(data, P2.body, P2.position) -
+                            body_point_velocity(data, P1.body, P1.position));
   double e = 0.0;
   if (p_.actuator_input >= 0) {
     e = x[0];
     const double ed = x[1];
     xdot[0] = ed;
-    xdot[1] = p_.wn * p_.wn * (u[p_.actuator_input] - e) - 2.0 * p_.delta * p_.wn * ed;
+    xdot[1] = actuator_acceleration(u[p_.actuator_input], e, ed, nullptr, nullptr, nullptr);
   }
   double f = p_.preload - p_.stiffness * (len - free_length_ - e) - p_.damping * rate;
   if (p_.force_input >= 0) f += u[p_.force_input];
@@ -127,12 +153,13 @@ void Strut::add_jacobian(const Model& model, const Data& data, const double* x,
   if (p_.actuator_input >= 0) {
     const int xo = jac.x_offset;
     jac.J.block(nv, xo, nv, 1) -= p_.stiffness * g.transpose();
-    // Rows of the actuator states: x0' - x1 = 0; x1' - wn^2 (u - x0) + 2 delta wn x1 = 0.
+    // Rows of the actuator states: x0' - x1 = 0; x1' - e''(u, x0, x1) = 0.
+    double du = 0, de = 0, ded = 0;
+    actuator_acceleration(u[p_.actuator_input], x[0], x[1], &du, &de, &ded);
     jac.J(xo, xo + 1) -= 1.0;
-    jac.J(xo + 1, xo) += p_.wn * p_.wn;
-    jac.J(xo + 1, xo + 1) += 2.0 * p_.delta * p_.wn;
+    jac.J(xo + 1, xo) -= de;
+    jac.J(xo + 1, xo + 1) -= ded;
   }
-  (void)u;
 }
 
 double Strut::potential_energy(const Model& model, const Data& data, const double* x) const {
@@ -194,7 +221,8 @@ double PointSpring::potential_energy(const Model& model, const Data& data, const
   // U with F = -dU/ds: 1/2 k (c + preload/k)^2 for compression c = road - s, and with lift-off
   // only while the force is positive. Defined up to a constant; the road counts as frozen.
   const double s = p_.direction.dot(point_position(model, data, p_.point) - nominal_);
-  const double road = p_.road_input >= 0 && p_.road_input < data.u.size() ? data.u[p_.road_input] : 0.0;
+  const double road =
+      p_.road_input >= 0 && p_.road_input < data.u.size() ? data.u[p_.road_input] : 0.0;
   const double F = p_.preload + p_.stiffness * (road - s);
   if (p_.stiffness <= 0) return -p_.preload * s;
   if (p_.lift_off && F < 0) return 0.0;
@@ -215,8 +243,8 @@ void LineForce::evaluate(const Model& model, Data& data, const double*, const Ei
                          double*, double* values) const {
   const Point& P = model.points[p_.point];
   const double mag = p_.constant + (p_.input >= 0 ? p_.gain * u[p_.input] : 0.0);
-  const Vec3 dir = (p_.body_frame && P.body >= 0) ? Vec3(data.pose[P.body].R * p_.direction)
-                                                  : p_.direction;
+  const Vec3 dir =
+      (p_.body_frame && P.body >= 0) ? Vec3(data.pose[P.body].R * p_.direction) : p_.direction;
   add_to_body(data, P.body, point_force(body_point_position(data, P.body, P.position), mag * dir));
   values[0] = mag;
 }

@@ -754,7 +754,7 @@ class Builder {
   void read_strut(const XMLElement* e) {
     Reader r(file_, e);
     r.allow({"name", "point1", "point2", "stiffness", "damping", "free_length", "preload",
-             "actuator", "wn", "delta", "force_input"});
+             "actuator", "wn", "delta", "stroke", "rate_limit", "force_input"});
     core::Strut::Params p;
     const std::string name = element_name(r);
     p.point1 = point_ref(r, "point1");
@@ -768,9 +768,11 @@ class Builder {
     if (p.actuator_input >= 0) {
       p.wn = r.positive("wn");
       p.delta = r.positive("delta");
-    } else if (r.has("wn") || r.has("delta")) {
-      r.fail("'wn' and 'delta' belong to the Sharp actuator; give 'actuator' (its command "
-             "input) or remove them");
+      if (r.has("stroke")) p.stroke = r.positive("stroke");
+      if (r.has("rate_limit")) p.rate_limit = r.positive("rate_limit");
+    } else if (r.has("wn") || r.has("delta") || r.has("stroke") || r.has("rate_limit")) {
+      r.fail("'wn', 'delta', 'stroke' and 'rate_limit' belong to the Sharp actuator; give "
+             "'actuator' (its command input) or remove them");
     }
     p.force_input = input_ref(r, "force_input");
     add_element(r, std::make_unique<core::Strut>(name, p));

@@ -14,6 +14,13 @@ namespace vsim::core {
 ///   f = preload - k (x - x0 - e) - c v + f_cmd.
 /// The actuator extension follows its command u through gamma(s) = wn^2/(s^2 + 2 delta wn s + wn^2),
 /// as two states (e, e'). A positive u lengthens the actuator (thesis sign; AutoSim's E = -e).
+/// Optional limits, as smooth saturations (tanh, so the residual stays differentiable for
+/// IDA's Newton iteration), exact linear behaviour for small signals:
+///   stroke S:     the command is u_s = S tanh(u/S) (|e| stays near S at most; an overshoot of
+///                 the second-order response can pass it slightly);
+///   rate limit R: e'' = 2 delta wn (R tanh(r/R) - e'), r = wn (u_s - e)/(2 delta), the rate
+///                 demand of the linear law e'' = wn^2 (u_s - e) - 2 delta wn e', so |e'| <= R.
+/// The passive strut is the strut without an actuator (or with u = 0).
 class Strut final : public ForceElement {
  public:
   struct Params {
@@ -23,6 +30,8 @@ class Strut final : public ForceElement {
     double preload = 0.0;
     int actuator_input = -1;  ///< input index of the actuator command (m), -1: no actuator
     double wn = 100.0, delta = 0.7071;
+    double stroke = std::numeric_limits<double>::infinity();      ///< m, > 0
+    double rate_limit = std::numeric_limits<double>::infinity();  ///< m/s, > 0
     int force_input = -1;     ///< optional extra force command (N, pushing apart)
   };
   Strut(std::string name, Params p);
@@ -42,6 +51,10 @@ class Strut final : public ForceElement {
   double nominal_length() const { return nominal_length_; }
   /// Changes the preload (used by preload_to_nominal before a model is used).
   void set_preload(double f) { p_.preload = f; }
+  /// e'' of the actuator for command u and states (e, e'), with the limits; the partial
+  /// derivatives into d_u, d_e, d_ed when not null.
+  double actuator_acceleration(double u, double e, double ed, double* d_u, double* d_e,
+                               double* d_ed) const;
 
   /// End points, length and unit direction (point1 -> point2) for the kinematics in `data`.
   struct Geometry {
