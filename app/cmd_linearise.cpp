@@ -16,7 +16,8 @@ void add_linearise_command(CLI::App& app) {
       "linearise",
       "Linearise a model about an operating point: dx/dt = A x + B u, y = C x + D u, with named "
       "states, inputs and outputs, as JSON, MATLAB/Octave (.m, AutoSim's MatrixA..MatrixD) or "
-      "CSV (one file per matrix)");
+      "CSV (one file per matrix). With --controller FILE: the closed loop of model and controller "
+      "(controller states appended, commanded inputs removed)");
   cmd->alias("linearize");
   add_linear_options(cmd, *opt, true);
   cmd->add_option("--format", opt->format,

@@ -16,7 +16,11 @@ void add_run_command(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("run", "Run a scenario; writes DIR/timeseries.csv, "
                                         "DIR/states.csv and DIR/summary.json, and the plots and "
-                                        "video its plots:/render: sections ask for");
+                                        "video its plots:/render: sections ask for. A scenario's "
+                                        "controller: FILE runs that controller in the loop (its "
+                                        "states integrated with the vehicle, its commands and "
+                                        "ctrl: states as signals); compare: {label: passive, "
+                                        "controller: none} adds the passive twin");
   cmd->add_option("SCENARIO", opt->scenario, "scenario file (.yaml)")->required();
   cmd->add_option("--out,-o", opt->out, "output directory (default: runs/<scenario name>)");
   cmd->add_option("--params", opt->params, "parameter set, replacing the scenario's parameter_set");

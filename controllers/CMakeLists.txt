@@ -1,5 +1,5 @@
-# Controller blocks and design tools. For now: the passivity test (thesis Ch. 2). Controller
-# blocks and plug-ins arrive with the controller issue; the Sharp actuator of the linear models
+# Controller blocks (gain, tf, zpk, ss, compositions), controller files, the loop binding, and
+# the passivity test (thesis Ch. 2). The Sharp actuator of the linear models
 # lives in core (vsim::core::Strut) because the models need it.
 add_library(vsim_controllers src/passivity.cpp src/controller.cpp src/blocks.cpp src/controller_file.cpp src/plugin.cpp)
 add_library(vsim::controllers ALIAS vsim_controllers)
