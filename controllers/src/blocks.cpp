@@ -225,6 +225,40 @@ StateSpace ss_stack(const StateSpace& a, const StateSpace& b) {
   return s;
 }
 
+StateSpace ss_feedback(const StateSpace& g, const StateSpace& h) {
+  // w = y + C2 x2 + D2 v, v = C1 x1 + D1 w  =>  v = E (C1 x1 + D1 C2 x2 + D1 y), E = (I - D1 D2)^-1
+  if (h.num_inputs() != g.num_outputs() || h.num_outputs() != g.num_inputs())
+    throw ControllerError("feedback: the back block must have " + std::to_string(g.num_outputs()) +
+                          " inputs and " + std::to_string(g.num_inputs()) +
+                          " outputs (the forward block's outputs and inputs), it has " +
+                          std::to_string(h.num_inputs()) + " and " +
+                          std::to_string(h.num_outputs()));
+  const Eigen::Index p = g.num_outputs(), n1 = g.A.rows(), n2 = h.A.rows();
+  const Eigen::MatrixXd M = Eigen::MatrixXd::Identity(p, p) - g.D * h.D;
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
+  if (!lu.isInvertible())
+    throw ControllerError(
+        "feedback: the loop is not well posed (I - D_forward D_back is singular)");
+  const Eigen::MatrixXd E = lu.inverse();
+  // v = Cv x + Dv y, w = Cw x + Dw y
+  Eigen::MatrixXd Cv(p, n1 + n2), Dv = E * g.D;
+  Cv << E * g.C, E * g.D * h.C;
+  Eigen::MatrixXd Cw(g.num_inputs(), n1 + n2), Dw;
+  Cw << h.D * Cv.leftCols(n1), h.C + h.D * Cv.rightCols(n2);
+  Dw = Eigen::MatrixXd::Identity(g.num_inputs(), g.num_inputs()) + h.D * Dv;
+  StateSpace s;
+  s.A = Eigen::MatrixXd::Zero(n1 + n2, n1 + n2);
+  s.A.topLeftCorner(n1, n1) = g.A;
+  s.A.bottomRightCorner(n2, n2) = h.A;
+  s.A.topRows(n1) += g.B * Cw;
+  s.A.bottomRows(n2) += h.B * Cv;
+  s.B = Eigen::MatrixXd(n1 + n2, g.num_inputs());
+  s.B << g.B * Dw, h.B * Dv;
+  s.C = Cv;
+  s.D = Dv;
+  return s;
+}
+
 Eigen::MatrixXcd evaluate_tf(const StateSpace& ss, std::complex<double> s) {
   const Eigen::Index n = ss.A.rows();
   Eigen::MatrixXcd D = ss.D.cast<std::complex<double>>();

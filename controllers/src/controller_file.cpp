@@ -10,18 +10,24 @@
 
 #include "vsim/controllers/blocks.hpp"
 #include "vsim/controllers/plugin.hpp"
+#include "vsim/core/linearise.hpp"
 #include "vsim/vehicles/expression.hpp"
 
 namespace vsim::controllers {
 namespace {
 
-const std::set<std::string> kBlockKinds = {"gain",     "tf",   "zpk",   "ss",     "series",
-                                           "parallel", "diag", "stack", "plugin", "registered"};
+const std::set<std::string> kBlockKinds = {"gain",     "tf",         "zpk",    "ss",
+                                           "series",   "parallel",   "diag",   "stack",
+                                           "feedback", "linearised", "plugin", "registered"};
 
 class Reader {
  public:
-  Reader(std::string file, std::filesystem::path base, ParameterLookup model)
-      : file_(std::move(file)), base_(std::move(base)), model_(std::move(model)) {}
+  Reader(std::string file, std::filesystem::path base, ParameterLookup model,
+         PlantLinearisation plant)
+      : file_(std::move(file)),
+        base_(std::move(base)),
+        model_(std::move(model)),
+        plant_(std::move(plant)) {}
 
   [[noreturn]] void fail(const YAML::Node& n, const std::string& key,
                          const std::string& message) const {
@@ -178,6 +184,14 @@ class Reader {
       if (kind == "ss") return std::make_shared<LtiController>(ss(v, w));
       if (kind == "plugin") return plugin(v, w);
       if (kind == "registered") return registered(v, w);
+      if (kind == "linearised") return linearised(v, w);
+      if (kind == "feedback") {
+        mapping(v, w, {"forward", "back"}, {"forward", "back"});
+        const auto g = block(v["forward"], w + " forward"), h = block(v["back"], w + " back");
+        if (!g->linear() || !h->linear())
+          fail(v, w, "feedback needs linear (LTI) forward and back blocks");
+        return std::make_shared<LtiController>(ss_feedback(*g->linear(), *h->linear()));
+      }
       // compositions
       if (!v.IsSequence() || v.size() == 0) expected(v, w, "a non-empty list of blocks");
       std::vector<std::shared_ptr<Controller>> parts;
@@ -323,12 +337,29 @@ class Reader {
                                                  block_parameters(v["parameters"], w));
   }
 
+  std::shared_ptr<Controller> linearised(const YAML::Node& v, const std::string& w) const {
+    mapping(v, w, {"inputs", "outputs"}, {"inputs", "outputs"});
+    auto list = [&](const YAML::Node& n, const std::string& k) {
+      if (!n.IsSequence() || n.size() == 0) expected(n, k, "a non-empty list of names");
+      std::vector<std::string> out;
+      for (std::size_t i = 0; i < n.size(); ++i) out.push_back(string(n[i], k));
+      return out;
+    };
+    const auto ins = list(v["inputs"], w + " inputs"), outs = list(v["outputs"], w + " outputs");
+    if (!plant_)
+      fail(v, w,
+           "a linearised block needs the model (read the file for a scenario or with "
+           "vsim linearise MODEL --controller)");
+    return std::make_shared<LtiController>(plant_(ins, outs));
+  }
+
   const std::string& file() const { return file_; }
 
  private:
   std::string file_;
   std::filesystem::path base_;
   ParameterLookup model_;
+  PlantLinearisation plant_;
   std::map<std::string, double> params_;
   std::map<std::string, YAML::Node> blocks_;
   std::map<std::string, std::shared_ptr<Controller>> built_;
@@ -350,7 +381,8 @@ std::vector<std::string> names(const Reader& r, const YAML::Node& n, const std::
 
 ControllerSpec load_controller_from_string(const std::string& text, const std::string& display_name,
                                            const std::filesystem::path& base_dir,
-                                           const ParameterLookup& model_parameters) {
+                                           const ParameterLookup& model_parameters,
+                                           const PlantLinearisation& plant) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -358,7 +390,7 @@ ControllerSpec load_controller_from_string(const std::string& text, const std::s
     throw ControllerError(display_name + ":" + std::to_string(e.mark.line + 1) +
                           ": malformed YAML: " + e.msg);
   }
-  Reader r(display_name, base_dir, model_parameters);
+  Reader r(display_name, base_dir, model_parameters, plant);
   if (!root.IsMap())
     throw ControllerError(display_name + ":1: expected a mapping of controller keys");
   r.mapping(root, "",
@@ -401,13 +433,37 @@ std::string controller_model(const std::filesystem::path& file) {
   return "";
 }
 
+PlantLinearisation nominal_linearisation(const core::Model& model) {
+  return [&model](const std::vector<std::string>& ins, const std::vector<std::string>& outs) {
+    std::vector<int> in, out;
+    for (const auto& n : ins) {
+      const int i = model.find_input(n);
+      if (i < 0)
+        throw ControllerError("linearised: model '" + model.name + "' has no input '" + n + "'");
+      in.push_back(i);
+    }
+    for (const auto& n : outs) {
+      const int o = model.find_output(n);
+      if (o < 0)
+        throw ControllerError("linearised: model '" + model.name + "' has no output '" + n + "'");
+      out.push_back(o);
+    }
+    const auto op = core::nominal_point(
+        model, Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.inputs.size())));
+    const core::LinearModel L = core::linearise(model, op, in, out);
+    return StateSpace{L.A, L.B, L.C, L.D};
+  };
+}
+
 ControllerSpec load_controller(const std::filesystem::path& file,
-                               const ParameterLookup& model_parameters) {
+                               const ParameterLookup& model_parameters,
+                               const PlantLinearisation& plant) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ControllerError(file.string() + ": cannot open the controller file");
   std::ostringstream ss;
   ss << in.rdbuf();
-  return load_controller_from_string(ss.str(), file.string(), file.parent_path(), model_parameters);
+  return load_controller_from_string(ss.str(), file.string(), file.parent_path(), model_parameters,
+                                     plant);
 }
 
 }  // namespace vsim::controllers

@@ -109,10 +109,13 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
                           "' is for model '" + intended + "', the scenario's model is '" + stem +
                           "' (set allow_other_model: true to run it anyway)");
     try {
-      auto spec = controllers::load_controller(sc.controller, [&](const std::string& n) {
-        const auto* p = vehicle.find_parameter(n);
-        return p ? std::optional<double>(p->value) : std::nullopt;
-      });
+      auto spec = controllers::load_controller(
+          sc.controller,
+          [&](const std::string& n) {
+            const auto* p = vehicle.find_parameter(n);
+            return p ? std::optional<double>(p->value) : std::nullopt;
+          },
+          controllers::nominal_linearisation(model));
       if (!spec.model.empty() && spec.model != stem && !sc.allow_other_model)
         throw ScenarioError(where + ": the controller '" + spec.name + "' (" +
                             sc.controller.string() + ") is for model '" + spec.model +

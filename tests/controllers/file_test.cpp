@@ -176,20 +176,21 @@ TEST(ThesisFiles, AllLoadOnTheirModels) {
   int n = 0;
   for (const auto& f : std::filesystem::directory_iterator(dir)) {
     if (f.path().extension() != ".yaml") continue;
-    // First pass with every name = 1 to learn the model, then with the model's parameters.
-    const auto first = controllers::load_controller(
-        f.path(), [](const std::string&) { return std::optional<double>(1.0); });
-    ASSERT_FALSE(first.model.empty()) << f.path();
+    const std::string model = controllers::controller_model(f.path());
+    ASSERT_FALSE(model.empty()) << f.path();
     const auto v = vehicles::load_vehicle(std::string(VSIM_SOURCE_DIR) + "/vehicles/models/" +
-                                          first.model + ".urdf");
-    const auto spec = controllers::load_controller(f.path(), [&](const std::string& name) {
-      const auto* p = v.find_parameter(name);
-      return p ? std::optional<double>(p->value) : std::nullopt;
-    });
+                                          model + ".urdf");
+    const auto spec = controllers::load_controller(
+        f.path(),
+        [&](const std::string& name) {
+          const auto* p = v.find_parameter(name);
+          return p ? std::optional<double>(p->value) : std::nullopt;
+        },
+        controllers::nominal_linearisation(*v.model));
     controllers::LoopController loop(*v.model, spec);
     core::MultibodyDae dae(*v.model);
     EXPECT_NO_THROW(dae.set_feedback(&loop)) << f.path();
     ++n;
   }
-  EXPECT_GE(n, 6);
+  EXPECT_EQ(n, 7);
 }

@@ -37,11 +37,13 @@ Loaded load(const std::string& model, const std::string& controller_text_or_file
             bool is_text = false) {
   Loaded l;
   l.vehicle = vehicles::load_vehicle(kSrc + "/vehicles/models/" + model + ".urdf");
+  const auto plant = controllers::nominal_linearisation(*l.vehicle.model);
   const auto spec =
-      is_text ? controllers::load_controller_from_string(controller_text_or_file, "test.yaml", ".",
-                                                         lookup_of(l.vehicle))
-              : controllers::load_controller(
-                    kSrc + "/controllers/thesis/" + controller_text_or_file, lookup_of(l.vehicle));
+      is_text
+          ? controllers::load_controller_from_string(controller_text_or_file, "test.yaml", ".",
+                                                     lookup_of(l.vehicle), plant)
+          : controllers::load_controller(kSrc + "/controllers/thesis/" + controller_text_or_file,
+                                         lookup_of(l.vehicle), plant);
   l.loop = std::make_shared<controllers::LoopController>(*l.vehicle.model, spec);
   return l;
 }
@@ -391,5 +393,45 @@ TEST(LoadResponse, ListingControllersStiffenTheirModels) {
     const Eigen::MatrixXd Gc =
         core::frequency_response(core::linearise(m, op, in, out, l.loop.get()), 1e-3).cwiseAbs();
     EXPECT_LT(Gc.maxCoeff(), 0.1 * Gp.maxCoeff()) << c.model;
+  }
+}
+
+TEST(RefinedDesign, HalfCarKeepsRoadAndFsPathsAndStiffensPitch) {
+  // Ch. 6.4.4: the second stage keeps [zr1, zr2, Fs] -> z at the stage-1 values (Theorem 4.4)
+  // and stiffens the Fpsi path further; the closed loop is stable.
+  const auto l1 = load("half_car", "half_car.yaml");
+  const auto l2 = load("half_car", "half_car_refined.yaml");
+  const auto& m = *l2.vehicle.model;
+  const auto op = core::nominal_point(m, Eigen::VectorXd::Zero(6));
+  const auto in = indices(m, {"zr1", "zr2", "Fs"}, true);
+  const auto out = indices(m, {"zs", "zpsi", "zu1", "zu2"}, false);
+  const auto L1 = core::linearise(*l1.vehicle.model, op, in, out, l1.loop.get());
+  const auto L2 = core::linearise(m, op, in, out, l2.loop.get());
+  double worst = 0.0;
+  for (double w : {0.3, 1.0, 3.0, 10.0, 30.0, 100.0}) {
+    const Eigen::MatrixXcd G1 = core::frequency_response(L1, w),
+                           G2 = core::frequency_response(L2, w);
+    for (int j = 0; j < 3; ++j)
+      worst = std::max(
+          worst, (G2.col(j) - G1.col(j)).cwiseAbs().maxCoeff() / G1.col(j).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-6);
+  for (const auto& mode : core::modes(L2)) EXPECT_LT(mode.eigenvalue.real(), 0.0);
+  const auto pin = indices(m, {"Fpsi"}, true), pout = indices(m, {"zpsi"}, false);
+  const double g1 =
+      core::dc_gain(core::linearise(*l1.vehicle.model, op, pin, pout, l1.loop.get()))(0, 0);
+  const double g2 = core::dc_gain(core::linearise(m, op, pin, pout, l2.loop.get()))(0, 0);
+  std::printf("Fpsi -> zpsi d.c.: stage 1 %.4g, refined %.4g rad/(N m)\n", g1, g2);
+  EXPECT_LT(std::fabs(g2), std::fabs(g1));
+}
+
+TEST(FeedbackBlock, MatchesTheClosedLoopFormula) {
+  // (I - G H)^-1 G with G = 2/(s + 1), H = 1/(s + 3): 2 (s + 3)/((s + 1)(s + 3) - 2).
+  const auto G = controllers::realise(controllers::TransferFunction{{2}, {1, 1}});
+  const auto H = controllers::realise(controllers::TransferFunction{{1}, {1, 3}});
+  const auto F = controllers::ss_feedback(G, H);
+  for (std::complex<double> s : {std::complex<double>(0, 0.5), std::complex<double>(-0.3, 4)}) {
+    const std::complex<double> ref = 2.0 * (s + 3.0) / ((s + 1.0) * (s + 3.0) - 2.0);
+    EXPECT_LT(std::abs(controllers::evaluate_tf(F, s)(0, 0) - ref), 1e-12);
   }
 }

@@ -40,6 +40,10 @@ StateSpace ss_parallel(const StateSpace& a, const StateSpace& b);
 StateSpace ss_diag(const StateSpace& a, const StateSpace& b);
 StateSpace ss_stack(const StateSpace& a, const StateSpace& b);
 
+/// Positive feedback loop v = G (y + H v), i.e. (I - G H)^-1 G, of LTI systems G (forward) and H
+/// (back). Throws ControllerError when sizes do not fit or I - D_G D_H is singular.
+StateSpace ss_feedback(const StateSpace& forward, const StateSpace& back);
+
 /// Transfer matrix C (sI - A)^-1 B + D at a complex s.
 Eigen::MatrixXcd evaluate_tf(const StateSpace& ss, std::complex<double> s);
 
