@@ -45,11 +45,9 @@ void read_point_file(const std::string& file, const core::Model& m, core::Operat
   } catch (const YAML::BadFile&) {
     throw std::runtime_error(file + ": cannot open the operating-point file");
   } catch (const YAML::ParserException& e) {
-    throw std::runtime_error(file + ":" + std::to_string(e.mark.line + 1) +
-                             ": malformed YAML: " + e.msg);
+    throw std::runtime_error(file + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
   }
-  if (!root.IsMap())
-    throw std::runtime_error(file + ":1: expected a mapping with positions, velocities, inputs");
+  if (!root.IsMap()) throw std::runtime_error(file + ":1: expected a mapping with positions, velocities, inputs");
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();
     const int line = kv.first.Mark().line + 1;
@@ -61,8 +59,7 @@ void read_point_file(const std::string& file, const core::Model& m, core::Operat
                                "': expected a mapping of names to numbers");
     for (const auto& e : kv.second) {
       const std::string n = e.first.Scalar();
-      const std::string where =
-          file + ":" + std::to_string(e.first.Mark().line + 1) + ": key '" + key + "." + n + "'";
+      const std::string where = file + ":" + std::to_string(e.first.Mark().line + 1) + ": key '" + key + "." + n + "'";
       double v = 0;
       try {
         v = e.second.as<double>();
@@ -71,17 +68,14 @@ void read_point_file(const std::string& file, const core::Model& m, core::Operat
       }
       if (key == "inputs") {
         const int i = m.find_input(n);
-        if (i < 0)
-          throw std::runtime_error(where + ": model '" + m.name + "' has no input '" + n +
-                                   "'; its inputs are: " + names(m.inputs));
+        if (i < 0) throw std::runtime_error(where + ": model '" + m.name + "' has no input '" + n + "'; its inputs are: " + names(m.inputs));
         op.u[i] = v;
       } else {
         const int d = m.find_dof(n);
         if (d < 0) {
           std::string coords;
           for (int k = 0; k < m.nv(); ++k) coords += (k ? ", " : "") + m.dof_name(k);
-          throw std::runtime_error(where + ": model '" + m.name + "' has no coordinate '" + n +
-                                   "'; its coordinates are: " + coords);
+          throw std::runtime_error(where + ": model '" + m.name + "' has no coordinate '" + n + "'; its coordinates are: " + coords);
         }
         op.y[(key == "positions" ? 0 : m.nv()) + d] = v;
       }
@@ -102,10 +96,8 @@ void add_linear_options(CLI::App* cmd, LinearOptions& o, bool channels) {
   cmd->add_option("--input-value", o.operating_inputs,
                   "operating value of an input: name=value (repeatable; default 0)");
   if (channels) {
-    cmd->add_option("--inputs", o.inputs,
-                    "comma-separated inputs (default: all the model declares)");
-    cmd->add_option("--outputs", o.outputs,
-                    "comma-separated outputs (default: all the model declares)");
+    cmd->add_option("--inputs", o.inputs, "comma-separated inputs (default: all the model declares)");
+    cmd->add_option("--outputs", o.outputs, "comma-separated outputs (default: all the model declares)");
   }
   cmd->add_option("--controller", o.controller,
                   "controller file (YAML, docs/controller-format.md): the closed loop of model and "
@@ -121,13 +113,10 @@ LinearProblem prepare_linear_problem(const LinearOptions& o) {
   for (const auto& s : o.operating_inputs) {
     const auto [n, v] = vehicles::parse_assignment(s, "--input-value");
     const int i = m.find_input(n);
-    if (i < 0)
-      throw std::runtime_error("--input-value " + s + ": model '" + m.name + "' has no input '" +
-                               n + "'; its inputs are: " + names(m.inputs));
+    if (i < 0) throw std::runtime_error("--input-value " + s + ": model '" + m.name + "' has no input '" + n + "'; its inputs are: " + names(m.inputs));
     char* end = nullptr;
     const double x = std::strtod(v.c_str(), &end);
-    if (end == v.c_str() || *end)
-      throw std::runtime_error("--input-value " + s + ": expected a number after '='");
+    if (end == v.c_str() || *end) throw std::runtime_error("--input-value " + s + ": expected a number after '='");
     u[i] = x;
   }
   p.point = core::nominal_point(m, u);
@@ -154,8 +143,7 @@ LinearProblem prepare_linear_problem(const LinearOptions& o) {
       const int i = inputs ? m.find_input(name) : m.find_output(name);
       if (i < 0)
         throw std::runtime_error(std::string(inputs ? "--inputs" : "--outputs") + ": model '" +
-                                 m.name + "' has no " + (inputs ? "input" : "output") + " '" +
-                                 name +
+                                 m.name + "' has no " + (inputs ? "input" : "output") + " '" + name +
                                  "'; it has: " + (inputs ? names(m.inputs) : names(m.outputs)));
       idx.push_back(i);
     }
@@ -164,13 +152,10 @@ LinearProblem prepare_linear_problem(const LinearOptions& o) {
   p.inputs = select(o.inputs, true);
   p.outputs = select(o.outputs, false);
   if (!o.controller.empty()) {
-    const auto spec = controllers::load_controller(
-        o.controller,
-        [&](const std::string& n) {
-          const auto* par = p.vehicle.find_parameter(n);
-          return par ? std::optional<double>(par->value) : std::nullopt;
-        },
-        controllers::nominal_linearisation(m));
+    const auto spec = controllers::load_controller(o.controller, [&](const std::string& n) {
+      const auto* par = p.vehicle.find_parameter(n);
+      return par ? std::optional<double>(par->value) : std::nullopt;
+    }, controllers::nominal_linearisation(m));
     const std::string stem = fs::path(o.model).stem().string();
     if (!spec.model.empty() && spec.model != stem)
       throw std::runtime_error("--controller " + o.controller + ": the controller '" + spec.name +
@@ -285,8 +270,7 @@ std::string matlab_text(const core::LinearModel& L, const LinearProblem& p) {
       for (Eigen::Index j = 0; j < M.cols(); ++j) os << (j ? " " : "") << number(M(i, j));
     }
     os << "];\n";
-    if (M.rows() == 0 || M.cols() == 0)
-      os << name << " = zeros(" << M.rows() << ", " << M.cols() << ");\n";
+    if (M.rows() == 0 || M.cols() == 0) os << name << " = zeros(" << M.rows() << ", " << M.cols() << ");\n";
   };
   auto list = [&](const char* name, const std::vector<std::string>& v) {
     os << name << " = {";
@@ -325,17 +309,14 @@ void write_linear_model(const core::LinearModel& L, const LinearProblem& p, Line
     case LinearFormat::Json:
     case LinearFormat::Matlab: {
       const std::string text = format == LinearFormat::Json ? json_text(L, p) : matlab_text(L, p);
-      if (out.empty())
-        std::cout << text;
-      else
-        write_atomic(out, text);
+      if (out.empty()) std::cout << text;
+      else write_atomic(out, text);
       return;
     }
     case LinearFormat::Csv: {
       if (out.empty()) throw std::runtime_error("--format csv writes four files: give -o PREFIX");
       std::string prefix = out;
-      if (fs::path(prefix).extension() == ".csv")
-        prefix = (fs::path(prefix).parent_path() / fs::path(prefix).stem()).string();
+      if (fs::path(prefix).extension() == ".csv") prefix = (fs::path(prefix).parent_path() / fs::path(prefix).stem()).string();
       write_atomic(prefix + "_A.csv", csv_text(L.A, L.states, L.states));
       write_atomic(prefix + "_B.csv", csv_text(L.B, L.states, L.inputs));
       write_atomic(prefix + "_C.csv", csv_text(L.C, L.outputs, L.states));
