@@ -173,9 +173,9 @@ TEST(ScenarioErrors, UnknownTopLevelKeyListsAllowedKeys) {
   const std::string msg = load_error(yaml);
   EXPECT_THAT(msg, StartsWith(at(yaml, "solvr")));
   EXPECT_THAT(msg, HasSubstr("key 'solvr': unknown key"));
-  EXPECT_THAT(msg, HasSubstr("expected one of: compare, description, duration, initial, inputs, "
-                             "label, model, name, output, parameter_set, parameters, plots, render, "
-                             "solver"));
+  EXPECT_THAT(msg, HasSubstr("expected one of: allow_other_model, compare, controller, "
+                             "description, duration, initial, inputs, label, model, name, output, "
+                             "parameter_set, parameters, plots, render, solver"));
 }
 
 TEST(ScenarioErrors, UnknownNestedKey) {
