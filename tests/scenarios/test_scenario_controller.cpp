@@ -121,3 +121,34 @@ TEST(ScenarioController, CommandsAndStatesAreColumnsAndComparePassive) {
   const auto rp = run_scenario(passive, o);
   EXPECT_GT(rp.signals[0].final, 5 * r.signals[0].final);  // zs: softer without the controller
 }
+
+TEST(ScenarioController, ShippedActiveScenariosRunWithTheirTwins) {
+  // Every shipped scenario with a controller runs (first 0.5 s) with its compare twin, and the
+  // controller's commands move.
+  TempDir d;
+  int n = 0;
+  for (const auto& f : fs::directory_iterator(fs::path(VSIM_SOURCE_DIR) / "scenarios/files")) {
+    if (f.path().extension() != ".yaml") continue;
+    Scenario sc = load_scenario(f.path());
+    if (sc.controller.empty()) continue;
+    ASSERT_TRUE(sc.compare.present && sc.compare.controller_set) << f.path();
+    sc.duration = std::min(sc.duration, 0.5);
+    sc.render.present = false;
+    sc.plots.clear();
+    RunOptions o;
+    o.out_dir = d.path() / sc.name;
+    const auto r = run_scenario(sc, o);
+    Scenario twin = sc;
+    twin.controller = sc.compare.controller;
+    o.out_dir = d.path() / (sc.name + "_twin");
+    const auto rt = run_scenario(twin, o);
+    double moved = 0.0;
+    for (const auto& s : r.signals)
+      if (s.name.size() >= 1 && s.name[0] == 'u')
+        moved = std::max({moved, std::fabs(s.min), std::fabs(s.max)});
+    EXPECT_GT(moved, 0.0) << f.path();
+    EXPECT_EQ(rt.rows, r.rows) << f.path();
+    ++n;
+  }
+  EXPECT_GE(n, 11);
+}
