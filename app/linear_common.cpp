@@ -152,6 +152,10 @@ LinearProblem prepare_linear_problem(const LinearOptions& o) {
   p.inputs = select(o.inputs, true);
   p.outputs = select(o.outputs, false);
   if (!o.controller.empty()) {
+    const std::string intended = controllers::controller_model(o.controller);
+    if (!intended.empty() && intended != fs::path(o.model).stem().string())
+      throw std::runtime_error("--controller " + o.controller + ": the controller is for model '" +
+                               intended + "', not '" + fs::path(o.model).stem().string() + "'");
     const auto spec = controllers::load_controller(o.controller, [&](const std::string& n) {
       const auto* par = p.vehicle.find_parameter(n);
       return par ? std::optional<double>(par->value) : std::nullopt;
