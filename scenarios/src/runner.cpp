@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "vsim/controllers/controller_file.hpp"
 #include "vsim/core/element.hpp"
 #include "vsim/core/linearise.hpp"
 #include "vsim/core/outputs.hpp"
@@ -80,17 +81,51 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   lo.parameter_set = opt.parameter_set.empty() ? sc.parameter_set : opt.parameter_set;
   for (std::size_t i = 0; i < sc.parameters.size(); ++i) {
     const int line = i < sc.parameter_lines.size() ? sc.parameter_lines[i] : 0;
-    lo.overrides.push_back({sc.parameters[i].first, sc.parameters[i].second,
-                            file + ":" + std::to_string(line) + ": key 'parameters." +
-                                sc.parameters[i].first + "'"});
+    lo.overrides.push_back(
+        {sc.parameters[i].first, sc.parameters[i].second,
+         file + ":" + std::to_string(line) + ": key 'parameters." + sc.parameters[i].first + "'"});
   }
   for (const auto& [n, v] : opt.overrides) lo.overrides.push_back({n, v, ""});
   if (!fs::exists(sc.model))
     throw ScenarioError(file + ":" + std::to_string(sc.model_line) + ": key 'model': the file '" +
-                        sc.model.string() + "' does not exist (paths are relative to the "
+                        sc.model.string() +
+                        "' does not exist (paths are relative to the "
                         "scenario file)");
   vehicles::Vehicle vehicle = vehicles::load_vehicle(sc.model, lo);
   const core::Model& model = *vehicle.model;
+
+  // Controller in the loop.
+  std::unique_ptr<controllers::LoopController> loop;
+  if (!sc.controller.empty()) {
+    const std::string where =
+        file + ":" + std::to_string(sc.controller_line) + ": key 'controller'";
+    if (!fs::exists(sc.controller))
+      throw ScenarioError(where + ": the file '" + sc.controller.string() +
+                          "' does not exist (paths are relative to the scenario file)");
+    const std::string stem = sc.model.stem().string();
+    const std::string intended = controllers::controller_model(sc.controller);
+    if (!intended.empty() && intended != stem && !sc.allow_other_model)
+      throw ScenarioError(where + ": the controller file '" + sc.controller.string() +
+                          "' is for model '" + intended + "', the scenario's model is '" + stem +
+                          "' (set allow_other_model: true to run it anyway)");
+    try {
+      auto spec = controllers::load_controller(
+          sc.controller,
+          [&](const std::string& n) {
+            const auto* p = vehicle.find_parameter(n);
+            return p ? std::optional<double>(p->value) : std::nullopt;
+          },
+          controllers::nominal_linearisation(model));
+      if (!spec.model.empty() && spec.model != stem && !sc.allow_other_model)
+        throw ScenarioError(where + ": the controller '" + spec.name + "' (" +
+                            sc.controller.string() + ") is for model '" + spec.model +
+                            "', the scenario's model is '" + stem +
+                            "' (set allow_other_model: true to run it anyway)");
+      loop = std::make_unique<controllers::LoopController>(model, spec);
+    } catch (const controllers::ControllerError& e) {
+      throw ScenarioError(e.what());
+    }
+  }
 
   // Inputs.
   core::InputSchedule schedule(model.inputs.size());
@@ -102,17 +137,38 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
       throw ScenarioError(file + ":" + std::to_string(spec.line) + ": key 'inputs." + spec.name +
                           "': model '" + model.name + "' has no input '" + spec.name +
                           "'; its inputs are: " + list_names(input_names));
+    if (loop) {
+      const auto& cmd = loop->commanded_inputs();
+      if (std::find(cmd.begin(), cmd.end(), i) != cmd.end())
+        throw ScenarioError(file + ":" + std::to_string(spec.line) + ": key 'inputs." + spec.name +
+                            "': the input is commanded by the controller '" + loop->spec().name +
+                            "' (" + loop->spec().file + "); remove it from the scenario's inputs");
+    }
     schedule.set(static_cast<std::size_t>(i), spec.signal);
   }
+  std::vector<std::string> ctrl_states;
+  if (loop) ctrl_states = loop->state_names();
 
   // Signals: model outputs, or inputs by name.
   std::vector<std::string> signals = sc.signals;
-  if (signals.empty())
+  if (signals.empty()) {
     for (const auto& o : model.outputs) signals.push_back(o.name);
+    // With a controller, its commands too.
+    if (loop)
+      for (int i : loop->commanded_inputs()) signals.push_back(model.inputs[i].name);
+  }
   std::vector<int> output_sel, input_sel;
-  std::vector<int> column_source;  // >= 0: position in output_sel, < 0: -(input index) - 1
+  // >= 0: position in output_sel, < 0: -(input index) - 1, <= kStateBase: controller state
+  std::vector<int> column_source;
+  constexpr int kStateBase = -1000000, kNoState = std::numeric_limits<int>::min();
   for (const auto& s : signals) {
-    if (const int o = model.find_output(s); o >= 0) {
+    if (auto it = std::find(ctrl_states.begin(), ctrl_states.end(), s); it != ctrl_states.end()) {
+      column_source.push_back(kStateBase - static_cast<int>(it - ctrl_states.begin()));
+    } else if (!loop && s.rfind("ctrl:", 0) == 0) {
+      // A controller state in a run without a controller (the passive compare twin): zeros,
+      // so both runs have the same columns.
+      column_source.push_back(kNoState);
+    } else if (const int o = model.find_output(s); o >= 0) {
       column_source.push_back(static_cast<int>(output_sel.size()));
       output_sel.push_back(o);
     } else if (const int i = model.find_input(s); i >= 0) {
@@ -120,10 +176,10 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     } else {
       std::vector<std::string> outs;
       for (const auto& x : model.outputs) outs.push_back(x.name);
-      throw ScenarioError(file + ":" + std::to_string(sc.signals_line) + ": key 'output.signals': '" +
-                          s + "' is neither an output nor an input of model '" + model.name +
-                          "'; outputs: " + list_names(outs) + "; inputs: " +
-                          list_names(input_names));
+      throw ScenarioError(
+          file + ":" + std::to_string(sc.signals_line) + ": key 'output.signals': '" + s +
+          "' is neither an output nor an input of model '" + model.name +
+          "'; outputs: " + list_names(outs) + "; inputs: " + list_names(input_names));
     }
   }
   core::OutputEvaluator evaluator(model, output_sel);
@@ -138,11 +194,10 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
         std::vector<std::string> coords;
         for (int k = 0; k < model.nv(); ++k) coords.push_back(model.dof_name(k));
         const auto l = lines.find(name);
-        throw ScenarioError(file + ":" +
-                            std::to_string(l != lines.end() ? l->second : sc.initial_line) +
-                            ": key 'initial." + part + "." + name + "': model '" + model.name +
-                            "' has no coordinate '" + name + "'; its coordinates are: " +
-                            list_names(coords));
+        throw ScenarioError(
+            file + ":" + std::to_string(l != lines.end() ? l->second : sc.initial_line) +
+            ": key 'initial." + part + "." + name + "': model '" + model.name +
+            "' has no coordinate '" + name + "'; its coordinates are: " + list_names(coords));
       }
       y0[offset + d] = value;
     }
@@ -177,7 +232,8 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   std::error_code ec;
   const bool existed = fs::exists(out_dir);
   fs::create_directories(out_dir, ec);
-  if (ec) throw ScenarioError(out_dir.string() + ": cannot create the output directory: " + ec.message());
+  if (ec)
+    throw ScenarioError(out_dir.string() + ": cannot create the output directory: " + ec.message());
   // A failed run removes the directory again if it created it and left it empty.
   struct DirGuard {
     fs::path dir;
@@ -205,7 +261,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   for (const auto& in : model.inputs) ss << ",u:" << in.name;
   ss << "\n";
 
-  core::Simulator sim(model, schedule, sc.solver);
+  core::Simulator sim(model, schedule, sc.solver, loop.get());
   std::vector<SignalStats> stats(signals.size());
   std::vector<double> outs;
   char buf[32];
@@ -214,7 +270,8 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     const auto [gpos, gvel] = sim.constraint_violation();
     max_pos_violation = std::max(max_pos_violation, gpos);
     max_vel_violation = std::max(max_vel_violation, gvel);
-    const Eigen::VectorXd& yp = sim.rates();  // also evaluates the elements at y
+    const Eigen::VectorXd& u_plant = sim.plant_inputs();  // the commands in place
+    const Eigen::VectorXd& yp = sim.rates();              // also evaluates the elements at y
     evaluator.evaluate(sim.dae(), sim.y(), yp, outs);
     std::snprintf(buf, sizeof buf, "%.12g", sim.time());
     os << buf;
@@ -222,7 +279,11 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     for (std::size_t c = 0; c < signals.size(); ++c) {
       const int src = column_source[c];
       // + 0.0 turns -0 into 0 so the files do not show "-0".
-      const double v = (src >= 0 ? outs[static_cast<std::size_t>(src)] : sim.inputs()[-src - 1]) + 0.0;
+      const double v = (src >= 0           ? outs[static_cast<std::size_t>(src)]
+                        : src > kStateBase ? u_plant[-src - 1]
+                        : src == kNoState  ? 0.0
+                                           : sim.y()[model.ny() + (kStateBase - src)]) +
+                       0.0;
       std::snprintf(buf, sizeof buf, ",%.12g", v);
       os << buf;
       stats[c].add(t, v);
@@ -234,8 +295,8 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
       std::snprintf(buf, sizeof buf, ",%.12g", sim.y()[d] + 0.0);
       ss << buf;
     }
-    for (Eigen::Index i = 0; i < sim.inputs().size(); ++i) {
-      std::snprintf(buf, sizeof buf, ",%.12g", sim.inputs()[i] + 0.0);
+    for (Eigen::Index i = 0; i < u_plant.size(); ++i) {
+      std::snprintf(buf, sizeof buf, ",%.12g", u_plant[i] + 0.0);
       ss << buf;
     }
     ss << "\n";
@@ -273,6 +334,9 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   j["model_file"] = sc.model.string();
   j["parameter_set"] = vehicle.active_set;
   j["label"] = sc.label;
+  j["controller"] = loop ? nlohmann::ordered_json(loop->spec().name) : nlohmann::ordered_json();
+  j["controller_file"] =
+      loop ? nlohmann::ordered_json(sc.controller.string()) : nlohmann::ordered_json();
   nlohmann::ordered_json params;
   for (const auto& p : vehicle.parameters) params[p.name] = p.value;
   j["parameters"] = params;
@@ -284,7 +348,9 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     const auto& st = stats[c];
     nlohmann::ordered_json e;
     const int src = column_source[c];
-    e["unit"] = src >= 0 ? model.outputs[output_sel[src]].unit : model.inputs[-src - 1].unit;
+    e["unit"] = src >= 0           ? model.outputs[output_sel[src]].unit
+                : src > kStateBase ? model.inputs[-src - 1].unit
+                                   : std::string();
     e["min"] = st.min;
     e["t_min"] = st.t_min;
     e["max"] = st.max;
