@@ -40,6 +40,7 @@ add_subdirectory(vehicles)
 add_subdirectory(scenarios)
 add_subdirectory(render)
 add_subdirectory(app)
+add_subdirectory(examples)
 
 if(VSIM_BUILD_TESTS)
   enable_testing()

@@ -30,3 +30,22 @@ vsim_test_folder(render vsim::render vsim::vehicles vsim::core)
 if(TARGET test_render)
   add_dependencies(test_render vsim)
 endif()
+
+# Controller plug-ins: the loader against the example plug-ins and small broken ones.
+vsim_test_folder(plugins vsim::controllers vsim::scenarios vsim::vehicles vsim::core
+                 vsim_reference)
+if(TARGET test_plugins)
+  set(broken_dir ${CMAKE_CURRENT_BINARY_DIR}/plugins/lib)
+  foreach(name no_create wrong_abi nan_output failing_step)
+    add_library(test_plugin_${name} MODULE plugins/broken/${name}.c)
+    target_include_directories(test_plugin_${name} PRIVATE ${PROJECT_SOURCE_DIR}/controllers/include)
+    set_target_properties(test_plugin_${name} PROPERTIES PREFIX "" OUTPUT_NAME ${name}
+                          C_STANDARD 99 LIBRARY_OUTPUT_DIRECTORY ${broken_dir})
+    target_link_libraries(test_plugin_${name} PRIVATE m)
+    add_dependencies(test_plugins test_plugin_${name})
+  endforeach()
+  add_dependencies(test_plugins vsim skyhook sampled_pi)
+  target_compile_definitions(test_plugins PRIVATE
+    VSIM_TEST_PLUGIN_DIR="${broken_dir}"
+    VSIM_EXAMPLE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/lib/vsim/plugins")
+endif()
