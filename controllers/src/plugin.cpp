@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -244,6 +245,58 @@ void Plugin::step(double t, const double* y, double* u) {
   check_call(lib_->step(instance_, t, y, u, msg.data(), sizeof(msg.buf)), "vsim_controller_step", t,
              msg.text());
   check_finite("vsim_controller_step", "u", output_names_, u, n_outputs_, t);
+}
+
+PluginController::PluginController(std::unique_ptr<Plugin> plugin)
+    : plugin_(std::move(plugin)), held_(static_cast<std::size_t>(plugin_->num_outputs()), 0.0) {}
+
+void PluginController::derivatives(double t, const double* x, const double* y,
+                                   double* xdot) const {
+  plugin_->derivatives(t, x, y, xdot);
+}
+
+void PluginController::outputs(double t, const double* x, const double* y, double* u) const {
+  if (plugin_->sampled()) {
+    std::copy(held_.begin(), held_.end(), u);  // zero-order hold
+    return;
+  }
+  plugin_->outputs(t, x, y, u);
+}
+
+void PluginController::initial_states(double t0, const double* y0, double* x0) const {
+  plugin_->initial_states(t0, y0, x0);
+}
+
+double PluginController::sample_period() const {
+  return plugin_->sampled() ? 1.0 / plugin_->sample_rate() : 0.0;
+}
+
+void PluginController::sample(double t, const double* /*x*/, const double* y) {
+  if (!plugin_->sampled()) return;
+  // The new command replaces the held one only when the plug-in succeeded.
+  std::vector<double> u(held_.size(), 0.0);
+  plugin_->step(t, y, u.data());
+  held_ = std::move(u);
+}
+
+std::unique_ptr<Controller> load_plugin(const PluginRequest& request) {
+  return std::make_unique<PluginController>(Plugin::load(request));
+}
+
+std::unique_ptr<Controller> load_plugin(const fs::path& library,
+                                        const ControllerParameters& parameters, double rate,
+                                        const std::string& where) {
+  PluginRequest rq;
+  rq.library = library;
+  rq.rate = rate;
+  rq.context = where;
+  for (const auto& [name, value] : parameters) {
+    std::ostringstream os;
+    os.precision(17);
+    os << value;
+    rq.parameters.push_back({name, value, os.str()});
+  }
+  return load_plugin(rq);
 }
 
 fs::path builtin_plugin_dir() {

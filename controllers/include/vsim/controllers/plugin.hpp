@@ -8,15 +8,15 @@
 #include <string>
 #include <vector>
 
-#include "vsim/core/model.hpp"
+#include "vsim/controllers/controller.hpp"
 
 namespace vsim::controllers {
 
 /// A plug-in failed (missing file or symbol, ABI version, sizes, create(), a call, NaN).
 /// what() starts with the context given to load() and names the library's path.
-class PluginError : public core::Error {
+class PluginError : public ControllerError {
  public:
-  using core::Error::Error;
+  using ControllerError::ControllerError;
 };
 
 /// One `parameters:` entry of a plugin block: value is NaN when the entry is not a number.
@@ -80,6 +80,42 @@ class Plugin {
   double rate_ = 0.0;
   std::vector<std::string> input_names_, output_names_, state_names_;
 };
+
+/// The controller of a plugin block: a Plugin behind the Controller interface. Continuous form:
+/// derivatives()/outputs() call the plug-in. Sampled form: sample_period() = 1/rate, sample()
+/// calls the plug-in's step() and outputs() returns the held command (zero before the first
+/// sample). Throws PluginError (from load(), or from any call that fails or returns NaN/Inf).
+class PluginController final : public Controller {
+ public:
+  explicit PluginController(std::unique_ptr<Plugin> plugin);
+  const Plugin& plugin() const { return *plugin_; }
+
+  int num_inputs() const override { return plugin_->num_inputs(); }
+  int num_outputs() const override { return plugin_->num_outputs(); }
+  int num_states() const override { return plugin_->num_states(); }
+  bool direct_feedthrough() const override { return plugin_->direct_feedthrough(); }
+  std::vector<std::string> state_names() const override { return plugin_->state_names(); }
+  void derivatives(double t, const double* x, const double* y, double* xdot) const override;
+  void outputs(double t, const double* x, const double* y, double* u) const override;
+  void initial_states(double t0, const double* y0, double* x0) const override;
+  double sample_period() const override;
+  void sample(double t, const double* x, const double* y) override;
+
+ private:
+  std::unique_ptr<Plugin> plugin_;
+  std::vector<double> held_;
+};
+
+/// Plugin::load() wrapped as a Controller.
+std::unique_ptr<Controller> load_plugin(const PluginRequest& request);
+
+/// For the controller-file reader, block {plugin: {library: PATH, parameters: {...}, rate: HZ}}:
+/// `library` already resolved (resolve_plugin_library), `rate` > 0 (Hz) for a sampled plug-in,
+/// 0 for none given; `where` ("FILE:LINE: block 'NAME'") prefixes every error. The parameters
+/// reach the plug-in with their numbers (text: the number printed with 17 digits).
+std::unique_ptr<Controller> load_plugin(const std::filesystem::path& library,
+                                        const ControllerParameters& parameters, double rate,
+                                        const std::string& where);
 
 /// Where a block's `library:` value points. A value containing '/' is a path, relative to
 /// `base_dir` (the controller file's directory) unless absolute; it is returned as is (load()
