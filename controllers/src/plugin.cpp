@@ -250,8 +250,7 @@ void Plugin::step(double t, const double* y, double* u) {
 PluginController::PluginController(std::unique_ptr<Plugin> plugin)
     : plugin_(std::move(plugin)), held_(static_cast<std::size_t>(plugin_->num_outputs()), 0.0) {}
 
-void PluginController::derivatives(double t, const double* x, const double* y,
-                                   double* xdot) const {
+void PluginController::derivatives(double t, const double* x, const double* y, double* xdot) const {
   plugin_->derivatives(t, x, y, xdot);
 }
 
