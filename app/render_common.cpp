@@ -136,10 +136,20 @@ std::vector<fs::path> run_with_compare(const scenarios::Scenario& sc,
     c.parameters.insert(c.parameters.end(), sc.compare.parameters.begin(), sc.compare.parameters.end());
     c.parameter_lines.insert(c.parameter_lines.end(), sc.compare.parameter_lines.begin(),
                              sc.compare.parameter_lines.end());
+    if (sc.compare.controller_set) c.controller = sc.compare.controller;
     scenarios::RunOptions cro = ro;
     cro.parameter_set.clear();
     cro.out_dir = r.out_dir / sc.compare.label;
-    const auto rc = scenarios::run_scenario(c, cro);
+    scenarios::RunResult rc;
+    try {
+      rc = scenarios::run_scenario(c, cro);
+    } catch (...) {
+      // The command failed as a whole: the main run's files must not stay behind as if it had
+      // succeeded (e.g. a controller plug-in failing only in the compare run).
+      std::error_code ec;
+      for (const auto& f : {r.timeseries, r.states, r.summary}) fs::remove(f, ec);
+      throw;
+    }
     dirs.push_back(rc.out_dir);
     if (results) results->push_back(rc);
   }
