@@ -52,7 +52,7 @@ std::vector<std::string> names(const char* const* given, int n, const char* stem
   std::vector<std::string> out;
   for (int i = 0; i < n; ++i)
     out.push_back(given && given[i] && given[i][0] ? std::string(given[i])
-                                                   : stem + std::to_string(i));
+                                                   : stem + std::to_string(i + 1));
   return out;
 }
 

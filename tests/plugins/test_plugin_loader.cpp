@@ -168,7 +168,7 @@ TEST(PluginLoader, NanAndInfOutputsAreErrors) {
     q->derivatives(0.0, &x, &y, &xdot);
   } catch (const PluginError& e) {
     EXPECT_THAT(std::string(e.what()),
-                AllOf(HasSubstr("vsim_controller_derivatives returned xdot[0] (x0) = inf")));
+                AllOf(HasSubstr("vsim_controller_derivatives returned xdot[0] (x1) = inf")));
   }
 }
 

@@ -51,7 +51,7 @@ class Plugin {
   bool sampled() const { return rate_ > 0.0; }
   double sample_rate() const { return rate_; }
   bool direct_feedthrough() const { return feedthrough_; }
-  /// Names from the plug-in, or "y0", "u0", "x0", ... where it gave none.
+  /// Names from the plug-in, or "y1", "u1", "x1", ... where it gave none.
   const std::vector<std::string>& input_names() const { return input_names_; }
   const std::vector<std::string>& output_names() const { return output_names_; }
   const std::vector<std::string>& state_names() const { return state_names_; }
