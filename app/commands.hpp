@@ -24,5 +24,6 @@ void add_passivity_command(CLI::App& app);
 void add_equilibrium_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
+void add_controllers_command(CLI::App& app);
 
 }  // namespace vsim::app

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   vsim::app::add_equilibrium_command(app);
   vsim::app::add_render_command(app);
   vsim::app::add_plot_command(app);
+  vsim::app::add_controllers_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

@@ -214,3 +214,40 @@ TEST_F(PluginRun, NanInTheComparedRunLeavesNothing) {
 
 }  // namespace
 }  // namespace vsim
+
+namespace vsim {
+namespace {
+
+std::string capture(const std::string& args, int* code) {
+  const fs::path out = fs::temp_directory_path() / "vsim_controllers_cmd.txt";
+  const std::string cmd = std::string(VSIM_BINARY) + " " + args + " > " + out.string() + " 2>&1";
+  *code = std::system(cmd.c_str());
+  std::ifstream in(out);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  fs::remove(out);
+  return ss.str();
+}
+
+TEST(ControllersCommand, ListsThePluginFolderAndDescribesAPlugin) {
+  int code = 0;
+  std::string s = capture("controllers", &code);
+  EXPECT_EQ(code, 0);
+  EXPECT_THAT(s, AllOf(HasSubstr("registered controllers"), HasSubstr("skyhook.so"),
+                       HasSubstr("sampled_pi.so")));
+  s = capture("controllers --plugin skyhook.so --param c_sky=3000 --param k=12000 --param tau=0.01",
+              &code);
+  EXPECT_EQ(code, 0);
+  EXPECT_THAT(s,
+              AllOf(HasSubstr("continuous, 1 states, no direct feedthrough"),
+                    HasSubstr("inputs    1: zs_dot"), HasSubstr("states    1: zs_dot_filtered")));
+  s = capture("controllers --plugin sampled_pi.so --param kp=1 --param ki=2 --rate 500", &code);
+  EXPECT_EQ(code, 0);
+  EXPECT_THAT(s, HasSubstr("sampled, 500 Hz"));
+  s = capture("controllers --plugin " + (kBroken / "wrong_abi.so").string(), &code);
+  EXPECT_NE(code, 0);
+  EXPECT_THAT(s, AllOf(HasSubstr("vsim: error: --plugin: plug-in"), HasSubstr("ABI version 999")));
+}
+
+}  // namespace
+}  // namespace vsim
