@@ -58,7 +58,8 @@ std::vector<std::string> names(const char* const* given, int n, const char* stem
 
 // A message buffer the plug-in writes into; always NUL-terminated when read.
 struct Message {
-  char buf[VSIM_CONTROLLER_MESSAGE_SIZE] = {};
+  char buf[VSIM_CONTROLLER_MESSAGE_SIZE];  // not zeroed: called in the residual; data() terminates
+                                           // it
   char* data() {
     buf[0] = '\0';
     return buf;
@@ -218,32 +219,32 @@ void Plugin::initial_states(double t0, const double* y0, double* x0) const {
   for (int i = 0; i < n_states_; ++i) x0[i] = 0.0;
   if (n_states_ == 0 || !lib_->initial_states) return;
   Message msg;
-  check_call(lib_->initial_states(instance_, t0, y0, x0, msg.data(), sizeof(msg.buf)),
-             "vsim_controller_initial_states", t0, msg.text());
+  const int rc = lib_->initial_states(instance_, t0, y0, x0, msg.data(), sizeof(msg.buf));
+  check_call(rc, "vsim_controller_initial_states", t0, msg.text());
   check_finite("vsim_controller_initial_states", "x0", state_names_, x0, n_states_, t0);
 }
 
 void Plugin::derivatives(double t, const double* x, const double* y, double* xdot) const {
   if (n_states_ == 0) return;
   Message msg;
-  check_call(lib_->derivatives(instance_, t, x, y, xdot, msg.data(), sizeof(msg.buf)),
-             "vsim_controller_derivatives", t, msg.text());
+  const int rc = lib_->derivatives(instance_, t, x, y, xdot, msg.data(), sizeof(msg.buf));
+  check_call(rc, "vsim_controller_derivatives", t, msg.text());
   check_finite("vsim_controller_derivatives", "xdot", state_names_, xdot, n_states_, t);
 }
 
 void Plugin::outputs(double t, const double* x, const double* y, double* u) const {
   if (sampled()) fail("is sampled; outputs() called (internal error)");
   Message msg;
-  check_call(lib_->outputs(instance_, t, x, y, u, msg.data(), sizeof(msg.buf)),
-             "vsim_controller_outputs", t, msg.text());
+  const int rc = lib_->outputs(instance_, t, x, y, u, msg.data(), sizeof(msg.buf));
+  check_call(rc, "vsim_controller_outputs", t, msg.text());
   check_finite("vsim_controller_outputs", "u", output_names_, u, n_outputs_, t);
 }
 
 void Plugin::step(double t, const double* y, double* u) {
   if (!sampled()) fail("is continuous; step() called (internal error)");
   Message msg;
-  check_call(lib_->step(instance_, t, y, u, msg.data(), sizeof(msg.buf)), "vsim_controller_step", t,
-             msg.text());
+  const int rc = lib_->step(instance_, t, y, u, msg.data(), sizeof(msg.buf));
+  check_call(rc, "vsim_controller_step", t, msg.text());
   check_finite("vsim_controller_step", "u", output_names_, u, n_outputs_, t);
 }
 
