@@ -1,5 +1,7 @@
 #include "vsim/controllers/controller.hpp"
 
+#include "vsim/controllers/builtin_controllers.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -45,7 +47,13 @@ void Controller::initial_states(double, const double*, double* x0) const {
 }
 
 ControllerRegistry& ControllerRegistry::instance() {
-  static ControllerRegistry r;
+  // The built-in controllers are added on first use (a static initialiser in a static library
+  // would be dropped by the linker).
+  static ControllerRegistry r = [] {
+    ControllerRegistry reg;
+    register_builtin_controllers(reg);
+    return reg;
+  }();
   return r;
 }
 

@@ -113,18 +113,29 @@ TEST_F(PluginRun, SkyhookEqualsTheBuiltInTransferFunction) {
     const fs::path s = scenario(tf.str(), "", 1.5);
     ASSERT_EQ(vsim_run(s, out_tf).code, 0);
   }
-  const auto a = testing::read_csv((out_plugin / "timeseries.csv").string());
-  const auto b = testing::read_csv((out_tf / "timeseries.csv").string());
-  ASSERT_EQ(a.header, b.header);
-  ASSERT_EQ(a.rows.size(), b.rows.size());
-  for (std::size_t c = 1; c < a.header.size(); ++c) {
-    double err = 0, scale = 0;
-    for (std::size_t r = 0; r < a.rows.size(); ++r) {
-      err = std::max(err, std::fabs(a.rows[r][c] - b.rows[r][c]));
-      scale = std::max(scale, std::fabs(b.rows[r][c]));
+  // The built-in C++ twin from the registry, too.
+  const fs::path out_reg = dir_ / "registered";
+  {
+    const fs::path s = scenario(
+        "vsim_controller: 1\nname: r\ninputs: [zs_dot]\noutputs: [u]\ncontroller: {registered: "
+        "{name: skyhook, parameters: {c_sky: 3000, k: 12000, tau: 0.01}}}\n",
+        "", 1.5);
+    ASSERT_EQ(vsim_run(s, out_reg).code, 0);
+  }
+  for (const fs::path& other : {out_plugin, out_reg}) {
+    const auto a = testing::read_csv((other / "timeseries.csv").string());
+    const auto b = testing::read_csv((out_tf / "timeseries.csv").string());
+    ASSERT_EQ(a.header, b.header);
+    ASSERT_EQ(a.rows.size(), b.rows.size());
+    for (std::size_t c = 1; c < a.header.size(); ++c) {
+      double err = 0, scale = 0;
+      for (std::size_t r = 0; r < a.rows.size(); ++r) {
+        err = std::max(err, std::fabs(a.rows[r][c] - b.rows[r][c]));
+        scale = std::max(scale, std::fabs(b.rows[r][c]));
+      }
+      EXPECT_GT(scale, 0.0) << a.header[c];
+      EXPECT_LT(err, 1e-7 * scale) << a.header[c] << " " << other;
     }
-    EXPECT_GT(scale, 0.0) << a.header[c];
-    EXPECT_LT(err, 1e-7 * scale) << a.header[c];
   }
 }
 
