@@ -161,6 +161,11 @@ LinearProblem prepare_linear_problem(const LinearOptions& o) {
       throw std::runtime_error("--controller " + o.controller + ": the controller '" + spec.name +
                                "' is for model '" + spec.model + "', not '" + stem + "'");
     p.controller = std::make_shared<controllers::LoopController>(m, spec);
+    if (p.controller->sample_period() > 0)
+      throw std::runtime_error("--controller " + o.controller + ": the controller '" + spec.name +
+                               "' is sampled (" + std::to_string(1.0 / p.controller->sample_period()) +
+                               " Hz, zero-order hold); a continuous-time linearisation of the "
+                               "closed loop is not defined (linearise the open loop instead)");
     const auto& cmd = p.controller->commanded_inputs();
     auto commanded = [&](int i) { return std::find(cmd.begin(), cmd.end(), i) != cmd.end(); };
     if (o.inputs.empty()) {

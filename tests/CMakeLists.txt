@@ -34,7 +34,7 @@ endif()
 
 # Controller plug-ins: the loader against the example plug-ins and small broken ones.
 vsim_test_folder(plugins vsim::controllers vsim::scenarios vsim::vehicles vsim::core
-                 vsim_reference)
+                 vsim_reference nlohmann_json::nlohmann_json)
 if(TARGET test_plugins)
   set(broken_dir ${CMAKE_CURRENT_BINARY_DIR}/plugins/lib)
   foreach(name no_create wrong_abi nan_output failing_step)

@@ -228,3 +228,50 @@ TEST(PluginLoop, FailingSampleStopsTheRun) {
 
 }  // namespace
 }  // namespace vsim
+
+#include <cstdlib>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+namespace vsim {
+namespace {
+
+TEST(PluginLoop, ClosedLoopLinearisationWithThePlugin) {
+  // vsim linearise --controller with the sky-hook plug-in (its Jacobians by differences of the
+  // plug-in's functions) against the hand-built closed-loop matrix.
+  const fs::path out = fs::temp_directory_path() / "vsim_plugin_linearise.json";
+  const fs::path ctl =
+      fs::path(VSIM_SOURCE_DIR) / "examples/plugins/skyhook/quarter_car_skyhook.yaml";
+  const std::string cmd = std::string(VSIM_BINARY) + " linearise " + kModel.string() +
+                          " --controller " + ctl.string() + " -o " + out.string() + " > /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream in(out);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  fs::remove(out);
+  const Loaded l = load_quarter_car();
+  const double g = 3000.0 / l.params.at("ks"), tau = 0.01;  // the controller file's values
+  const reference::LinearModel qc = reference::quarter_car(l.params);
+  const int n = static_cast<int>(qc.A.rows());
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  A.topLeftCorner(n, n) = qc.A;
+  A.topRightCorner(n, 1) = -g * qc.B.col(qc.input_index("u"));
+  A(n, index_of(qc.states, "zs_dot")) = 1.0 / tau;
+  A(n, n) = -1.0 / tau;
+  // vsim's states: zs, zu, zs_dot, zu_dot, strut.e, strut.e_dot, ctrl:zs_dot_filtered.
+  const std::vector<std::string> states = j.at("states").get<std::vector<std::string>>();
+  ASSERT_EQ(states.size(), static_cast<std::size_t>(n + 1));
+  EXPECT_EQ(states.back(), "ctrl:zs_dot_filtered");
+  const auto rows = j.at("A").get<std::vector<std::vector<double>>>();
+  double err = 0.0;
+  for (int r = 0; r <= n; ++r)
+    for (int c = 0; c <= n; ++c)
+      err = std::max(
+          err, std::fabs(rows[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] - A(r, c)));
+  EXPECT_LT(err, 1e-6 * A.cwiseAbs().maxCoeff());
+  std::printf("closed-loop A with the plug-in: max deviation %.3g (|A| max %.3g)\n", err,
+              A.cwiseAbs().maxCoeff());
+}
+
+}  // namespace
+}  // namespace vsim
