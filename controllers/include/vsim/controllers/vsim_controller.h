@@ -114,8 +114,8 @@ VSIM_CONTROLLER_EXPORT int vsim_controller_create(const vsim_controller_paramete
 VSIM_CONTROLLER_EXPORT void vsim_controller_destroy(void* instance);
 
 /* Optional (continuous form with n_states > 0). The states at the start of the run, given the
- * measurements y0 there (computed with zero commands). Without this function the states start
- * at zero. */
+ * measurements y0 there (taken with the controller states at zero). Without this function the
+ * states start at zero. */
 VSIM_CONTROLLER_EXPORT int vsim_controller_initial_states(void* instance, double t0,
                                                           const double* y0, double* x0,
                                                           char* message, size_t message_size);
