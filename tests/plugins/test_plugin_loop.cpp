@@ -244,7 +244,7 @@ TEST(PluginLoop, ClosedLoopLinearisationWithThePlugin) {
   const fs::path ctl =
       fs::path(VSIM_SOURCE_DIR) / "examples/plugins/skyhook/quarter_car_skyhook.yaml";
   const std::string cmd = std::string(VSIM_BINARY) + " linearise " + kModel.string() +
-                          " --controller " + ctl.string() + " -o " + out.string() + " > /dev/null";
+                          " --controller " + ctl.string() + " -o " + out.string() + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::ifstream in(out);
   const nlohmann::json j = nlohmann::json::parse(in);
