@@ -27,5 +27,6 @@ void add_plot_command(CLI::App& app);
 void add_tyre_command(CLI::App& app);
 void add_design_command(CLI::App& app);
 void add_geometry_command(CLI::App& app);
+void add_controllers_command(CLI::App& app);
 
 }  // namespace vsim::app

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   vsim::app::add_tyre_command(app);
   vsim::app::add_design_command(app);
   vsim::app::add_geometry_command(app);
+  vsim::app::add_controllers_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

@@ -140,7 +140,16 @@ std::vector<fs::path> run_with_compare(const scenarios::Scenario& sc,
     scenarios::RunOptions cro = ro;
     cro.parameter_set.clear();
     cro.out_dir = r.out_dir / sc.compare.label;
-    const auto rc = scenarios::run_scenario(c, cro);
+    scenarios::RunResult rc;
+    try {
+      rc = scenarios::run_scenario(c, cro);
+    } catch (...) {
+      // The command failed as a whole: the main run's files must not stay behind as if it had
+      // succeeded (e.g. a controller plug-in failing only in the compare run).
+      std::error_code ec;
+      for (const auto& f : {r.timeseries, r.states, r.summary}) fs::remove(f, ec);
+      throw;
+    }
     dirs.push_back(rc.out_dir);
     if (results) results->push_back(rc);
   }

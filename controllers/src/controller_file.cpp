@@ -320,16 +320,18 @@ class Reader {
   }
   std::shared_ptr<Controller> plugin(const YAML::Node& v, const std::string& w) const {
     mapping(v, w, {"library", "parameters", "rate"}, {"library"});
-    std::filesystem::path lib = string(v["library"], w + " library");
-    if (lib.is_relative()) lib = base_ / lib;
+    const int line = v.Mark().line + 1;
+    const std::string where = file_ + ":" + std::to_string(line) + ": " + w;
+    // A path is relative to the controller file; a bare file name is searched for
+    // (VSIM_PLUGIN_PATH, the file's folder, vsim's plug-in folder; plugin.hpp).
+    const std::filesystem::path lib =
+        resolve_plugin_library(string(v["library"], w + " library"), base_, where);
     double rate = 0.0;
     if (v["rate"]) {
       rate = number(v["rate"], w + " rate");
       if (!(rate > 0)) expected(v["rate"], w + " rate", "a positive sample rate in Hz");
     }
-    const int line = v.Mark().line + 1;
-    return load_plugin(lib, block_parameters(v["parameters"], w), rate,
-                       file_ + ":" + std::to_string(line) + ": " + w);
+    return load_plugin(lib, block_parameters(v["parameters"], w), rate, where);
   }
   std::shared_ptr<Controller> registered(const YAML::Node& v, const std::string& w) const {
     mapping(v, w, {"name", "parameters"}, {"name"});
@@ -419,8 +421,13 @@ ControllerSpec load_controller_from_string(const std::string& text, const std::s
     r.fail(root["controller"], "key 'controller'",
            "the controller has " + std::to_string(c.num_inputs()) + " inputs and " +
                std::to_string(c.num_outputs()) + " outputs; the file lists " +
-               std::to_string(s.inputs.size()) + " inputs and " + std::to_string(s.outputs.size()) +
-               " outputs");
+               std::to_string(s.inputs.size()) + " inputs and " +
+               std::to_string(s.outputs.size()) + " outputs" +
+               (dynamic_cast<const PluginController*>(&c)
+                    ? " (plug-in '" +
+                          dynamic_cast<const PluginController*>(&c)->plugin().library().string() +
+                          "')"
+                    : std::string()));
   return s;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <sstream>
 
@@ -74,7 +75,12 @@ Simulator::Simulator(const Model& model, InputSchedule inputs, SolverOptions opt
 
 Simulator::~Simulator() = default;
 
-void Simulator::check(int flag, const char* where) const {
+void Simulator::check(int flag, const char* where) {
+  if (pending_) {  // an error inside a callback (e.g. a controller plug-in returning NaN)
+    std::exception_ptr e = pending_;
+    pending_ = nullptr;
+    std::rethrow_exception(e);
+  }
   if (flag >= 0) return;
   std::ostringstream os;
   os << "solver failure in " << where << " at t = " << t_ << " s (flag " << flag;
@@ -85,9 +91,16 @@ void Simulator::check(int flag, const char* where) const {
 }
 
 int Simulator::residual_callback(double t, const double* y, const double* yp, double* res) {
-  schedule_.values(t, u_cb_);
-  dae_.set_time(t);
-  dae_.residual(y, yp, u_cb_, res);
+  // An exception must not unwind through IDA's C frames: it is kept, IDA is told to stop
+  // (negative: unrecoverable) and check() rethrows it after IDASolve returns.
+  try {
+    schedule_.values(t, u_cb_);
+    dae_.set_time(t);
+    dae_.residual(y, yp, u_cb_, res);
+  } catch (...) {
+    pending_ = std::current_exception();
+    return -1;
+  }
   for (int i = 0; i < dae_.size(); ++i)
     if (!std::isfinite(res[i])) return 1;  // recoverable: IDA cuts the step
   return 0;
@@ -95,9 +108,14 @@ int Simulator::residual_callback(double t, const double* y, const double* yp, do
 
 int Simulator::jacobian_callback(double t, double cj, const double* y, const double* yp,
                                  double* J) {
-  schedule_.values(t, u_cb_);
-  dae_.set_time(t);
-  dae_.jacobian(y, yp, u_cb_, cj, J);
+  try {
+    schedule_.values(t, u_cb_);
+    dae_.set_time(t);
+    dae_.jacobian(y, yp, u_cb_, cj, J);
+  } catch (...) {
+    pending_ = std::current_exception();
+    return -1;
+  }
   return 0;
 }
 
@@ -122,6 +140,8 @@ void Simulator::initialize(double t0, const Eigen::VectorXd& y0, const std::vect
   y_ = Eigen::VectorXd::Zero(dae_.size());
   y_.head(y0.size()) = y0;
   next_sample_ = std::numeric_limits<double>::infinity();
+  sample_t0_ = t0;
+  samples_ = 0;
   start_segment(t0);
   dae_.set_time(t0);
   if (fb && y0.size() == n0) {
@@ -232,7 +252,9 @@ void Simulator::take_sample() {
   Eigen::VectorXd m;
   dae_.closed_loop_inputs(y_.data(), rates_.data(), u_, u_plant_, &m);
   fb->sample(t_, y_.data() + dae_.model().ny(), m.data());
-  next_sample_ = t_ + fb->sample_period();
+  // t0 + k T, not an accumulated sum: the instants stay exact over long runs.
+  ++samples_;
+  next_sample_ = sample_t0_ + static_cast<double>(samples_) * fb->sample_period();
 }
 
 SolverStats Simulator::stats() const {

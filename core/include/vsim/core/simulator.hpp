@@ -3,6 +3,7 @@
 // exactly with IDASetStopTime, after which IDA is re-initialised with consistent rates.
 #pragma once
 
+#include <exception>
 #include <limits>
 #include <memory>
 #include <string>
@@ -72,7 +73,7 @@ class Simulator {
 
  private:
   void start_segment(double t);
-  void check(int flag, const char* where) const;
+  void check(int flag, const char* where);
   SolverStats current_stats() const;
 
   MultibodyDae dae_;
@@ -83,10 +84,13 @@ class Simulator {
   double t_ = 0.0, segment_end_ = 0.0;
   Eigen::VectorXd y_, yp_, u_, u_cb_, rates_, u_plant_;
   double next_sample_ = std::numeric_limits<double>::infinity();
+  double sample_t0_ = 0.0;  ///< sample k is at sample_t0_ + k * period
+  long samples_ = 0;        ///< samples taken
   void take_sample();
   long reinits_ = 0;
   SolverStats totals_;
   std::string last_error_;
+  std::exception_ptr pending_;  ///< thrown inside an IDA callback, rethrown by check()
   friend void ida_error_handler(int, const char*, const char*, char*, void*);
 };
 
