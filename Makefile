@@ -3,8 +3,8 @@
 #   make test  installs missing Debian packages, builds, runs the whole test suite (ctest)
 BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
-DEFAULT_SCENARIO ?= scenarios/files/full_car_braking.yaml
-RUN_DIR ?= runs/full_car_braking
+DEFAULT_SCENARIO ?= scenarios/files/full_car_accel_brake.yaml
+RUN_DIR ?= runs/full_car_accel_brake
 
 .PHONY: all deps configure build run test bench format clean
 
@@ -22,11 +22,9 @@ build: configure
 
 run: build
 	@$(BUILD)/bin/vsim run $(DEFAULT_SCENARIO) --out $(RUN_DIR)
-	@$(BUILD)/bin/vsim render $(RUN_DIR) --exaggerate 5 --size 960x540 --fps 25 \
-	  --signals ztheta,zs -o $(RUN_DIR)/video_default_x5.mp4
-	@echo "Results in $(RUN_DIR)/: timeseries.csv, states.csv, summary.json (and soft_springs/"
-	@echo "  for the comparison run), pitch_heave.png, roll_warp.png, video.mp4 (default |"
-	@echo "  soft springs, motion x5), video_default_x5.mp4 (default car alone, motion x5)"
+	@echo "Results in $(RUN_DIR)/: timeseries.csv, states.csv, summary.json (passive car; active/ holds"
+	@echo "  the same for the active car), pitch_heave.png, speed.png, actuators.png (passive solid,"
+	@echo "  active dashed), video.mp4 (passive left | active right, motion x5, camera following)"
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -43,6 +43,20 @@ TEST(ShippedScenarios, FullCarFig77SquatsThenDivesAndStops) {
   EXPECT_NEAR(s.at("v_forward").max, 2000.0 / 0.3 / (1800.0 + 4.0 / 0.09) * 5.5, 0.3);
 }
 
+TEST(ShippedScenarios, FullCarFig77ActiveStiffensPitchByTheControllersDcGain) {
+  // The same run with the Ch. 7 controller (controllers/thesis/full_car.yaml). In the steady
+  // phases the accelerations are zero, so the U2 rows pass D alone and u = Kc(0) D: the strut
+  // becomes a spring of k (1 - Kc(0)) (controllers.md section 1.3), Kc(0) = b0/a0 of (6.11)'s C
+  // code. Same load transfer as the passive estimate, with that strut in series with the tyre.
+  const auto s = run("full_car_fig7_7_active.yaml");
+  const double kc0 = -7.3904e6 / 1.8891e5;
+  const double ka = 20000.0 * (1.0 - kc0), kt = 250000.0;
+  const double K = 2.0 * (ka * kt / (ka + kt)) * (1.15 * 1.15 + 1.35 * 1.35);
+  EXPECT_NEAR(s.at("ztheta").min, -6582.0 / K, 0.05 * 6582.0 / K);  // squat, ~1/11 of passive
+  EXPECT_NEAR(s.at("ztheta").max, 9112.0 / K, 0.05 * 9112.0 / K);   // dive
+  EXPECT_LT(std::fabs(s.at("v_forward").final), 1e-3);               // stopped
+}
+
 TEST(ShippedScenarios, TrailingArmFig35EachDesignIsPerfectInItsPhase) {
   // Rigid wheels. The anti-dive design (main run) pitches only while driving, the anti-squat
   // design (compare run, --params) only while braking.

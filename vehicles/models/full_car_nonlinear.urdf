@@ -46,6 +46,16 @@
   <vsim:parameter name="tyf_front" value="sf_front+(mu+Mwheel)*g" unit="N" doc="front tyre preload tyf1 = tyf2 (E.1)"/>
   <vsim:parameter name="tyf_rear" value="sf_rear+(mu+Mwheel)*g" unit="N" doc="rear tyre preload tyf3 = tyf4 (E.1)"/>
   <vsim:parameter name="low_speed" value="1" unit="m/s" min="0" doc="speed below which the tyres add low-speed slip damping"/>
+  <!-- The linear full car's parameter names, as aliases, so that controllers written for it
+       (controllers/thesis/full_car.yaml: its U2 filters use lf, lr, kf, kr, cf, cr) run on this
+       model unchanged, as the thesis ran the Ch. 7 controller on E.1 (controllers.md section 7).
+       Change the model through k, c, Lf, Lr; these follow. -->
+  <vsim:parameter name="lf" value="Lf" unit="m" doc="= Lf (linear full car's name)"/>
+  <vsim:parameter name="lr" value="Lr" unit="m" doc="= Lr (linear full car's name)"/>
+  <vsim:parameter name="kf" value="k" unit="N/m" doc="= k, front strut stiffness (linear full car's name)"/>
+  <vsim:parameter name="kr" value="k" unit="N/m" doc="= k, rear strut stiffness (linear full car's name)"/>
+  <vsim:parameter name="cf" value="c" unit="N*s/m" doc="= c, front strut damping (linear full car's name)"/>
+  <vsim:parameter name="cr" value="c" unit="N*s/m" doc="= c, rear strut damping (linear full car's name)"/>
 
   <link name="world"/>
   <link name="cg_x"/>
