@@ -15,5 +15,5 @@ add_library(vsim::render ALIAS vsim_render)
 target_include_directories(vsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(vsim_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
 # Only libOSMesa: it carries the GL entry points itself, so nothing needs GLX or a display.
-target_link_libraries(vsim_render PUBLIC vsim::core vsim::vehicles
+target_link_libraries(vsim_render PUBLIC vsim::core vsim::vehicles vsim::tyres
                       PRIVATE ${OSMESA_LIBRARY} PNG::PNG assimp::assimp vsim_warnings)

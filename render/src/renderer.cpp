@@ -14,6 +14,7 @@
 #include "vsim/core/algorithms.hpp"
 #include "vsim/core/data.hpp"
 #include "vsim/core/elements.hpp"
+#include "vsim/tyres/elements.hpp"
 
 namespace vsim::render {
 
@@ -90,7 +91,16 @@ struct Scene::Impl {
   std::vector<bool> has_visual;               // per body
   std::vector<std::pair<Vec3, Vec3>> boxes;   // default body box per body (body coordinates)
   std::vector<const core::Strut*> struts;
-  std::vector<const core::PointSpring*> tyres;
+  // A wheel touching the road: a core::PointSpring at the contact point (the linear models'
+  // tyre spring, radius from the options) or a tyre element of vsim::tyres at the wheel centre.
+  struct Tyre {
+    int point = -1;               // model point
+    Vec3 up = Vec3::UnitZ();      // world road normal
+    int road_input = -1;
+    double radius = 0.0;          // drawn radius
+    bool point_is_centre = false; // true: point at the centre, false: at the contact
+  };
+  std::vector<Tyre> tyres;
   double ground_z = 0.0;
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // nominal bounds of everything drawn
 };
@@ -144,11 +154,17 @@ Scene::Scene(const core::Model& model, std::vector<vehicles::Visual> visuals, Sc
   }
   for (const auto& e : model.elements) {
     if (const auto* s = dynamic_cast<const core::Strut*>(e.get())) d.struts.push_back(s);
-    if (const auto* t = dynamic_cast<const core::PointSpring*>(e.get())) d.tyres.push_back(t);
+    if (const auto* t = dynamic_cast<const core::PointSpring*>(e.get()))
+      d.tyres.push_back({t->params().point, t->params().direction, t->params().road_input,
+                         d.options.wheel_radius, false});
+    const tyres::ContactGeometry* g = nullptr;
+    if (const auto* t = dynamic_cast<const tyres::VerticalContact*>(e.get())) g = &t->params().contact;
+    if (const auto* t = dynamic_cast<const tyres::SlipRelaxationTyre*>(e.get())) g = &t->params().contact;
+    if (g) d.tyres.push_back({g->centre_point, g->up, g->road_input, g->radius, true});
   }
   // Wheels: bodies with a tyre contact point. The sprung body: the heaviest of the others.
-  for (const auto* t : d.tyres) {
-    const int b = model.points[static_cast<std::size_t>(t->params().point)].body;
+  for (const auto& t : d.tyres) {
+    const int b = model.points[static_cast<std::size_t>(t.point)].body;
     if (b >= 0 && std::find(wheels_.begin(), wheels_.end(), b) == wheels_.end()) wheels_.push_back(b);
   }
   double heaviest = 0;
@@ -198,8 +214,11 @@ Scene::Scene(const core::Model& model, std::vector<vehicles::Visual> visuals, Sc
   d.ground_z = d.lo.z();
   if (!d.tyres.empty()) {
     d.ground_z = 1e300;
-    for (const auto* t : d.tyres)
-      d.ground_z = std::min(d.ground_z, core::point_position(model, data, t->params().point).z());
+    for (const auto& t : d.tyres) {
+      Vec3 p = core::point_position(model, data, t.point);
+      if (t.point_is_centre) p -= t.radius * t.up;  // the contact point
+      d.ground_z = std::min(d.ground_z, p.z());
+    }
   }
   grow(Vec3(d.lo.x(), d.lo.y(), d.ground_z));
 }
@@ -212,8 +231,24 @@ std::pair<Vec3, Vec3> Scene::body_box(int body) const {
 }
 
 Eigen::VectorXd Scene::rendered_q(const Eigen::VectorXd& q, double k) const {
+  // Exaggerates the deviations from the nominal pose, except the vehicle's travel: horizontal
+  // translations of the floating base (a prismatic joint with a horizontal axis whose ancestors
+  // are all massless links of an expanded joint, or ground). Those are drawn true, so that a
+  // moving car covers its true distance and the ground passes at its true speed.
   const Eigen::VectorXd q_nominal = Eigen::VectorXd::Zero(model_->nq());
-  return q_nominal + k * (q - q_nominal);
+  Eigen::VectorXd out = q_nominal + k * (q - q_nominal);
+  for (const auto& b : model_->bodies) {
+    if (b.joint != core::JointType::Prismatic || b.dof < 0) continue;
+    bool base_chain = true;
+    Vec3 a = b.X_tree.R * b.axis;
+    for (int p = b.parent; p >= 0; p = model_->bodies[static_cast<std::size_t>(p)].parent) {
+      const auto& pb = model_->bodies[static_cast<std::size_t>(p)];
+      if (!pb.virtual_link) base_chain = false;
+      a = pb.X_tree.R * a;
+    }
+    if (base_chain && std::fabs(a.z()) < 1e-9) out[b.dof] = q[b.dof];
+  }
+  return out;
 }
 
 Camera Scene::camera(const Eigen::VectorXd& q, const View& view, double aspect) const {
@@ -241,9 +276,12 @@ Camera Scene::camera(const Eigen::VectorXd& q, const View& view, double aspect) 
       dist = distance(radius, radius * 0.7, 0);
       break;
     case CameraPreset::Follow: {
-      // Tracks the sprung body's (exaggerated) position from behind, left and above.
-      dir = Vec3(-0.9, 0.4, 0.4);
-      dist = 0.9 * distance(radius, radius * 0.7, 0);
+      // From the right and a little behind and above, tracking the sprung body's horizontal
+      // position only: heave and pitch stay visible against the ground and the frame, and the
+      // view is side-on enough for squat and dive. The travel is the true one (the horizontal
+      // translation is not exaggerated, see rendered_q), so the ground moves at the true speed.
+      dir = Vec3(-0.45, -1.0, 0.3);
+      dist = distance(half.x() + 0.4, half.z() + 0.3, half.y());
       if (sprung_ >= 0) {
         core::Data data(*model_);
         const Eigen::VectorXd qr = rendered_q(q, view.exaggeration);
@@ -251,8 +289,10 @@ Camera Scene::camera(const Eigen::VectorXd& q, const View& view, double aspect) 
         core::Data data0(*model_);
         const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(model_->nq());
         core::forward_kinematics(*model_, data0, q0, q0);
-        target = c + (data.pose[static_cast<std::size_t>(sprung_)].p -
-                      data0.pose[static_cast<std::size_t>(sprung_)].p);
+        Vec3 shift = data.pose[static_cast<std::size_t>(sprung_)].p -
+                     data0.pose[static_cast<std::size_t>(sprung_)].p;
+        shift.z() = 0.0;
+        target = c + shift;
       }
       break;
     }
@@ -484,16 +524,15 @@ Image Renderer::render(const Scene& scene, const Eigen::VectorXd& q, const Eigen
   }
 
   // The road under each tyre: a pad whose top is the (exaggerated) road height.
-  const double r = d.options.wheel_radius, w = d.options.tyre_width;
-  for (const auto* t : d.tyres) {
-    const auto& tp = t->params();
+  const double w = d.options.tyre_width;
+  for (const auto& tp : d.tyres) {
     const auto& pt = model.points[static_cast<std::size_t>(tp.point)];
     const Vec3 nominal = pt.body >= 0 ? core::body_point_position(data, pt.body, pt.position) : pt.position;
     const double road = tp.road_input >= 0 ? u[tp.road_input] : 0.0;
     const double top = gz + K * road;
     glColor3d(0.33, 0.33, 0.35);
-    box(Vec3(nominal.x() - 1.2 * r, nominal.y() - 0.75 * w, std::min(top, gz) - 0.06),
-        Vec3(nominal.x() + 1.2 * r, nominal.y() + 0.75 * w, top));
+    box(Vec3(nominal.x() - 1.2 * tp.radius, nominal.y() - 0.75 * w, std::min(top, gz) - 0.06),
+        Vec3(nominal.x() + 1.2 * tp.radius, nominal.y() + 0.75 * w, top));
   }
 
   // Bodies: URDF visuals where given, else default shapes.
@@ -519,13 +558,14 @@ Image Renderer::render(const Scene& scene, const Eigen::VectorXd& q, const Eigen
     glPopMatrix();
   }
   const std::vector<int>& wheels = scene.wheel_bodies();
-  for (const auto* t : d.tyres) {  // default tyres, about the body's lateral axis
-    const auto& pt = model.points[static_cast<std::size_t>(t->params().point)];
+  for (const auto& t : d.tyres) {  // default tyres, about the body's lateral axis
+    const auto& pt = model.points[static_cast<std::size_t>(t.point)];
     if (pt.body < 0 || d.has_visual[static_cast<std::size_t>(pt.body)]) continue;
     const core::Transform& X = data.pose[static_cast<std::size_t>(pt.body)];
-    const Vec3 up = X.R.transpose() * t->params().direction;  // body coordinates
+    const Vec3 up = X.R.transpose() * t.up;  // body coordinates
+    const double r = t.radius;
     core::Transform W;
-    W.p = pt.position + r * up;
+    W.p = t.point_is_centre ? pt.position : Vec3(pt.position + r * up);
     W.R = core::axis_rotation(Vec3::UnitX(), -kPi / 2);  // tube z -> body y
     push(X * W);
     glColor3d(0.13, 0.13, 0.14);
