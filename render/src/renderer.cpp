@@ -1,11 +1,11 @@
 #include "vsim/render/renderer.hpp"
 
-#include <GL/osmesa.h>
 #include <GL/gl.h>
+#include <GL/osmesa.h>
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -37,10 +37,14 @@ CameraPreset parse_camera(const std::string& name) {
 
 const char* camera_name(CameraPreset c) {
   switch (c) {
-    case CameraPreset::Side: return "side";
-    case CameraPreset::Rear: return "rear";
-    case CameraPreset::ThreeQuarter: return "three-quarter";
-    case CameraPreset::Follow: return "follow";
+    case CameraPreset::Side:
+      return "side";
+    case CameraPreset::Rear:
+      return "rear";
+    case CameraPreset::ThreeQuarter:
+      return "three-quarter";
+    case CameraPreset::Follow:
+      return "follow";
   }
   return "?";
 }
@@ -94,11 +98,11 @@ struct Scene::Impl {
   // A wheel touching the road: a core::PointSpring at the contact point (the linear models'
   // tyre spring, radius from the options) or a tyre element of vsim::tyres at the wheel centre.
   struct Tyre {
-    int point = -1;               // model point
-    Vec3 up = Vec3::UnitZ();      // world road normal
+    int point = -1;           // model point
+    Vec3 up = Vec3::UnitZ();  // world road normal
     int road_input = -1;
-    double radius = 0.0;          // drawn radius
-    bool point_is_centre = false; // true: point at the centre, false: at the contact
+    double radius = 0.0;           // drawn radius
+    bool point_is_centre = false;  // true: point at the centre, false: at the contact
   };
   std::vector<Tyre> tyres;
   double ground_z = 0.0;
@@ -149,7 +153,7 @@ Scene::Scene(const core::Model& model, std::vector<vehicles::Visual> visuals, Sc
   d.has_visual.assign(static_cast<std::size_t>(nb), false);
   for (const auto& v : d.visuals) {
     d.meshes.push_back(v.shape == vehicles::Visual::Shape::Mesh ? load_mesh(v, d.options.model_file)
-                                                                 : std::vector<Triangle>{});
+                                                                : std::vector<Triangle>{});
     if (v.body >= 0) d.has_visual[static_cast<std::size_t>(v.body)] = true;
   }
   for (const auto& e : model.elements) {
@@ -158,14 +162,17 @@ Scene::Scene(const core::Model& model, std::vector<vehicles::Visual> visuals, Sc
       d.tyres.push_back({t->params().point, t->params().direction, t->params().road_input,
                          d.options.wheel_radius, false});
     const tyres::ContactGeometry* g = nullptr;
-    if (const auto* t = dynamic_cast<const tyres::VerticalContact*>(e.get())) g = &t->params().contact;
-    if (const auto* t = dynamic_cast<const tyres::SlipRelaxationTyre*>(e.get())) g = &t->params().contact;
+    if (const auto* t = dynamic_cast<const tyres::VerticalContact*>(e.get()))
+      g = &t->params().contact;
+    if (const auto* t = dynamic_cast<const tyres::SlipRelaxationTyre*>(e.get()))
+      g = &t->params().contact;
     if (g) d.tyres.push_back({g->centre_point, g->up, g->road_input, g->radius, true});
   }
   // Wheels: bodies with a tyre contact point. The sprung body: the heaviest of the others.
   for (const auto& t : d.tyres) {
     const int b = model.points[static_cast<std::size_t>(t.point)].body;
-    if (b >= 0 && std::find(wheels_.begin(), wheels_.end(), b) == wheels_.end()) wheels_.push_back(b);
+    if (b >= 0 && std::find(wheels_.begin(), wheels_.end(), b) == wheels_.end())
+      wheels_.push_back(b);
   }
   double heaviest = 0;
   for (int b = 0; b < nb; ++b) {
@@ -206,9 +213,9 @@ Scene::Scene(const core::Model& model, std::vector<vehicles::Visual> visuals, Sc
   if (sprung_ >= 0) {
     const auto& [lo, hi] = d.boxes[static_cast<std::size_t>(sprung_)];
     for (int c = 0; c < 8; ++c)
-      grow(core::body_point_position(data, sprung_, Vec3(c & 1 ? hi.x() : lo.x(),
-                                                         c & 2 ? hi.y() : lo.y(),
-                                                         c & 4 ? hi.z() : lo.z())));
+      grow(core::body_point_position(
+          data, sprung_,
+          Vec3(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(), c & 4 ? hi.z() : lo.z())));
   }
   if (first) grow(Vec3::Zero());
   d.ground_z = d.lo.z();
@@ -233,7 +240,7 @@ std::pair<Vec3, Vec3> Scene::body_box(int body) const {
 Eigen::VectorXd Scene::rendered_q(const Eigen::VectorXd& q, double k) const {
   // Exaggerates the deviations from the nominal pose, except the vehicle's travel: horizontal
   // translations of the floating base (a prismatic joint with a horizontal axis whose ancestors
-  // are all massless links of an expanded joint, or ground). Those are drawn true, so that a
+  // are all massless links, or ground). Those are drawn true, so that a
   // moving car covers its true distance and the ground passes at its true speed.
   const Eigen::VectorXd q_nominal = Eigen::VectorXd::Zero(model_->nq());
   Eigen::VectorXd out = q_nominal + k * (q - q_nominal);
@@ -243,7 +250,7 @@ Eigen::VectorXd Scene::rendered_q(const Eigen::VectorXd& q, double k) const {
     Vec3 a = b.X_tree.R * b.axis;
     for (int p = b.parent; p >= 0; p = model_->bodies[static_cast<std::size_t>(p)].parent) {
       const auto& pb = model_->bodies[static_cast<std::size_t>(p)];
-      if (!pb.virtual_link) base_chain = false;
+      if (!pb.virtual_link && pb.mass > 0.0) base_chain = false;
       a = pb.X_tree.R * a;
     }
     if (base_chain && std::fabs(a.z()) < 1e-9) out[b.dof] = q[b.dof];
@@ -306,7 +313,9 @@ Camera Scene::camera(const Eigen::VectorXd& q, const View& view, double aspect) 
 
 namespace {
 
-void color(const double rgb[3], double a = 1.0) { glColor4d(rgb[0], rgb[1], rgb[2], a); }
+void color(const double rgb[3], double a = 1.0) {
+  glColor4d(rgb[0], rgb[1], rgb[2], a);
+}
 
 void push(const core::Transform& T) {
   double m[16] = {T.R(0, 0), T.R(1, 0), T.R(2, 0), 0, T.R(0, 1), T.R(1, 1), T.R(2, 1), 0,
@@ -319,8 +328,10 @@ void box(const Vec3& lo, const Vec3& hi) {
   const Vec3 c[8] = {{lo.x(), lo.y(), lo.z()}, {hi.x(), lo.y(), lo.z()}, {hi.x(), hi.y(), lo.z()},
                      {lo.x(), hi.y(), lo.z()}, {lo.x(), lo.y(), hi.z()}, {hi.x(), lo.y(), hi.z()},
                      {hi.x(), hi.y(), hi.z()}, {lo.x(), hi.y(), hi.z()}};
-  const int f[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {3, 0, 4, 7}};
-  const Vec3 n[6] = {-Vec3::UnitZ(), Vec3::UnitZ(), -Vec3::UnitY(), Vec3::UnitY(), Vec3::UnitX(), -Vec3::UnitX()};
+  const int f[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                       {2, 3, 7, 6}, {1, 2, 6, 5}, {3, 0, 4, 7}};
+  const Vec3 n[6] = {-Vec3::UnitZ(), Vec3::UnitZ(), -Vec3::UnitY(),
+                     Vec3::UnitY(),  Vec3::UnitX(), -Vec3::UnitX()};
   glBegin(GL_QUADS);
   for (int i = 0; i < 6; ++i) {
     glNormal3d(n[i].x(), n[i].y(), n[i].z());
@@ -422,8 +433,9 @@ Renderer::Renderer(int width, int height) : width_(width), height_(height) {
                       ": expected 1 to 16384 pixels each way");
   OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
   if (!ctx)
-    throw RenderError("OSMesa: cannot create an offscreen OpenGL context (is libosmesa6 "
-                      "installed and working? scripts/install-deps.sh installs it)");
+    throw RenderError(
+        "OSMesa: cannot create an offscreen OpenGL context (is libosmesa6 "
+        "installed and working? scripts/install-deps.sh installs it)");
   context_ = ctx;
   buffer_.assign(static_cast<std::size_t>(width) * height * 4, 0);
   if (!OSMesaMakeCurrent(ctx, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
@@ -509,7 +521,8 @@ Image Renderer::render(const Scene& scene, const Eigen::VectorXd& q, const Eigen
     glColor3d(0.62, 0.63, 0.60);
     glLineWidth(1.0f);
     const double step = 0.5;
-    const double x0 = std::floor((c.x() - ext) / step) * step, y0 = std::floor((c.y() - ext) / step) * step;
+    const double x0 = std::floor((c.x() - ext) / step) * step,
+                 y0 = std::floor((c.y() - ext) / step) * step;
     glBegin(GL_LINES);
     for (double x = x0; x <= c.x() + ext; x += step) {
       glVertex3d(x, c.y() - ext, gz + 1e-4);
@@ -527,7 +540,8 @@ Image Renderer::render(const Scene& scene, const Eigen::VectorXd& q, const Eigen
   const double w = d.options.tyre_width;
   for (const auto& tp : d.tyres) {
     const auto& pt = model.points[static_cast<std::size_t>(tp.point)];
-    const Vec3 nominal = pt.body >= 0 ? core::body_point_position(data, pt.body, pt.position) : pt.position;
+    const Vec3 nominal =
+        pt.body >= 0 ? core::body_point_position(data, pt.body, pt.position) : pt.position;
     const double road = tp.road_input >= 0 ? u[tp.road_input] : 0.0;
     const double top = gz + K * road;
     glColor3d(0.33, 0.33, 0.35);
@@ -538,13 +552,20 @@ Image Renderer::render(const Scene& scene, const Eigen::VectorXd& q, const Eigen
   // Bodies: URDF visuals where given, else default shapes.
   for (std::size_t i = 0; i < d.visuals.size(); ++i) {
     const auto& v = d.visuals[i];
-    const core::Transform X = v.body >= 0 ? data.pose[static_cast<std::size_t>(v.body)] * v.origin : v.origin;
+    const core::Transform X =
+        v.body >= 0 ? data.pose[static_cast<std::size_t>(v.body)] * v.origin : v.origin;
     push(X);
     glColor4d(v.rgba[0], v.rgba[1], v.rgba[2], 1.0);
     switch (v.shape) {
-      case vehicles::Visual::Shape::Box: box(-0.5 * v.size, 0.5 * v.size); break;
-      case vehicles::Visual::Shape::Cylinder: tube(v.radius, 0, -0.5 * v.length, 0.5 * v.length); break;
-      case vehicles::Visual::Shape::Sphere: sphere(v.radius); break;
+      case vehicles::Visual::Shape::Box:
+        box(-0.5 * v.size, 0.5 * v.size);
+        break;
+      case vehicles::Visual::Shape::Cylinder:
+        tube(v.radius, 0, -0.5 * v.length, 0.5 * v.length);
+        break;
+      case vehicles::Visual::Shape::Sphere:
+        sphere(v.radius);
+        break;
       case vehicles::Visual::Shape::Mesh:
         glBegin(GL_TRIANGLES);
         for (const auto& tri : d.meshes[i])

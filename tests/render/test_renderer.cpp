@@ -27,7 +27,9 @@ const char* kBody = R"(<robot name="body">
   <vsim:point name="ground" link="world" xyz="0 0 0"/>
 </robot>)";
 
-bool is_body(const std::uint8_t* p) { return p[2] > p[0] + 40 && p[2] > p[1] + 30; }
+bool is_body(const std::uint8_t* p) {
+  return p[2] > p[0] + 40 && p[2] > p[1] + 30;
+}
 
 struct Blob {
   long n = 0;
@@ -79,7 +81,8 @@ TEST_F(RenderBody, NominalBodyFillsItsProjectedBox) {
   const Camera cam = scene_.camera(Eigen::VectorXd::Zero(2), {CameraPreset::Side, 1}, 480.0 / 320);
   double px0 = 1e9, py0 = 1e9, px1 = -1e9, py1 = -1e9;
   for (int c = 0; c < 8; ++c) {
-    const core::Vec3 p(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(), 0.6 + (c & 4 ? hi.z() : lo.z()));
+    const core::Vec3 p(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(),
+                       0.6 + (c & 4 ? hi.z() : lo.z()));
     const Eigen::Vector2d s = cam.project(p, 480, 320);
     px0 = std::min(px0, s.x()), px1 = std::max(px1, s.x());
     py0 = std::min(py0, s.y()), py1 = std::max(py1, s.y());
@@ -124,19 +127,21 @@ TEST_F(RenderBody, RearViewSeesTheBodyCentred) {
 
 TEST(Camera, UnknownPresetIsAClearError) {
   EXPECT_THAT([] { parse_camera("top"); },
-              ::testing::ThrowsMessage<RenderError>(::testing::HasSubstr(
-                  "expected one of side, rear, three-quarter, follow")));
+              ::testing::ThrowsMessage<RenderError>(
+                  ::testing::HasSubstr("expected one of side, rear, three-quarter, follow")));
 }
 
 TEST(Renderer, FullCarShowsBodyAndDarkTyres) {
-  const auto v = vehicles::load_vehicle(std::string(VSIM_SOURCE_DIR) + "/vehicles/models/full_car.urdf");
+  const auto v =
+      vehicles::load_vehicle(std::string(VSIM_SOURCE_DIR) + "/vehicles/models/full_car.urdf");
   Scene scene(*v.model, v.visuals);
   EXPECT_EQ(scene.wheel_bodies().size(), 4u);
   EXPECT_EQ(v.model->bodies[static_cast<std::size_t>(scene.sprung_body())].name, "sprung");
   Renderer r(320, 240);
-  const Image img = r.render(scene, Eigen::VectorXd::Zero(v.model->nq()),
-                             Eigen::VectorXd::Zero(static_cast<Eigen::Index>(v.model->inputs.size())),
-                             {CameraPreset::ThreeQuarter, 1});
+  const Image img =
+      r.render(scene, Eigen::VectorXd::Zero(v.model->nq()),
+               Eigen::VectorXd::Zero(static_cast<Eigen::Index>(v.model->inputs.size())),
+               {CameraPreset::ThreeQuarter, 1});
   long body = 0, tyre = 0;
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) {
@@ -184,14 +189,79 @@ TEST(Renderer, UrdfVisualsReplaceTheDefaultBox) {
 
 TEST(Renderer, MissingMeshNamesTheModelLinkAndFile) {
   std::string urdf = kBody;
-  urdf.replace(urdf.find("</link>\n  <joint name=\"zs\""), 7,
-               R"(<visual><geometry><mesh filename="/nonexistent/m.stl"/></geometry></visual></link>)");
+  urdf.replace(
+      urdf.find("</link>\n  <joint name=\"zs\""), 7,
+      R"(<visual><geometry><mesh filename="/nonexistent/m.stl"/></geometry></visual></link>)");
   const auto v = vehicles::load_vehicle_from_string(urdf, "body.urdf");
   SceneOptions so;
   so.model_file = "body.urdf";
   EXPECT_THAT([&] { Scene s(*v.model, v.visuals, so); },
               ::testing::ThrowsMessage<RenderError>(::testing::HasSubstr(
                   "body.urdf: link 'sprung': mesh '/nonexistent/m.stl': assimp:")));
+}
+
+}  // namespace
+}  // namespace vsim::render
+
+namespace vsim::render {
+namespace {
+
+// The nonlinear full car (tyre elements at the wheel centres, a floating base x, y, zs, ...).
+class RenderNonlinearCar : public ::testing::Test {
+ protected:
+  RenderNonlinearCar()
+      : vehicle_(vehicles::load_vehicle(std::filesystem::path(VSIM_SOURCE_DIR) /
+                                        "vehicles/models/full_car_nonlinear.urdf")),
+        scene_(*vehicle_.model, vehicle_.visuals) {}
+  vehicles::Vehicle vehicle_;
+  Scene scene_;
+};
+
+TEST_F(RenderNonlinearCar, ExaggerationScalesTheMotionButNotTheTravel) {
+  const auto& m = *vehicle_.model;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq());
+  q[m.find_dof("x")] = 40.0;
+  q[m.find_dof("y")] = -2.0;
+  q[m.find_dof("zs")] = 0.01;
+  q[m.find_dof("ztheta")] = 0.02;
+  q[m.find_dof("zu1")] = -0.003;
+  const Eigen::VectorXd r = scene_.rendered_q(q, 5.0);
+  EXPECT_EQ(r[m.find_dof("x")], 40.0);  // horizontal floating-base translations drawn true
+  EXPECT_EQ(r[m.find_dof("y")], -2.0);
+  EXPECT_DOUBLE_EQ(r[m.find_dof("zs")], 0.05);
+  EXPECT_DOUBLE_EQ(r[m.find_dof("ztheta")], 0.1);
+  EXPECT_DOUBLE_EQ(r[m.find_dof("zu1")], -0.015);
+}
+
+TEST_F(RenderNonlinearCar, WheelsOfTyreElementsAreDrawnAndTheFollowCameraKeepsTheCarFramed) {
+  EXPECT_EQ(scene_.wheel_bodies().size(), 4u);
+  Renderer renderer(480, 320);
+  const auto& m = *vehicle_.model;
+  auto tyre_pixels = [](const Image& img) {  // the default tyres' dark rubber
+    long n = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        const std::uint8_t* p = img.at(x, y);
+        if (p[0] < 60 && p[1] < 60 && p[2] < 60) ++n;
+      }
+    return n;
+  };
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq()),
+                  u = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m.inputs.size()));
+  const Image at_rest = renderer.render(scene_, q, u, {CameraPreset::Follow, 1.0});
+  const Blob b0 = body_pixels(at_rest);
+  ASSERT_GT(b0.n, 1000);
+  EXPECT_GT(tyre_pixels(at_rest), 500);
+  // 60 m further on, the follow camera shows the same picture of the car.
+  q[m.find_dof("x")] = 60.0;
+  const Image moved = renderer.render(scene_, q, u, {CameraPreset::Follow, 1.0});
+  const Blob b1 = body_pixels(moved);
+  EXPECT_NEAR(double(b1.n), double(b0.n), 0.02 * double(b0.n));
+  EXPECT_NEAR(b1.cx, b0.cx, 2.0);
+  EXPECT_NEAR(b1.cy, b0.cy, 2.0);
+  // A fixed side camera loses it.
+  const Blob side = body_pixels(renderer.render(scene_, q, u, {CameraPreset::Side, 1.0}));
+  EXPECT_LT(side.n, b0.n / 10);
 }
 
 }  // namespace
