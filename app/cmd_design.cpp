@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "commands.hpp"
@@ -64,6 +65,16 @@ void add_plant_options(CLI::App* cmd, LinearOptions& o) {
                   "operating point: equilibrium (default), nominal or a FILE (as vsim linearise)");
   cmd->add_option("--input-value", o.operating_inputs,
                   "operating value of an input: name=value (repeatable)");
+}
+
+/// The plant's parameters (after --params and --set) for ${...} in the files read.
+controllers::ParameterLookup plant_parameters(const LinearOptions& o) {
+  auto v = std::make_shared<vehicles::Vehicle>(
+      vehicles::load_vehicle(o.model, {o.params, parse_sets(o.sets)}));
+  return [v](const std::string& n) {
+    const auto* p = v->find_parameter(n);
+    return p ? std::optional<double>(p->value) : std::nullopt;
+  };
 }
 
 std::string model_name(const std::string& file) {
@@ -150,14 +161,15 @@ std::pair<double, double> annihilation_residual(const LtiSystem& U, const LtiSys
   return {worst, at};
 }
 
-LtiSystem read_weight(const std::string& text, int channels) {
+LtiSystem read_weight(const std::string& text, int channels,
+                      const controllers::ParameterLookup& parameters) {
   if (fs::exists(text)) {
-    const auto d = controllers::read_design_file(text);
+    const auto d = controllers::read_design_file(text, parameters);
     return d.system;
   }
   LtiSystem w;
   if (!text.empty() && text.front() == '{') {
-    w = controllers::parse_block_text(text, "--weight");
+    w = controllers::parse_block_text(text, "--weight", parameters);
   } else {
     const auto slash = text.find('/');
     if (slash == std::string::npos)
@@ -326,13 +338,14 @@ void add_loopshape(CLI::App* design) {
   cmd->add_option("-o,--output", o->out, "controller file to write for K1 (YAML)")->required();
   cmd->add_option("--name", o->name, "name in the file (default: the file's stem)");
   cmd->callback([o]() {
-    const controllers::LoadedDesign U = controllers::read_design_file(o->structure);
+    const controllers::ParameterLookup parameters = plant_parameters(*o);
+    const controllers::LoadedDesign U = controllers::read_design_file(o->structure, parameters);
     const auto ctrl = split_list(o->control);
     const core::LinearModel L = linear_model(*o, {ctrl}, {U.inputs});
     const LtiSystem P22 = controllers::channels(L, U.inputs, ctrl);
     const LtiSystem Pt =
         controllers::minimal_realisation(controllers::series(P22, U.system), 1e-10);
-    const LtiSystem W1 = read_weight(o->weight, Pt.inputs());
+    const LtiSystem W1 = read_weight(o->weight, Pt.inputs(), parameters);
     const LtiSystem Gs = controllers::minimal_realisation(controllers::series(W1, Pt), 1e-10);
     const controllers::LoopShaping r = controllers::ncf_loop_shaping(Gs, o->factor);
     LtiSystem K1 = controllers::series(r.controller, W1);  // u = W1 K_inf w
@@ -413,8 +426,9 @@ void add_compose(CLI::App* design) {
   cmd->add_option("-o,--output", o->out, "controller file to write (YAML)")->required();
   cmd->add_option("--name", o->name, "name in the file (default: the file's stem)");
   cmd->callback([o]() {
-    const controllers::LoadedDesign U = controllers::read_design_file(o->structure);
-    const controllers::LoadedDesign K1 = controllers::read_design_file(o->k1);
+    const controllers::ParameterLookup parameters = plant_parameters(*o);
+    const controllers::LoadedDesign U = controllers::read_design_file(o->structure, parameters);
+    const controllers::LoadedDesign K1 = controllers::read_design_file(o->k1, parameters);
     if (K1.inputs != U.outputs)
       throw std::runtime_error(o->k1 + ": K1's inputs (" + join(K1.inputs) +
                                ") are not the structure's outputs (" + join(U.outputs) + ")");

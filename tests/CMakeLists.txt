@@ -34,7 +34,7 @@ if(TARGET test_render)
 endif()
 vsim_test_folder(design vsim::controllers vsim::vehicles vsim::core)
 if(TARGET test_design)
-  add_dependencies(test_design vsim)
+  add_dependencies(test_design vsim skyhook)  # skyhook.so: a block without a linear model
 endif()
 
 # Controller plug-ins: the loader against the example plug-ins and small broken ones.

@@ -431,6 +431,21 @@ ControllerSpec load_controller_from_string(const std::string& text, const std::s
   return s;
 }
 
+std::shared_ptr<Controller> load_block_from_string(const std::string& text,
+                                                   const std::string& display_name,
+                                                   const std::filesystem::path& base_dir,
+                                                   const ParameterLookup& model_parameters) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ControllerError(display_name + ":" + std::to_string(e.mark.line + 1) +
+                          ": malformed YAML: " + e.msg);
+  }
+  Reader r(display_name, base_dir, model_parameters, {});
+  return r.block(root, "block");
+}
+
 std::string controller_model(const std::filesystem::path& file) {
   try {
     const YAML::Node root = YAML::LoadFile(file.string());

@@ -35,6 +35,14 @@ ControllerSpec load_controller_from_string(const std::string& yaml, const std::s
                                            const ParameterLookup& model_parameters = {},
                                            const PlantLinearisation& plant = {});
 
+/// One block given as YAML text (e.g. `{tf: [[{num: [10, 800], den: [1, 8]}]]}`), read as a
+/// block of a controller file is (names of other blocks are unknown here). Errors as
+/// load_controller, naming `display_name`.
+std::shared_ptr<Controller> load_block_from_string(const std::string& yaml,
+                                                   const std::string& display_name,
+                                                   const std::filesystem::path& base_dir,
+                                                   const ParameterLookup& model_parameters = {});
+
 /// The model's linearisation about its nominal configuration at rest (zero inputs), for
 /// `linearised:` blocks: what vsim run and vsim linearise pass to load_controller.
 PlantLinearisation nominal_linearisation(const core::Model& model);

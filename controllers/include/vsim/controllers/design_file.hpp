@@ -1,8 +1,8 @@
 // Writing the design tools' results as controller files (docs/controller-format.md) and reading
-// back the linear blocks they contain. The reader accepts the numeric subset the design
-// commands write and a user may hand-write for them: gain, tf, zpk, ss blocks with plain
-// numbers, series, parallel, diag, stack and block names. The full reader (parameters,
-// ${...} expressions, plug-ins) is the controller runtime's.
+// back the linear blocks they contain, through the controller runtime's reader
+// (controller_file.hpp): any LTI controller file (gain, tf, zpk, ss, series, parallel, diag,
+// stack, feedback blocks, parameters and ${...} expressions) is accepted; plug-in and registered
+// blocks have no linear model and are refused.
 #pragma once
 
 #include <filesystem>
@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "vsim/controllers/controller_file.hpp"
 #include "vsim/controllers/lti.hpp"
 
 namespace vsim::controllers {
@@ -31,10 +32,13 @@ struct LoadedDesign {
   LtiSystem system;  ///< the `controller` block
 };
 
-/// Reads a controller file's linear content. Errors (std::runtime_error) name the file, line,
-/// block and what was expected.
-LoadedDesign read_design_file(const std::filesystem::path& file);
+/// Reads a controller file's linear content with load_controller. Errors (std::runtime_error,
+/// ControllerError) name the file, line, block and what was expected; `model_parameters`
+/// resolves model parameter names in ${...}.
+LoadedDesign read_design_file(const std::filesystem::path& file,
+                              const ParameterLookup& model_parameters = {});
 /// A block given inline as YAML text, e.g. a weight "{tf: [[{num: [10, 800], den: [1, 8]}]]}".
-LtiSystem parse_block_text(const std::string& yaml, const std::string& what);
+LtiSystem parse_block_text(const std::string& yaml, const std::string& what,
+                           const ParameterLookup& model_parameters = {});
 
 }  // namespace vsim::controllers
