@@ -29,7 +29,7 @@ inputs:
   brake2: {table: [[6, 0], [6, 843.33333]]}
 output:
   dt: 0.01
-  signals: [torque1, torque2, v_forward, x, phi3, zs, D1, D2, Fx1, Fx2, Fz1, Fz2, slip1, slip2]
+  signals: [torque1, torque2, v_forward, x, phi3, zs, D1, D2, u1, u2, Fx1, Fx2, Fz1, Fz2, slip1, slip2]
 solver: {rtol: 1.0e-8, atol: 1.0e-10}
 controller: ../../controllers/thesis/trailing_arm.yaml
 allow_other_model: true

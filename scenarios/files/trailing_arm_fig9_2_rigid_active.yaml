@@ -28,7 +28,7 @@ inputs:
   brake2: {table: [[6, 0], [6, 843.33333]]}
 output:
   dt: 0.01
-  signals: [torque1, torque2, v_forward, x, phi3, zs, D1, D2, zs_ddot, phi3_ddot]
+  signals: [torque1, torque2, v_forward, x, phi3, zs, D1, D2, u1, u2, zs_ddot, phi3_ddot]
 solver: {rtol: 1.0e-8, atol: 1.0e-10}
 controller: ../../controllers/thesis/trailing_arm.yaml
 allow_other_model: true
