@@ -9,18 +9,6 @@ namespace {
 
 using Mat3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
 
-// World spatial force (about the world origin) of a force F applied at world point p.
-Vec6 point_force(const Vec3& p, const Vec3& F) {
-  Vec6 f;
-  f.head<3>() = p.cross(F);
-  f.tail<3>() = F;
-  return f;
-}
-
-void add_to_body(Data& data, int body, const Vec6& f) {
-  if (body >= 0) data.f_ext[body] += f;
-}
-
 void check_point(const Model& m, int p, const std::string& elem) {
   if (p < 0 || p >= static_cast<int>(m.points.size()))
     throw Error("element '" + elem + "' refers to a missing point");

@@ -16,17 +16,8 @@ using core::Model;
 using core::Vec6;
 using Mat3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
 
-// World spatial force (about the world origin) of a force F applied at world point p.
-Vec6 point_force(const Vec3& p, const Vec3& F) {
-  Vec6 f;
-  f.head<3>() = p.cross(F);
-  f.tail<3>() = F;
-  return f;
-}
-
-void add_to_body(Data& data, int body, const Vec6& f) {
-  if (body >= 0) data.f_ext[body] += f;
-}
+using core::add_to_body;
+using core::point_force;
 
 void check_contact(const Model& m, const ContactGeometry& c, const std::string& elem) {
   if (c.centre_point < 0 || c.centre_point >= static_cast<int>(m.points.size()))

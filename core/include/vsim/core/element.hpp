@@ -24,6 +24,20 @@ struct JacobianView {
   int x_offset;  ///< column/row of this element's first state in the DAE (2 nv + state_offset)
 };
 
+/// World spatial force (moment about the world origin; force) of a force F applied at the
+/// world point p: what an element adds to Data::f_ext.
+inline Vec6 point_force(const Vec3& p, const Vec3& F) {
+  Vec6 f;
+  f.head<3>() = p.cross(F);
+  f.tail<3>() = F;
+  return f;
+}
+
+/// Adds the world spatial force f to body `body`'s external force; nothing for ground (-1).
+inline void add_to_body(Data& data, int body, const Vec6& f) {
+  if (body >= 0) data.f_ext[static_cast<std::size_t>(body)] += f;
+}
+
 class ForceElement {
  public:
   explicit ForceElement(std::string name) : name_(std::move(name)) {}
