@@ -94,14 +94,15 @@ void MultibodyDae::measure(const double* y, const double* yp) {
 }
 
 void MultibodyDae::closed_loop_inputs(const double* y, const double* yp, const Eigen::VectorXd& u,
-                                      Eigen::VectorXd& u_plant, Eigen::VectorXd* measured) {
+                                      Eigen::VectorXd& u_plant, Eigen::VectorXd* measured,
+                                      double* xcdot) {
   u_plant = u;
   if (!fb_) return;
   // Measured outputs do not depend on the commanded inputs directly (set_feedback), so the
   // kinematics and element values for the given u serve.
   evaluate(y, u);
   measure(y, yp);
-  fb_->evaluate(t_, y + model_.ny(), m_.data(), nullptr, uc_.data());
+  fb_->evaluate(t_, y + model_.ny(), m_.data(), xcdot, uc_.data());
   const auto& cmd = fb_->commanded_inputs();
   for (std::size_t k = 0; k < cmd.size(); ++k) u_plant[cmd[k]] = uc_[static_cast<Eigen::Index>(k)];
   if (measured) *measured = m_;
@@ -113,9 +114,8 @@ void MultibodyDae::residual(const double* y, const double* yp, const Eigen::Vect
     plant_residual(y, yp, u, res);
     return;
   }
-  closed_loop_inputs(y, yp, u, uf_);
+  closed_loop_inputs(y, yp, u, uf_, nullptr, xcdot_.data());
   const int n0 = model_.ny();
-  fb_->evaluate(t_, y + n0, m_.data(), xcdot_.data(), nullptr);
   plant_residual(y, yp, uf_, res);
   for (int i = 0; i < nc_; ++i) res[n0 + i] = yp[n0 + i] - xcdot_[i];
 }

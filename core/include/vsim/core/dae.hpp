@@ -64,9 +64,11 @@ class MultibodyDae {
   /// Index of the first feedback state in y (= model().ny()).
   int feedback_offset() const { return model_.ny(); }
   /// The inputs the plant sees at (y, y'): u with the commanded entries replaced by the
-  /// feedback's commands (u itself without feedback). Also the measurements, if wanted.
+  /// feedback's commands (u itself without feedback). Also the measurements and the feedback
+  /// state rates x_c' (size num feedback states), if wanted: one feedback evaluation for both.
   void closed_loop_inputs(const double* y, const double* yp, const Eigen::VectorXd& u,
-                          Eigen::VectorXd& u_plant, Eigen::VectorXd* measured = nullptr);
+                          Eigen::VectorXd& u_plant, Eigen::VectorXd* measured = nullptr,
+                          double* xcdot = nullptr);
 
   /// F(y, y') for inputs u. Leaves data() holding the kinematics and element values of y.
   void residual(const double* y, const double* yp, const Eigen::VectorXd& u, double* res);
