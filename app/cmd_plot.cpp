@@ -13,9 +13,7 @@ void add_plot_command(CLI::App& app) {
     std::string signals, out, size, title, labels;
   };
   auto opt = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand(
-      "plot", "Plot recorded signals over time as a PNG (through gnuplot): one panel per "
-              "signal, the runs overlaid (first solid, second dashed, ...)");
+  auto* cmd = app.add_subcommand("plot", plot_command_description());
   cmd->add_option("RUN", opt->runs, "run directories written by vsim run")->required();
   cmd->add_option("--signals", opt->signals, "signals to plot, comma-separated")->required();
   cmd->add_option("-o,--output", opt->out, "PNG file (default: FIRST_RUN/plot.png)");

@@ -18,11 +18,7 @@ void add_render_command(CLI::App& app) {
     double exaggerate = 0;
   };
   auto opt = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand(
-      "render",
-      "Render a run as an MP4 video (H.264 through ffmpeg) and/or PNG frames, offscreen with "
-      "OSMesa. Two runs are shown side by side (left, right). A scenario file is run first, "
-      "with its compare: run, and its render: section gives the defaults.");
+  auto* cmd = app.add_subcommand("render", render_command_description());
   cmd->add_option("RUN", opt->inputs,
                   "run directories (from vsim run: summary.json, timeseries.csv, states.csv), or "
                   "one scenario file (.yaml)")

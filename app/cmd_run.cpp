@@ -3,7 +3,8 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "render_common.hpp"
+#include "module.hpp"
+#include "run_common.hpp"
 #include "vsim/scenarios/scenario.hpp"
 
 namespace vsim::app {
@@ -48,8 +49,8 @@ void add_run_command(CLI::App& app) {
       std::printf("written: %s\n         %s\n         %s\n", r.timeseries.string().c_str(),
                   r.states.string().c_str(), r.summary.string().c_str());
     }
-    for (const auto& f : write_scenario_outputs(sc, dirs))
-      std::printf("written: %s\n", f.string().c_str());
+    // Plots and videos through the render module, loaded only for scenarios that ask for them.
+    if (!sc.plots.empty() || sc.render.present) module_scenario_outputs(opt->scenario, dirs);
   });
 }
 

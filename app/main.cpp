@@ -1,15 +1,17 @@
-// vsim: the command-line program. Thin: parses arguments and calls the libraries.
+// vsim: the command-line program. Thin: parses arguments and calls the libraries. The render
+// and plot commands run in the render module, loaded only when used (module.hpp).
 #include <CLI/CLI.hpp>
 
-#include <cstdio>
-#include <exception>
+#include <cstring>
 
+#include "cli_main.hpp"
 #include "commands.hpp"
+#include "module.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "vsim: multibody vehicle simulation with active-suspension controllers in the loop.\n"
-      "Models are URDF files with vsim elements; scenarios are YAML files. See docs/."};
+  if (argc > 1 && (std::strcmp(argv[1], "render") == 0 || std::strcmp(argv[1], "plot") == 0))
+    return vsim::app::run_module_command("render", argc, argv);
+  CLI::App app{vsim::app::program_description()};
   app.set_version_flag("--version", std::string("vsim ") + VSIM_VERSION);
   app.require_subcommand(1);
   vsim::app::add_info_command(app);
@@ -19,23 +21,12 @@ int main(int argc, char** argv) {
   vsim::app::add_freqresp_command(app);
   vsim::app::add_passivity_command(app);
   vsim::app::add_equilibrium_command(app);
-  vsim::app::add_render_command(app);
-  vsim::app::add_plot_command(app);
+  // Listed for --help; `vsim render ...` and `vsim plot ...` never get here (see above).
+  app.add_subcommand("render", vsim::app::render_command_description())->allow_extras();
+  app.add_subcommand("plot", vsim::app::plot_command_description())->allow_extras();
   vsim::app::add_tyre_command(app);
   vsim::app::add_design_command(app);
   vsim::app::add_geometry_command(app);
   vsim::app::add_controllers_command(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::Success& e) {  // --help, --version
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    // One line; the exit code 2 says "usage error" as in most Unix tools.
-    std::fprintf(stderr, "vsim: error: %s (see 'vsim --help')\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "vsim: error: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  return vsim::app::run_cli(app, argc, argv);
 }

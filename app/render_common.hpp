@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "run_common.hpp"
 #include "vsim/render/movie.hpp"
 #include "vsim/render/plot.hpp"
 #include "vsim/scenarios/scenario.hpp"
@@ -40,12 +41,6 @@ void parse_size(const std::string& s, const std::string& what, int& width, int& 
 
 /// The wheel radius for default tyre shapes: the model's parameter `r`, else 0.3 m.
 double wheel_radius(const vehicles::Vehicle& v);
-
-/// Runs the scenario, and its `compare:` run into OUT/<label> if it has one. Returns the run
-/// directories, main first.
-std::vector<std::filesystem::path> run_with_compare(const scenarios::Scenario& sc,
-                                                    const scenarios::RunOptions& ro,
-                                                    std::vector<scenarios::RunResult>* results);
 
 /// Writes the scenario's plots: and render: outputs for its runs; returns the files written.
 std::vector<std::filesystem::path> write_scenario_outputs(

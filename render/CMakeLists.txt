@@ -9,11 +9,18 @@ endif()
 find_package(PNG REQUIRED)
 find_package(assimp REQUIRED)
 
-add_library(vsim_render src/image.cpp src/table.cpp src/process.cpp src/video.cpp
-                        src/overlay.cpp src/renderer.cpp src/movie.cpp src/plot.cpp)
+# vsim_plot: plots through the gnuplot program and CSV tables, without OSMesa, assimp or libpng,
+# so the analysis commands that draw Bode and tyre plots stay light (docs/performance.md).
+add_library(vsim_plot src/plot.cpp src/table.cpp src/process.cpp)
+add_library(vsim::plot ALIAS vsim_plot)
+target_include_directories(vsim_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(vsim_plot PRIVATE vsim_warnings)
+
+add_library(vsim_render src/image.cpp src/video.cpp src/overlay.cpp src/renderer.cpp
+                        src/movie.cpp)
 add_library(vsim::render ALIAS vsim_render)
 target_include_directories(vsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(vsim_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
 # Only libOSMesa: it carries the GL entry points itself, so nothing needs GLX or a display.
-target_link_libraries(vsim_render PUBLIC vsim::core vsim::vehicles vsim::tyres
+target_link_libraries(vsim_render PUBLIC vsim::plot vsim::core vsim::vehicles vsim::tyres
                       PRIVATE ${OSMESA_LIBRARY} PNG::PNG assimp::assimp vsim_warnings)

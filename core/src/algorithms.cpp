@@ -137,24 +137,33 @@ void point_jacobian(const Model& model, const Data& data, int body, const Vec3& 
   }
 }
 
-Vec3 body_point_acceleration(const Model& model, const Data& data, const Eigen::VectorXd& qdd,
-                             int body, const Vec3& local) {
+namespace {
+// Spatial acceleration of body i for joint accelerations qdd without the gravity offset (RBDA
+// eq. 5.7), body coordinates: down the chain from the root, without a heap-allocated path.
+Vec6 body_acceleration(const Model& model, const Data& data, const double* qdd, int i) {
+  if (i < 0) return Vec6::Zero();
+  const Body& b = model.bodies[i];
+  Vec6 a = data.X_up[i].motion_to_child(body_acceleration(model, data, qdd, b.parent));
+  if (b.dof >= 0) a += motion_subspace(b) * qdd[b.dof] + cross_motion(data.v[i], data.vJ[i]);
+  return a;
+}
+}  // namespace
+
+Vec3 body_point_acceleration(const Model& model, const Data& data, const double* qdd, int body,
+                             const Vec3& local) {
   if (body < 0) return Vec3::Zero();
-  // Spatial accelerations without the gravity offset (RBDA eq. 5.7), then the classical
-  // acceleration of a body-fixed point: a_p = a_O + w x v_O + wd x c + w x (w x c) (RBDA 2.11).
-  std::vector<int> chain;
-  for (int b = body; b >= 0; b = model.bodies[b].parent) chain.push_back(b);
-  Vec6 a = Vec6::Zero();
-  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
-    const int i = *it;
-    const Body& b = model.bodies[i];
-    a = data.X_up[i].motion_to_child(a);
-    if (b.dof >= 0) a += motion_subspace(b) * qdd[b.dof] + cross_motion(data.v[i], data.vJ[i]);
-  }
+  // The classical acceleration of a body-fixed point: a_p = a_O + w x v_O + wd x c + w x (w x c)
+  // (RBDA 2.11).
+  const Vec6 a = body_acceleration(model, data, qdd, body);
   const Vec3 w = data.v[body].head<3>(), vO = data.v[body].tail<3>();
   const Vec3 wd = a.head<3>(), aO = a.tail<3>();
   const Vec3 acc = aO + w.cross(vO) + wd.cross(local) + w.cross(w.cross(local));
   return data.pose[body].R * acc;
+}
+
+Vec3 body_point_acceleration(const Model& model, const Data& data, const Eigen::VectorXd& qdd,
+                             int body, const Vec3& local) {
+  return body_point_acceleration(model, data, qdd.data(), body, local);
 }
 
 double kinetic_energy(const Model& model, const Data& data) {

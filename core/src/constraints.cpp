@@ -9,15 +9,14 @@ using Mat3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
 
 // Spatial accelerations of all bodies for v' = 0 and no gravity (the velocity-product part,
 // RBDA eq. 5.7 with qdd = 0), body coordinates.
-std::vector<Vec6> bias_accelerations(const Model& model, const Data& data) {
-  std::vector<Vec6> a(model.bodies.size(), Vec6::Zero());
+void bias_accelerations(const Model& model, const Data& data, std::vector<Vec6>& a) {
+  a.resize(model.bodies.size());
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
     const Body& b = model.bodies[i];
     const Vec6 ap = b.parent >= 0 ? a[b.parent] : Vec6::Zero();
     a[i] = data.X_up[i].motion_to_child(ap);
     if (b.dof >= 0) a[i] += cross_motion(data.v[i], data.vJ[i]);
   }
-  return a;
 }
 
 struct BodyMotion {
@@ -71,8 +70,8 @@ void evaluate_constraints(const Model& model, const Data& data, ConstraintTerms&
   out.A.resize(na, nv);
   out.Gdot_v.setZero(ng);
   out.Adot_v.setZero(na);
-  std::vector<Vec6> a0;
-  if (with_bias) a0 = bias_accelerations(model, data);
+  std::vector<Vec6>& a0 = out.a0;
+  if (with_bias) bias_accelerations(model, data, a0);
   out.J1.resize(3, nv);  // no-ops after the first call
   out.J2.resize(3, nv);
   out.Jw.resize(3, nv);
@@ -94,10 +93,11 @@ void evaluate_constraints(const Model& model, const Data& data, ConstraintTerms&
     out.g[k] = d.dot(dp) - c.nominal;
     point_jacobian(model, data, P1.body, p1, J1);
     point_jacobian(model, data, P2.body, p2, J2);
-    out.G.row(k) = d.transpose() * (J2 - J1);
+    J2 -= J1;  // in place: no temporary for the difference
+    out.G.row(k).noalias() = d.transpose() * J2;
     if (c.frame_body >= 0) {
       angular_jacobian(model, data, c.frame_body, Jw);
-      out.G.row(k) += d.cross(dp).transpose() * Jw;
+      out.G.row(k).noalias() += d.cross(dp).transpose() * Jw;
     }
     if (with_bias) {
       const Vec3 da = point_bias_acceleration(data, a0, P2.body, P2.position) -
@@ -123,7 +123,8 @@ void evaluate_constraints(const Model& model, const Data& data, ConstraintTerms&
     const Vec3 d = world_direction(data, c.frame_body, c.direction);
     point_jacobian(model, data, P.body, p, J1);
     angular_jacobian(model, data, P.body, Jw);
-    out.A.row(k) = d.transpose() * J1 + c.offset.cross(d).transpose() * Jw;
+    out.A.row(k).noalias() = d.transpose() * J1;
+    out.A.row(k).noalias() += c.offset.cross(d).transpose() * Jw;
     if (with_bias) {
       const BodyMotion b = body_motion(data, a0, P.body);
       double sd = d.dot(point_bias_acceleration(data, a0, P.body, P.position) +

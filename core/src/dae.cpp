@@ -14,7 +14,8 @@ namespace vsim::core {
 
 MultibodyDae::~MultibodyDae() = default;
 
-MultibodyDae::MultibodyDae(const Model& model) : model_(model), data_(model) {
+MultibodyDae::MultibodyDae(const Model& model)
+    : model_(model), data_(model), scratch_(model.nv()) {
   if (!model.finalized()) throw Error("model '" + model.name + "' is not finalized");
   q_.resize(model.nv());
   v_.resize(model.nv());
@@ -23,10 +24,19 @@ MultibodyDae::MultibodyDae(const Model& model) : model_(model), data_(model) {
 }
 
 void MultibodyDae::evaluate(const double* y, const Eigen::VectorXd& u) {
+  kinematics(y);
+  forces(y, u);
+}
+
+void MultibodyDae::kinematics(const double* y) {
   const int nv = model_.nv();
   q_ = Eigen::Map<const Eigen::VectorXd>(y, nv);
   v_ = Eigen::Map<const Eigen::VectorXd>(y + nv, nv);
   forward_kinematics(model_, data_, q_, v_);
+}
+
+void MultibodyDae::forces(const double* y, const Eigen::VectorXd& u) {
+  const int nv = model_.nv();
   for (auto& f : data_.f_ext) f.setZero();
   data_.u = u;
   const double* x = y + 2 * nv;
@@ -39,8 +49,24 @@ void MultibodyDae::evaluate(const double* y, const Eigen::VectorXd& u) {
 
 void MultibodyDae::plant_residual(const double* y, const double* yp, const Eigen::VectorXd& u,
                                   double* res) {
+  kinematics(y);
+  plant_residual_at_kinematics(y, yp, u, res);
+}
+
+void MultibodyDae::force_rows(const double* y, const double* yp, const Eigen::VectorXd& u,
+                              double* rows) {
   const int nv = model_.nv(), nx = model_.nx();
-  evaluate(y, u);
+  forces(y, u);
+  a_ = Eigen::Map<const Eigen::VectorXd>(yp + nv, nv);
+  rnea(model_, data_, a_);
+  for (int i = 0; i < nv; ++i) rows[i] = data_.tau[i];
+  for (int i = 0; i < nx; ++i) rows[nv + i] = yp[2 * nv + i] - xdot_[i];
+}
+
+void MultibodyDae::plant_residual_at_kinematics(const double* y, const double* yp,
+                                                const Eigen::VectorXd& u, double* res) {
+  const int nv = model_.nv(), nx = model_.nx();
+  forces(y, u);
   a_ = Eigen::Map<const Eigen::VectorXd>(yp + nv, nv);
   rnea(model_, data_, a_);
   for (int i = 0; i < nv; ++i) {
@@ -84,7 +110,7 @@ void MultibodyDae::plant_jacobian(const double* y, const Eigen::VectorXd& u, dou
   const double* x = y + 2 * nv;
   for (std::size_t e = 0; e < model_.elements.size(); ++e) {
     const int off = model_.state_offset(static_cast<int>(e));
-    JacobianView view{J, nv, 2 * nv + off};
+    JacobianView view{J, nv, 2 * nv + off, scratch_};
     model_.elements[e]->add_jacobian(model_, data_, x + off, u, view);
   }
   if (!model_.constrained()) return;
@@ -92,7 +118,7 @@ void MultibodyDae::plant_jacobian(const double* y, const Eigen::VectorXd& u, dou
   // d(G^T mu)/dq, d(G^T lambda + A^T lambda_A)/dq and d(G v)/dq, d(A v)/dq, which vanish with
   // the multipliers and G v, A v on the solution (the Newton matrix need not be exact).
   const int ng = model_.num_position_constraints(), na = model_.num_speed_constraints();
-  evaluate_constraint_terms(false);
+  evaluate_constraints(model_, data_, ct_, false);  // motion subspaces are current
   const int lo = model_.lambda_offset(), mo = model_.mu_offset(), ao = model_.lambda_a_offset();
   J.block(0, mo, nv, ng) = ct_.G.transpose();
   J.block(nv, lo, nv, ng) = ct_.G.transpose();

@@ -1,5 +1,6 @@
 // The closed loop of MultibodyDae and a feedback (feedback.hpp): the extended residual, its
 // Newton matrix and consistent rates with commands that may depend on accelerations.
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -49,25 +50,43 @@ void MultibodyDae::set_feedback(Feedback* fb) {
   for (int i : fb->commanded_inputs())
     if (i < 0 || i >= ni) throw Error("feedback: commanded input index out of range");
   measure_ = std::make_unique<OutputEvaluator>(model_, fb->measured_outputs());
-  const int n0 = model_.ny();
+  const int n0 = model_.ny(), nv = model_.nv(), nx = model_.nx();
+  const auto nm = static_cast<Eigen::Index>(fb->measured_outputs().size());
+  const auto nu = static_cast<Eigen::Index>(fb->commanded_inputs().size());
   ybuf_ = Eigen::VectorXd::Zero(n0);
   ypbuf_ = Eigen::VectorXd::Zero(n0);
-  m_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(fb->measured_outputs().size()));
-  uc_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(fb->commanded_inputs().size()));
+  m_ = Eigen::VectorXd::Zero(nm);
+  uc_ = Eigen::VectorXd::Zero(nu);
+  uf_ = Eigen::VectorXd::Zero(ni);
   xcdot_ = Eigen::VectorXd::Zero(fb->num_states());
+  // What the measurements can depend on: q and v always; element states only of the elements
+  // whose quantities are measured (and only those elements need evaluating to measure).
+  measured_elements_.clear();
+  for (int o : fb->measured_outputs()) {
+    const Output& out = model_.outputs[o];
+    if (out.kind == OutputKind::ElementQuantity &&
+        std::find(measured_elements_.begin(), measured_elements_.end(), out.index) ==
+            measured_elements_.end())
+      measured_elements_.push_back(out.index);
+  }
+  measure_columns_.clear();
+  for (int j = 0; j < 2 * nv; ++j) measure_columns_.push_back(j);
+  for (int e : measured_elements_)
+    for (int k = 0; k < model_.elements[e]->num_states(); ++k)
+      measure_columns_.push_back(2 * nv + model_.state_offset(e) + k);
   // A measured output that moves with a commanded input at fixed (y, y') closes an algebraic
   // loop through the plant (e.g. measuring the command itself): not supported.
   {
     Eigen::VectorXd u = Eigen::VectorXd::Zero(ni);
     std::vector<double> v0, v1;
     evaluate(ybuf_.data(), u);
-    measure_->evaluate(*this, ybuf_, ypbuf_, v0);
+    measure_->evaluate(data_, ybuf_, ypbuf_, v0);
     for (std::size_t k = 0; k < fb->commanded_inputs().size(); ++k) {
       const int i = fb->commanded_inputs()[k];
       u.setZero();
       u[i] = 1.0;
       evaluate(ybuf_.data(), u);
-      measure_->evaluate(*this, ybuf_, ypbuf_, v1);
+      measure_->evaluate(data_, ybuf_, ypbuf_, v1);
       for (std::size_t j = 0; j < v0.size(); ++j)
         if (std::fabs(v1[j] - v0[j]) > 1e-12 * std::max(1.0, std::fabs(v0[j])))
           throw Error("the controller measures output '" +
@@ -79,6 +98,23 @@ void MultibodyDae::set_feedback(Feedback* fb) {
   }
   fb_ = fb;
   nc_ = fb->num_states();
+  // Work space of the closed-loop Newton matrix, so that assembling it does not allocate.
+  jplant_.resize(n0, n0);
+  dm_.resize(nm, n0);
+  ru_.resize(nv + nx, nu);
+  d_dm_.resize(nu, n0);
+  m0_.resize(nm);
+  mp_.resize(nm);
+  uf0_.resize(ni);
+  yv_.resize(n0);
+  rows_p_.resize(nv + nx);
+  rows_m_.resize(nv + nx);
+  jyp_ = Eigen::VectorXd::Zero(size());
+  fb_lti_ = fb->linear_time_invariant();
+  if (fb_lti_) {
+    const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(nc_), z = Eigen::VectorXd::Zero(nm);
+    fb->jacobians(0.0, x0.data(), z.data(), fb_a_, fb_b_, fb_c_, fb_d_);
+  }
 }
 
 void MultibodyDae::measure(const double* y, const double* yp) {
@@ -88,23 +124,44 @@ void MultibodyDae::measure(const double* y, const double* yp) {
     ypbuf_ = Eigen::Map<const Eigen::VectorXd>(yp, n0);
   else
     ypbuf_.setZero();
-  static thread_local std::vector<double> values;
-  measure_->evaluate(*this, ybuf_, ypbuf_, values);
-  for (std::size_t k = 0; k < values.size(); ++k) m_[static_cast<Eigen::Index>(k)] = values[k];
+  measure_->evaluate(data_, ybuf_.data(), ypbuf_.data(), m_.data());
+}
+
+void MultibodyDae::measured_forces(const double* y, const Eigen::VectorXd& u) {
+  if (measured_elements_.empty()) return;
+  const int nv = model_.nv();
+  data_.u = u;
+  const double* x = y + 2 * nv;
+  for (int e : measured_elements_) {
+    const int off = model_.state_offset(e);
+    model_.elements[static_cast<std::size_t>(e)]->evaluate(
+        model_, data_, x + off, u, xdot_.data() + off,
+        data_.element_values[static_cast<std::size_t>(e)].data());
+  }
+}
+
+void MultibodyDae::feedback_commands(const double* y, const double* yp, const Eigen::VectorXd& u,
+                                     double* xcdot) {
+  // Measured outputs do not depend on the commanded inputs directly (set_feedback), so the
+  // kinematics and element values for the given u serve.
+  measured_forces(y, u);
+  measure(y, yp);
+  fb_->evaluate(t_, y + model_.ny(), m_.data(), xcdot, uc_.data());
+  uf_ = u;
+  const auto& cmd = fb_->commanded_inputs();
+  for (std::size_t k = 0; k < cmd.size(); ++k) uf_[cmd[k]] = uc_[static_cast<Eigen::Index>(k)];
 }
 
 void MultibodyDae::closed_loop_inputs(const double* y, const double* yp, const Eigen::VectorXd& u,
                                       Eigen::VectorXd& u_plant, Eigen::VectorXd* measured,
                                       double* xcdot) {
-  u_plant = u;
-  if (!fb_) return;
-  // Measured outputs do not depend on the commanded inputs directly (set_feedback), so the
-  // kinematics and element values for the given u serve.
-  evaluate(y, u);
-  measure(y, yp);
-  fb_->evaluate(t_, y + model_.ny(), m_.data(), xcdot, uc_.data());
-  const auto& cmd = fb_->commanded_inputs();
-  for (std::size_t k = 0; k < cmd.size(); ++k) u_plant[cmd[k]] = uc_[static_cast<Eigen::Index>(k)];
+  if (!fb_) {
+    u_plant = u;
+    return;
+  }
+  kinematics(y);
+  feedback_commands(y, yp, u, xcdot);
+  u_plant = uf_;
   if (measured) *measured = m_;
 }
 
@@ -114,9 +171,12 @@ void MultibodyDae::residual(const double* y, const double* yp, const Eigen::Vect
     plant_residual(y, yp, u, res);
     return;
   }
-  closed_loop_inputs(y, yp, u, uf_, nullptr, xcdot_.data());
+  // One position/velocity stage for both the measurements and the plant (MuJoCo's
+  // mj_fwdPosition / mj_fwdVelocity before mj_fwdActuation): the commands change only the forces.
+  kinematics(y);
+  feedback_commands(y, yp, u, xcdot_.data());
   const int n0 = model_.ny();
-  plant_residual(y, yp, uf_, res);
+  plant_residual_at_kinematics(y, yp, uf_, res);
   for (int i = 0; i < nc_; ++i) res[n0 + i] = yp[n0 + i] - xcdot_[i];
 }
 
@@ -125,7 +185,7 @@ void MultibodyDae::jacobian(const double* y, const Eigen::VectorXd& u, double cj
     plant_jacobian(y, u, cj, J);
     return;
   }
-  jyp_ = Eigen::VectorXd::Zero(size());
+  jyp_.setZero();
   jacobian(y, jyp_.data(), u, cj, J);
 }
 
@@ -135,66 +195,70 @@ void MultibodyDae::jacobian(const double* y, const double* yp, const Eigen::Vect
     plant_jacobian(y, u, cj, Jp);
     return;
   }
-  const int n0 = model_.ny(), n = size(), nv = model_.nv();
-  const int nm = static_cast<int>(m_.size()), nu = static_cast<int>(uc_.size());
+  const int n0 = model_.ny(), n = size(), nv = model_.nv(), nx = model_.nx();
+  const int nu = static_cast<int>(uc_.size());
   Eigen::Map<Eigen::MatrixXd> J(Jp, n, n);
   J.setZero();
-  closed_loop_inputs(y, yp, u, uf_);
-  const Eigen::VectorXd m0 = m_, uf0 = uf_;
-  jplant_.resize(n0, n0);
-  plant_jacobian(y, uf0, cj, jplant_.data());
+  kinematics(y);
+  feedback_commands(y, yp, u, nullptr);
+  m0_ = m_;
+  uf0_ = uf_;
+  plant_jacobian(y, uf0_, cj, jplant_.data());
   J.topLeftCorner(n0, n0) = jplant_;
 
-  // dm/dy (positions, speeds, element states; the multipliers do not enter outputs) and
-  // dm/dy' (only the accelerations v' enter), by central differences of the measurement map.
-  Eigen::MatrixXd dm = Eigen::MatrixXd::Zero(nm, n0);
-  Eigen::VectorXd yv = Eigen::Map<const Eigen::VectorXd>(y, n0);
-  Eigen::VectorXd ypv = Eigen::Map<const Eigen::VectorXd>(yp, n0);
-  for (int j = 0; j < model_.lambda_offset(); ++j) {
-    const double h = 1e-7 * std::max(1.0, std::fabs(yv[j])), y0 = yv[j];
-    yv[j] = y0 + h;
-    evaluate(yv.data(), uf0);
-    measure(yv.data(), ypv.data());
-    const Eigen::VectorXd mp = m_;
-    yv[j] = y0 - h;
-    evaluate(yv.data(), uf0);
-    measure(yv.data(), ypv.data());
-    yv[j] = y0;
-    dm.col(j) = (mp - m_) / (2 * h);
+  // dm/dy and dm/dy' by central differences of the measurement map, over the columns it can
+  // depend on (q, v and the measured elements' states; the multipliers never enter outputs).
+  dm_.setZero();
+  yv_ = Eigen::Map<const Eigen::VectorXd>(y, n0);
+  for (int j : measure_columns_) {
+    const double h = 1e-7 * std::max(1.0, std::fabs(yv_[j])), y0 = yv_[j];
+    yv_[j] = y0 + h;
+    kinematics(yv_.data());
+    measured_forces(yv_.data(), uf0_);
+    measure(yv_.data(), yp);
+    mp_ = m_;
+    yv_[j] = y0 - h;
+    kinematics(yv_.data());
+    measured_forces(yv_.data(), uf0_);
+    measure(yv_.data(), yp);
+    yv_[j] = y0;
+    dm_.col(j) = (mp_ - m_) / (2 * h);
   }
-  evaluate(yv.data(), uf0);
+  kinematics(y);
+  measured_forces(y, uf0_);
   for (int j = nv; j < 2 * nv; ++j) {
-    const double a0 = ypv[j];
-    ypv[j] = a0 + 1.0;  // the outputs are affine in v'
-    measure(yv.data(), ypv.data());
-    const Eigen::VectorXd mp = m_;
-    ypv[j] = a0;
-    measure(yv.data(), ypv.data());
-    dm.col(j) += cj * (mp - m_);
+    ypbuf_ = Eigen::Map<const Eigen::VectorXd>(yp, n0);
+    ypbuf_[j] += 1.0;  // the outputs are affine in v'
+    measure_->evaluate(data_, y, ypbuf_.data(), mp_.data());
+    ypbuf_[j] -= 1.0;
+    measure_->evaluate(data_, y, ypbuf_.data(), m_.data());
+    dm_.col(j) += cj * (mp_ - m_);
   }
 
-  // dF_plant/du_c by central differences of the plant residual.
-  Eigen::MatrixXd Ru(n0, nu);
-  Eigen::VectorXd rp(n0), rm(n0);
+  // dF/du_c: the commands enter only the force rows [ID - Q; x' - f], by central differences
+  // of the force stage at the current kinematics.
   const auto& cmd = fb_->commanded_inputs();
   for (int k = 0; k < nu; ++k) {
-    Eigen::VectorXd up = uf0;
-    const double h = 1e-6 * std::max(1.0, std::fabs(up[cmd[k]]));
-    up[cmd[k]] += h;
-    plant_residual(y, yp, up, rp.data());
-    up[cmd[k]] -= 2 * h;
-    plant_residual(y, yp, up, rm.data());
-    Ru.col(k) = (rp - rm) / (2 * h);
+    const int i = cmd[static_cast<std::size_t>(k)];
+    const double h = 1e-6 * std::max(1.0, std::fabs(uf0_[i]));
+    uf_ = uf0_;
+    uf_[i] += h;
+    force_rows(y, yp, uf_, rows_p_.data());
+    uf_[i] -= 2 * h;
+    force_rows(y, yp, uf_, rows_m_.data());
+    ru_.col(k) = (rows_p_ - rows_m_) / (2 * h);
   }
 
-  Eigen::MatrixXd A, B, C, D;
-  fb_->jacobians(t_, y + n0, m0.data(), A, B, C, D);
-  J.topLeftCorner(n0, n0) += Ru * (D * dm);
-  J.topRightCorner(n0, nc_) = Ru * C;
-  J.bottomLeftCorner(nc_, n0) = -B * dm;
-  J.bottomRightCorner(nc_, nc_) = cj * Eigen::MatrixXd::Identity(nc_, nc_) - A;
+  if (!fb_lti_) fb_->jacobians(t_, y + n0, m0_.data(), fb_a_, fb_b_, fb_c_, fb_d_);
+  d_dm_.noalias() = fb_d_ * dm_;
+  J.block(nv, 0, nv + nx, n0).noalias() += ru_ * d_dm_;
+  J.block(nv, n0, nv + nx, nc_).noalias() = ru_ * fb_c_;
+  J.bottomLeftCorner(nc_, n0).noalias() = -fb_b_ * dm_;
+  J.bottomRightCorner(nc_, nc_) = -fb_a_;
+  J.bottomRightCorner(nc_, nc_).diagonal().array() += cj;
   // Leave data() evaluated at y for the plant's inputs, as residual() does.
-  evaluate(y, uf0);
+  uf_ = uf0_;
+  forces(y, uf0_);
 }
 
 void MultibodyDae::consistent_rates(const double* y, const Eigen::VectorXd& u, double* yp) {

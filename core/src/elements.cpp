@@ -7,7 +7,6 @@
 namespace vsim::core {
 namespace {
 
-using Mat3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
 
 void check_point(const Model& m, int p, const std::string& elem) {
   if (p < 0 || p >= static_cast<int>(m.points.size()))
@@ -126,17 +125,22 @@ void Strut::add_jacobian(const Model& model, const Data& data, const double* x,
   const Point& P1 = model.points[p_.point1];
   const Point& P2 = model.points[p_.point2];
   const auto [r1, r2, len, n] = geometry(model, data);
-  Mat3X J1(3, nv), J2(3, nv);
+  auto& J1 = jac.scratch.J1;
+  auto& G = jac.scratch.J2;
+  auto& TG = jac.scratch.J3;
+  auto& g = jac.scratch.r1;
   point_jacobian(model, data, P1.body, r1, J1);
-  point_jacobian(model, data, P2.body, r2, J2);
-  const Mat3X G = J2 - J1;
-  const Eigen::RowVectorXd g = n.transpose() * G;
+  point_jacobian(model, data, P2.body, r2, G);
+  G -= J1;  // G = J2 - J1
+  g.noalias() = n.transpose() * G;
   const double e = p_.actuator_input >= 0 ? x[0] : 0.0;
   const double f = p_.preload - p_.stiffness * (len - free_length_ - e);
   const Mat3 T = (f / len) * (Mat3::Identity() - n * n.transpose());
   auto Jqq = jac.J.block(nv, 0, nv, nv);
   auto Jqv = jac.J.block(nv, nv, nv, nv);
-  Jqq.noalias() += p_.stiffness * g.transpose() * g - G.transpose() * T * G;
+  TG.noalias() = T * G;
+  Jqq.noalias() += p_.stiffness * g.transpose() * g;
+  Jqq.noalias() -= G.transpose() * TG;
   Jqv.noalias() += p_.damping * g.transpose() * g;
   if (p_.actuator_input >= 0) {
     const int xo = jac.x_offset;
@@ -198,9 +202,10 @@ void PointSpring::add_jacobian(const Model& model, const Data& data, const doubl
     const double road = p_.road_input >= 0 ? u[p_.road_input] : 0.0;
     if (p_.preload + p_.stiffness * (road - p_.direction.dot(r - nominal_)) <= 0.0) return;
   }
-  Mat3X Jp(3, nv);
+  auto& Jp = jac.scratch.J1;
+  auto& g = jac.scratch.r1;
   point_jacobian(model, data, P.body, r, Jp);
-  const Eigen::RowVectorXd g = p_.direction.transpose() * Jp;
+  g.noalias() = p_.direction.transpose() * Jp;
   jac.J.block(nv, 0, nv, nv).noalias() += p_.stiffness * g.transpose() * g;
   jac.J.block(nv, nv, nv, nv).noalias() += p_.damping * g.transpose() * g;
 }

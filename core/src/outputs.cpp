@@ -1,6 +1,7 @@
 #include "vsim/core/outputs.hpp"
 
 #include "vsim/core/algorithms.hpp"
+#include "vsim/core/dae.hpp"
 
 namespace vsim::core {
 
@@ -13,19 +14,17 @@ OutputEvaluator::OutputEvaluator(const Model& model, std::vector<int> selection)
     nominal_points_.push_back(nominal_point_position(model, static_cast<int>(p)));
 }
 
-void OutputEvaluator::evaluate(MultibodyDae& dae, const Eigen::VectorXd& y,
-                               const Eigen::VectorXd& yp, std::vector<double>& values) const {
+void OutputEvaluator::evaluate(const Data& data, const double* y, const double* yp,
+                               double* values) const {
   const int nv = model_.nv();
-  const Data& data = dae.data();
-  values.resize(selection_.size());
-  Eigen::VectorXd qdd;
+  const double* qdd = yp + nv;
   for (std::size_t k = 0; k < selection_.size(); ++k) {
     const Output& o = model_.outputs[selection_[k]];
     double v = 0.0;
     switch (o.kind) {
       case OutputKind::JointPosition: v = y[o.index]; break;
       case OutputKind::JointVelocity: v = y[nv + o.index]; break;
-      case OutputKind::JointAcceleration: v = yp[nv + o.index]; break;
+      case OutputKind::JointAcceleration: v = qdd[o.index]; break;
       case OutputKind::JointSum:
         for (int d : o.indices) v += y[d];
         break;
@@ -39,7 +38,6 @@ void OutputEvaluator::evaluate(MultibodyDae& dae, const Eigen::VectorXd& y,
       }
       case OutputKind::PointAcceleration: {
         const Point& p = model_.points[o.index];
-        if (qdd.size() == 0) qdd = yp.segment(nv, nv);
         v = o.direction.dot(body_point_acceleration(model_, data, qdd, p.body, p.position));
         break;
       }
@@ -48,6 +46,17 @@ void OutputEvaluator::evaluate(MultibodyDae& dae, const Eigen::VectorXd& y,
     }
     values[k] = o.gain * v;
   }
+}
+
+void OutputEvaluator::evaluate(const Data& data, const Eigen::VectorXd& y,
+                               const Eigen::VectorXd& yp, std::vector<double>& values) const {
+  values.resize(selection_.size());
+  evaluate(data, y.data(), yp.data(), values.data());
+}
+
+void OutputEvaluator::evaluate(MultibodyDae& dae, const Eigen::VectorXd& y,
+                               const Eigen::VectorXd& yp, std::vector<double>& values) const {
+  evaluate(dae.data(), y, yp, values);
 }
 
 }  // namespace vsim::core

@@ -12,6 +12,8 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "eigen_linear_solver.hpp"
+
 namespace vsim::core {
 
 struct Simulator::Ida {
@@ -164,8 +166,12 @@ void Simulator::initialize(double t0, const Eigen::VectorXd& y0, const std::vect
   check(IDASStolerances(mem, options_.rtol, options_.atol), "IDASStolerances");
   check(IDASetUserData(mem, this), "IDASetUserData");
   const auto n = static_cast<sunindextype>(y_.size());
+  if (ida_->A) SUNMatDestroy(ida_->A);
   ida_->A = SUNDenseMatrix(n, n, ida_->ctx);
-  ida_->LS = SUNLinSol_Dense(ida_->y, ida_->A, ida_->ctx);
+  if (ida_->LS) SUNLinSolFree(ida_->LS);
+  ida_->LS = options_.linear_solver == LinearSolver::SundialsDense
+                 ? SUNLinSol_Dense(ida_->y, ida_->A, ida_->ctx)
+                 : detail::make_eigen_dense_solver(static_cast<long>(n), ida_->ctx);
   if (!ida_->A || !ida_->LS) throw Error("IDA: out of memory for the dense linear solver");
   check(IDASetLinearSolver(mem, ida_->LS, ida_->A), "IDASetLinearSolver");
   if (options_.analytic_jacobian) check(IDASetJacFn(mem, jacobian_fn), "IDASetJacFn");
@@ -225,6 +231,7 @@ void Simulator::advance_to(double t_out) {
       ++reinits_;
     } else {
       t_ = target;
+      yp_ = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(ida_->yp), yp_.size());
     }
   }
   t_ = std::max(t_, t_out);
@@ -241,6 +248,14 @@ const Eigen::VectorXd& Simulator::rates() {
 const Eigen::VectorXd& Simulator::plant_inputs() {
   const Eigen::VectorXd& yp = rates();
   dae_.closed_loop_inputs(y_.data(), yp.data(), u_, u_plant_);
+  return u_plant_;
+}
+
+const Eigen::VectorXd& Simulator::sample_plant_inputs() {
+  schedule_.values(t_, u_);
+  dae_.set_time(t_);
+  dae_.closed_loop_inputs(y_.data(), yp_.data(), u_, u_plant_);
+  dae_.evaluate(y_.data(), u_plant_);
   return u_plant_;
 }
 

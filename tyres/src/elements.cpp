@@ -107,9 +107,10 @@ void VerticalContact::add_jacobian(const Model& model, const Data& data, const d
   const double road = c.road_input >= 0 ? u[c.road_input] : 0.0;
   const auto [kz, cz] = p_.law.slopes(road - s, -s_rate);
   if (kz == 0.0 && cz == 0.0) return;
-  Mat3X J(3, nv);
+  auto& J = jac.scratch.J1;
+  auto& g = jac.scratch.r1;
   core::point_jacobian(model, data, P.body, r, J);
-  const Eigen::RowVectorXd g = c.up.transpose() * J;
+  g.noalias() = c.up.transpose() * J;
   jac.J.block(nv, 0, nv, nv).noalias() += kz * g.transpose() * g;
   jac.J.block(nv, nv, nv, nv).noalias() += cz * g.transpose() * g;
 }
@@ -247,12 +248,17 @@ void SlipRelaxationTyre::add_jacobian(const Model& model, const Data& data, cons
   const double d = road - k.s;
   const double Fz = p_.law.force(d, -k.s_rate);
   const auto [kz, cz] = p_.law.slopes(d, -k.s_rate);
-  Mat3X Jc(3, nv), Jr(3, nv);
+  auto& Jc = jac.scratch.J1;
+  auto& Jr = jac.scratch.J2;
+  auto& a = jac.scratch.r1;
+  auto& bx = jac.scratch.r2;
+  auto& g = jac.scratch.r3;
+  auto& row = jac.scratch.r4;
   core::point_jacobian(model, data, b, k.contact, Jc);
   core::point_jacobian(model, data, b, k.centre, Jr);
-  const Eigen::RowVectorXd a = k.heading.transpose() * Jc;
-  const Eigen::RowVectorXd bx = k.heading.transpose() * Jr;
-  const Eigen::RowVectorXd g = c.up.transpose() * Jr;
+  a.noalias() = k.heading.transpose() * Jc;
+  bx.noalias() = k.heading.transpose() * Jr;
+  g.noalias() = c.up.transpose() * Jr;
   const double kappa = x[0];
   const double w = low_speed_weight(k.vx);
   const double kappa_eff = kappa + w * k.slip_speed / p_.low_speed;
@@ -268,20 +274,22 @@ void SlipRelaxationTyre::add_jacobian(const Model& model, const Data& data, cons
   auto Jqq = jac.J.block(nv, 0, nv, nv);
   auto Jqv = jac.J.block(nv, nv, nv, nv);
   // Fx = F(kappa + w (-a v)/v_low, Fz(q, v)):  dFx/dv = -C1 w/v_low a - C2 cz g, dFx/dq = -C2 kz g.
-  Jqv.noalias() += a.transpose() * (C1 * w / p_.low_speed * a + C2 * cz * g);
+  row = C1 * w / p_.low_speed * a + C2 * cz * g;
+  Jqv.noalias() += a.transpose() * row;
   Jqv.noalias() += cz * g.transpose() * g;
-  Jqq.noalias() += a.transpose() * (C2 * kz * g);
+  Jqq.noalias() += (C2 * kz) * a.transpose() * g;
   Jqq.noalias() += kz * g.transpose() * g;
   jac.J.block(nv, xo, nv, 1) -= C1 * a.transpose();
   // State row: kappa' = (-a v - |vx| kappa) / sigma.
   const double sg = sigma(Fz);
   const double sgn = k.vx > 0 ? 1.0 : (k.vx < 0 ? -1.0 : 0.0);
-  jac.J.block(xo, nv, 1, nv) += (a + sgn * kappa * bx) / sg;
+  jac.J.block(xo, nv, 1, nv) += (a + sgn * kappa * bx) / sg;  // (lazy: no temporary)
   jac.J(xo, xo) += std::fabs(k.vx) / sg;
   if (!p_.lateral) return;
   // Lateral: Fy = F(alpha + w V_sy/v_low), V_sy = ay v; state alpha' = (ay v - |vx| alpha)/sigma_y.
   const double alpha = x[1];
-  const Eigen::RowVectorXd ay = k.lateral.transpose() * Jc;
+  auto& ay = jac.scratch.r4;  // row is free again
+  ay.noalias() = k.lateral.transpose() * Jc;
   const double alpha_eff = alpha + w * k.lateral_speed / p_.low_speed;
   double Cy = 0.0;
   if (Fz > 0) {
@@ -289,7 +297,7 @@ void SlipRelaxationTyre::add_jacobian(const Model& model, const Data& data, cons
     auto fy = [&](double al) { return p_.model->forces({Fz, kappa_eff, al, 0.0, k.vx}).fy; };
     Cy = (fy(alpha_eff + e) - fy(alpha_eff - e)) / (2 * e);
   }
-  Jqv.noalias() -= ay.transpose() * (Cy * w / p_.low_speed * ay);
+  Jqv.noalias() -= (Cy * w / p_.low_speed) * ay.transpose() * ay;
   jac.J.block(nv, xo + 1, nv, 1) -= Cy * ay.transpose();
   const double sy = sigma_y(Fz);
   jac.J.block(xo + 1, nv, 1, nv) -= (ay - sgn * alpha * bx) / sy;
@@ -406,7 +414,8 @@ void WheelTorque::add_jacobian(const Model& model, const Data& data, const doubl
   if (p_.brake_input < 0) return;
   const Parts pt = parts(data, u);
   const int nv = jac.nv, xo = jac.x_offset;
-  Eigen::RowVectorXd w = Eigen::RowVectorXd::Zero(nv);
+  auto& w = jac.scratch.r1;
+  w.setZero();
   add_angular_row(model, data, p_.wheel_body, pt.axis_world, 1.0, w);
   add_angular_row(model, data, p_.reaction_body, pt.axis_world, -(1 - p_.outboard), w);
   if (p_.outboard > 0)

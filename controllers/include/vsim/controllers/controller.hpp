@@ -124,6 +124,9 @@ class LoopController final : public core::Feedback {
   void initial_states(double t0, const double* m0, double* x0) const override;
   double sample_period() const override { return controller_->sample_period(); }
   void sample(double t, const double* x, const double* m) override { controller_->sample(t, x, m); }
+  bool linear_time_invariant() const override {
+    return controller_->linear() != nullptr && controller_->sample_period() == 0.0;
+  }
   const ControllerSpec& spec() const { return spec_; }
 
  private:

@@ -42,6 +42,9 @@ void point_jacobian(const Model& model, const Data& data, int body, const Vec3& 
 /// Needs forward_kinematics().
 Vec3 body_point_acceleration(const Model& model, const Data& data, const Eigen::VectorXd& qdd,
                              int body, const Vec3& local);
+/// As above with qdd given as nv contiguous values (no copy; allocation-free).
+Vec3 body_point_acceleration(const Model& model, const Data& data, const double* qdd, int body,
+                             const Vec3& local);
 
 /// Kinetic energy 1/2 v^T M v, summed over bodies. Needs forward_kinematics().
 double kinetic_energy(const Model& model, const Data& data);

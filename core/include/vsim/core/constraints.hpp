@@ -25,6 +25,7 @@ struct ConstraintTerms {
 
   // Scratch of evaluate_constraints(), kept here so that the residual does not allocate.
   Eigen::Matrix<double, 3, Eigen::Dynamic> J1, J2, Jw;
+  std::vector<Vec6> a0;  ///< bias accelerations of the bodies (with_bias)
 };
 
 /// Evaluates all constraints. Needs forward_kinematics() and update_motion_subspaces() on data.

@@ -27,6 +27,7 @@
 #include "vsim/core/constraints.hpp"
 
 #include "vsim/core/data.hpp"
+#include "vsim/core/element.hpp"
 #include "vsim/core/feedback.hpp"
 #include "vsim/core/model.hpp"
 
@@ -124,7 +125,13 @@ class MultibodyDae {
   bool is_algebraic(int i) const { return i >= model_.lambda_offset(); }
 
   /// Evaluates kinematics and elements at y (no dynamics). data().element_values current after.
+  /// The two stages: kinematics(y), then forces(y, u).
   void evaluate(const double* y, const Eigen::VectorXd& u);
+  /// Position and velocity stage: forward kinematics at (q, v) of y into data().
+  void kinematics(const double* y);
+  /// Force stage for inputs u with the kinematics of y current: every element's forces,
+  /// quantities and state rates.
+  void forces(const double* y, const Eigen::VectorXd& u);
 
   /// Total mechanical energy: kinetic + gravity + element potential.
   double energy(const double* y, const Eigen::VectorXd& u);
@@ -135,6 +142,7 @@ class MultibodyDae {
   Eigen::VectorXd q_, v_, a_, xdot_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
   ConstraintTerms ct_;
+  JacobianScratch scratch_;
   Eigen::MatrixXd kkt_;
   Eigen::VectorXd kkt_rhs_, kkt_sol_;
 
@@ -144,8 +152,27 @@ class MultibodyDae {
   std::unique_ptr<OutputEvaluator> measure_;
   Eigen::VectorXd ybuf_, ypbuf_, m_, uc_, uf_, xcdot_, jyp_;
   Eigen::MatrixXd jplant_;
+  // The feedback's Newton-matrix terms (feedback.hpp), sized once in set_feedback().
+  std::vector<int> measured_elements_;  ///< elements whose quantities are measured
+  std::vector<int> measure_columns_;    ///< columns of y the measurements can depend on
+  bool fb_lti_ = false;                 ///< fb_a_ .. fb_d_ are constant, taken once
+  Eigen::MatrixXd fb_a_, fb_b_, fb_c_, fb_d_, dm_, ru_, d_dm_;
+  Eigen::VectorXd m0_, uf0_, yv_, mp_, rows_p_, rows_m_;
+
+  /// The elements' pass of closed_loop_inputs(): only the measured elements (the kinematics
+  /// of y current).
+  void measured_forces(const double* y, const Eigen::VectorXd& u);
+  /// Commands and feedback state rates at (y, y') into uf_ and xcdot_ (kinematics of y current).
+  void feedback_commands(const double* y, const double* yp, const Eigen::VectorXd& u,
+                         double* xcdot);
+  /// The rows of F that the inputs can change, [ID - Q (nv); x' - f (nx)], into rows (size
+  /// nv + nx), with the kinematics of y current.
+  void force_rows(const double* y, const double* yp, const Eigen::VectorXd& u, double* rows);
 
   void plant_residual(const double* y, const double* yp, const Eigen::VectorXd& u, double* res);
+  /// plant_residual() with the kinematics of y already current.
+  void plant_residual_at_kinematics(const double* y, const double* yp, const Eigen::VectorXd& u,
+                                    double* res);
   void plant_jacobian(const double* y, const Eigen::VectorXd& u, double cj, double* J);
   void plant_consistent_rates(const double* y, const Eigen::VectorXd& u, double* yp);
   /// Measurements at (y, y') with data_ evaluated at y; into m_.

@@ -18,10 +18,20 @@ namespace vsim::core {
 /// [q' - v (nv rows); ID(q, v, v') - Q (nv rows); x' - f(x) (nx rows)], the columns
 /// [q, v, x]. Elements add -dQ/d(q, v, x) to the dynamics rows and -df/d(q, v, x) to their
 /// own state rows; the framework adds the mass matrix and the cj-terms.
+/// Work matrices for add_jacobian, sized nv once by the DAE, so that the Newton matrix is
+/// assembled without heap allocation: point Jacobians (3 x nv) and rows (1 x nv).
+struct JacobianScratch {
+  explicit JacobianScratch(int nv = 0)
+      : J1(3, nv), J2(3, nv), J3(3, nv), r1(nv), r2(nv), r3(nv), r4(nv) {}
+  Eigen::Matrix<double, 3, Eigen::Dynamic> J1, J2, J3;
+  Eigen::RowVectorXd r1, r2, r3, r4;
+};
+
 struct JacobianView {
   Eigen::Ref<Eigen::MatrixXd> J;
   int nv;
   int x_offset;  ///< column/row of this element's first state in the DAE (2 nv + state_offset)
+  JacobianScratch& scratch;  ///< shared by all elements of one assembly; contents undefined
 };
 
 /// World spatial force (moment about the world origin; force) of a force F applied at the

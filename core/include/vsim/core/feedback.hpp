@@ -41,6 +41,10 @@ class Feedback {
   virtual void jacobians(double t, const double* x, const double* m, Eigen::MatrixXd& A,
                          Eigen::MatrixXd& B, Eigen::MatrixXd& C, Eigen::MatrixXd& D) const;
 
+  /// True when f and g are linear and time-invariant (constant jacobians()): the DAE then
+  /// takes the matrices once instead of at every Newton matrix.
+  virtual bool linear_time_invariant() const { return false; }
+
   /// Initial controller states for the measurements m0 at t0 (default: zero).
   virtual void initial_states(double t0, const double* m0, double* x0) const;
 

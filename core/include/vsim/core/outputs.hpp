@@ -1,21 +1,31 @@
-// Evaluation of a model's named outputs (sensors) from the DAE state y and its exact rates y'.
+// Evaluation of a model's named outputs (sensors) from the DAE state y and its rates y'.
 #pragma once
 
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "vsim/core/dae.hpp"
+#include "vsim/core/data.hpp"
+#include "vsim/core/model.hpp"
 
 namespace vsim::core {
+
+class MultibodyDae;
 
 class OutputEvaluator {
  public:
   /// `selection`: output indices to evaluate, in order.
   OutputEvaluator(const Model& model, std::vector<int> selection);
 
-  /// Values of the selected outputs. `dae` must have been evaluated at y (consistent_rates()
-  /// or evaluate()); yp must be the exact rates at y.
+  /// Values of the selected outputs into values[0 .. selection().size()). `data` must hold the
+  /// kinematics and element values at y (MultibodyDae::evaluate or consistent_rates); yp are
+  /// the rates at y (only v' enters, for accelerations). Allocation-free.
+  void evaluate(const Data& data, const double* y, const double* yp, double* values) const;
+
+  /// As above, resizing `values` to the selection.
+  void evaluate(const Data& data, const Eigen::VectorXd& y, const Eigen::VectorXd& yp,
+                std::vector<double>& values) const;
+  /// As above with the data of `dae` (evaluated at y).
   void evaluate(MultibodyDae& dae, const Eigen::VectorXd& y, const Eigen::VectorXd& yp,
                 std::vector<double>& values) const;
 

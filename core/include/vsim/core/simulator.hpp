@@ -17,6 +17,10 @@
 
 namespace vsim::core {
 
+/// How the Newton systems are solved: Eigen's blocked partial-pivoting LU on the dense matrix
+/// (the default), or SUNDIALS' own dense LU (SUNLinSol_Dense), kept for comparison.
+enum class LinearSolver { EigenDense, SundialsDense };
+
 struct SolverOptions {
   double rtol = 1e-6;
   double atol = 1e-8;
@@ -25,6 +29,7 @@ struct SolverOptions {
   int max_order = 5;
   long max_steps = 1000000;   ///< per call of advance_to
   bool analytic_jacobian = true;  ///< false: IDA's difference-quotient Jacobian
+  LinearSolver linear_solver = LinearSolver::EigenDense;
 };
 
 struct SolverStats {
@@ -56,6 +61,13 @@ class Simulator {
   const Eigen::VectorXd& y() const { return y_; }
   /// Exact y' at the current (t, y) from the equations of motion (not IDA's interpolant).
   const Eigen::VectorXd& rates();
+  /// y' at the current time without re-solving: IDA's interpolant at an output time (accurate
+  /// to the integration tolerance), the consistent rates at the start and after a breakpoint.
+  const Eigen::VectorXd& yp() const { return yp_; }
+  /// The inputs the plant sees at the current time with the rates yp() (for acceleration
+  /// measurements), and dae().data() left evaluated at (y, those inputs) for an
+  /// OutputEvaluator: O(n), no factorisation. What an output row needs.
+  const Eigen::VectorXd& sample_plant_inputs();
   /// Input values at the current time (the schedule's; see plant_inputs() for the commanded).
   const Eigen::VectorXd& inputs() const { return u_; }
   /// The inputs the plant sees at the current time: the schedule's, with the feedback's
