@@ -128,6 +128,35 @@ void MultibodyDae::plant_jacobian(const double* y, const Eigen::VectorXd& u, dou
   J.block(ao, nv, na, nv) = ct_.A;
 }
 
+void MultibodyDae::difference_columns(const double* y, const double* yp,
+                                      const Eigen::VectorXd& u, double cj, double* Jp) {
+  const int n = size(), nv = model_.nv();
+  Eigen::Map<Eigen::MatrixXd> J(Jp, n, n);
+  if (fd_y_.size() != n) {
+    fd_y_.resize(n);
+    fd_r0_.resize(n);
+    fd_r1_.resize(n);
+  }
+  fd_y_ = Eigen::Map<const Eigen::VectorXd>(y, n);
+  residual(fd_y_.data(), yp, u, fd_r0_.data());
+  // sqrt(eps) relative steps: truncation and rounding errors both near 1e-8 relative, far below
+  // what Newton's convergence needs (Dennis & Schnabel 1996, sec. 5.4).
+  const double rel = 1.4901161193847656e-08;
+  for (int j = 0; j < 2 * nv; ++j) {
+    const double y0 = fd_y_[j];
+    const double h = rel * std::max(1.0, std::fabs(y0));
+    fd_y_[j] = y0 + h;
+    const double hh = fd_y_[j] - y0;  // the step as represented
+    residual(fd_y_.data(), yp, u, fd_r1_.data());
+    fd_y_[j] = y0;
+    J.col(j) = (fd_r1_ - fd_r0_) / hh;
+  }
+  for (int j = 0; j < nv; ++j) J(j, j) += cj;
+  J.block(nv, nv, nv, nv) += cj * data_.M;
+  // Leave data_ at y, as residual() does.
+  residual(fd_y_.data(), yp, u, fd_r1_.data());
+}
+
 void MultibodyDae::plant_consistent_rates(const double* y, const Eigen::VectorXd& u,
                                           double* yp) {
   const int nv = model_.nv(), nx = model_.nx();

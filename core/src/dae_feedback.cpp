@@ -181,18 +181,17 @@ void MultibodyDae::residual(const double* y, const double* yp, const Eigen::Vect
 }
 
 void MultibodyDae::jacobian(const double* y, const Eigen::VectorXd& u, double cj, double* J) {
-  if (!fb_) {
-    plant_jacobian(y, u, cj, J);
-    return;
-  }
+  if (jyp_.size() != size()) jyp_ = Eigen::VectorXd::Zero(size());
   jyp_.setZero();
   jacobian(y, jyp_.data(), u, cj, J);
 }
 
 void MultibodyDae::jacobian(const double* y, const double* yp, const Eigen::VectorXd& u, double cj,
                             double* Jp) {
+  const bool by_difference = newton_ == NewtonMatrix::Difference;
   if (!fb_) {
     plant_jacobian(y, u, cj, Jp);
+    if (by_difference) difference_columns(y, yp, u, cj, Jp);
     return;
   }
   const int n0 = model_.ny(), n = size(), nv = model_.nv(), nx = model_.nx();
@@ -205,12 +204,19 @@ void MultibodyDae::jacobian(const double* y, const double* yp, const Eigen::Vect
   uf0_ = uf_;
   plant_jacobian(y, uf0_, cj, jplant_.data());
   J.topLeftCorner(n0, n0) = jplant_;
+  // Difference mode: the q and v columns of the whole closed loop at once (plant, measurements,
+  // commands and controller rows); what follows then adds only the other columns' couplings.
+  if (by_difference) {
+    difference_columns(y, yp, u, cj, Jp);
+    kinematics(y);
+  }
 
   // dm/dy and dm/dy' by central differences of the measurement map, over the columns it can
   // depend on (q, v and the measured elements' states; the multipliers never enter outputs).
   dm_.setZero();
   yv_ = Eigen::Map<const Eigen::VectorXd>(y, n0);
   for (int j : measure_columns_) {
+    if (by_difference && j < 2 * nv) continue;  // in the differenced columns already
     const double h = 1e-7 * std::max(1.0, std::fabs(yv_[j])), y0 = yv_[j];
     yv_[j] = y0 + h;
     kinematics(yv_.data());
@@ -253,7 +259,7 @@ void MultibodyDae::jacobian(const double* y, const double* yp, const Eigen::Vect
   d_dm_.noalias() = fb_d_ * dm_;
   J.block(nv, 0, nv + nx, n0).noalias() += ru_ * d_dm_;
   J.block(nv, n0, nv + nx, nc_).noalias() = ru_ * fb_c_;
-  J.bottomLeftCorner(nc_, n0).noalias() = -fb_b_ * dm_;
+  J.bottomLeftCorner(nc_, n0).noalias() -= fb_b_ * dm_;
   J.bottomRightCorner(nc_, nc_) = -fb_a_;
   J.bottomRightCorner(nc_, nc_).diagonal().array() += cj;
   // Leave data() evaluated at y for the plant's inputs, as residual() does.

@@ -58,6 +58,7 @@ Simulator::Simulator(const Model& model, InputSchedule inputs, SolverOptions opt
                      Feedback* feedback)
     : dae_(model), schedule_(std::move(inputs)), options_(options), ida_(std::make_unique<Ida>()) {
   dae_.set_feedback(feedback);
+  dae_.set_newton_matrix(options_.newton_matrix);
   if (schedule_.size() != model.inputs.size())
     throw Error("input schedule has " + std::to_string(schedule_.size()) + " signals, model has " +
                 std::to_string(model.inputs.size()) + " inputs");

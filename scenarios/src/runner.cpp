@@ -364,8 +364,15 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   }
   j["signals"] = sig;
   const auto& s = result.stats;
+  const bool eigen_lu = sc.solver.linear_solver == core::LinearSolver::EigenDense;
   j["solver"] = {{"integrator", "SUNDIALS IDA (BDF), dense direct linear solver"},
+                 {"formulation", model.constrained() ? "GGL stabilised index 2" : "ODE (no constraints)"},
+                 {"linear_solver", eigen_lu ? "eigen" : "sundials"},
                  {"jacobian", sc.solver.analytic_jacobian ? "analytic" : "finite_difference"},
+                 {"newton_matrix", !sc.solver.analytic_jacobian ? "ida_difference_quotients"
+                                   : sc.solver.newton_matrix == core::NewtonMatrix::Difference
+                                       ? "difference"
+                                       : "analytic"},
                  {"rtol", sc.solver.rtol},
                  {"atol", sc.solver.atol},
                  {"steps", s.steps},

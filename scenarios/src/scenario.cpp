@@ -311,7 +311,8 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
     }
   }
   if (auto so = root["solver"]) {
-    r.mapping(so, "solver", {"rtol", "atol", "max_step", "initial_step", "max_order", "jacobian"});
+    r.mapping(so, "solver", {"rtol", "atol", "max_step", "initial_step", "max_order", "jacobian",
+                             "newton_matrix", "linear_solver"});
     if (so["rtol"]) s.solver.rtol = r.positive(so["rtol"], "solver.rtol");
     if (so["atol"]) s.solver.atol = r.positive(so["atol"], "solver.atol");
     if (so["max_step"]) s.solver.max_step = r.positive(so["max_step"], "solver.max_step");
@@ -328,6 +329,20 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
       if (j != "analytic" && j != "finite_difference")
         r.expected(so["jacobian"], "solver.jacobian", "analytic or finite_difference");
       s.solver.analytic_jacobian = j == "analytic";
+    }
+    if (so["newton_matrix"]) {
+      const std::string j = r.string(so["newton_matrix"], "solver.newton_matrix");
+      if (j != "analytic" && j != "difference")
+        r.expected(so["newton_matrix"], "solver.newton_matrix", "analytic or difference");
+      s.solver.newton_matrix =
+          j == "analytic" ? core::NewtonMatrix::Analytic : core::NewtonMatrix::Difference;
+    }
+    if (so["linear_solver"]) {
+      const std::string j = r.string(so["linear_solver"], "solver.linear_solver");
+      if (j != "eigen" && j != "sundials")
+        r.expected(so["linear_solver"], "solver.linear_solver", "eigen or sundials");
+      s.solver.linear_solver =
+          j == "eigen" ? core::LinearSolver::EigenDense : core::LinearSolver::SundialsDense;
     }
   }
   if (auto init = root["initial"]) {

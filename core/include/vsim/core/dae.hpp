@@ -42,6 +42,17 @@ struct CoordinatePartition {
   std::vector<int> dependent_q, dependent_v;
 };
 
+/// How the Newton matrix J = dF/dy + cj dF/dy' is formed (docs/performance.md).
+enum class NewtonMatrix {
+  /// Analytic blocks only: mass matrix, element stiffness and damping, constraint Jacobians;
+  /// drops the second-order terms (see jacobian()).
+  Analytic,
+  /// The q and v columns of dF/dy by forward differences of the whole residual, so every term
+  /// is in (dM/dq v', Coriolis, gravity, geometric stiffness, d(G^T lambda)/dq, tyre and
+  /// controller couplings); the other columns and the cj dF/dy' terms analytic.
+  Difference,
+};
+
 class MultibodyDae {
  public:
   explicit MultibodyDae(const Model& model);
@@ -59,6 +70,9 @@ class MultibodyDae {
   /// commanded input (an algebraic loop through the plant) or an index is out of range.
   /// See feedback.hpp for the extended residual.
   void set_feedback(Feedback* feedback);
+  /// How jacobian() forms the Newton matrix (default NewtonMatrix::Analytic).
+  void set_newton_matrix(NewtonMatrix kind) { newton_ = kind; }
+  NewtonMatrix newton_matrix() const { return newton_; }
   Feedback* feedback() const { return fb_; }
   /// Time passed to the feedback (the residual of an autonomous plant does not need it).
   void set_time(double t) { t_ = t; }
@@ -158,6 +172,14 @@ class MultibodyDae {
   bool fb_lti_ = false;                 ///< fb_a_ .. fb_d_ are constant, taken once
   Eigen::MatrixXd fb_a_, fb_b_, fb_c_, fb_d_, dm_, ru_, d_dm_;
   Eigen::VectorXd m0_, uf0_, yv_, mp_, rows_p_, rows_m_;
+  NewtonMatrix newton_ = NewtonMatrix::Analytic;
+  Eigen::VectorXd fd_y_, fd_r0_, fd_r1_;  ///< work space of the difference columns
+
+  /// Overwrites the q and v columns of J (n x n, column-major) with forward differences of
+  /// residual() plus their analytic cj dF/dy' terms: cj on q's own row, cj M in the dynamics
+  /// rows of the v columns (data_.M current). Leaves data_ evaluated at y.
+  void difference_columns(const double* y, const double* yp, const Eigen::VectorXd& u, double cj,
+                          double* J);
 
   /// The elements' pass of closed_loop_inputs(): only the measured elements (the kinematics
   /// of y current).

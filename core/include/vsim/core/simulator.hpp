@@ -30,6 +30,7 @@ struct SolverOptions {
   long max_steps = 1000000;   ///< per call of advance_to
   bool analytic_jacobian = true;  ///< false: IDA's difference-quotient Jacobian
   LinearSolver linear_solver = LinearSolver::EigenDense;
+  NewtonMatrix newton_matrix = NewtonMatrix::Analytic;  ///< with analytic_jacobian (measured: docs/performance.md)
 };
 
 struct SolverStats {
