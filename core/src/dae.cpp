@@ -348,10 +348,12 @@ void MultibodyDae::complete(double* y, const Eigen::VectorXd& u, double* yp,
 
 std::pair<double, double> MultibodyDae::constraint_violation(const double* y) {
   if (!model_.constrained()) return {0.0, 0.0};
-  const int nv = model_.nv();
-  q_ = Eigen::Map<const Eigen::VectorXd>(y, nv);
-  v_ = Eigen::Map<const Eigen::VectorXd>(y + nv, nv);
-  forward_kinematics(model_, data_, q_, v_);
+  kinematics(y);
+  return constraint_violation_at_kinematics();
+}
+
+std::pair<double, double> MultibodyDae::constraint_violation_at_kinematics() {
+  if (!model_.constrained()) return {0.0, 0.0};
   evaluate_constraint_terms(false);
   double pos = 0.0, vel = 0.0;
   if (ct_.g.size() > 0) {

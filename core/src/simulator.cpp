@@ -255,8 +255,13 @@ const Eigen::VectorXd& Simulator::plant_inputs() {
 const Eigen::VectorXd& Simulator::sample_plant_inputs() {
   schedule_.values(t_, u_);
   dae_.set_time(t_);
-  dae_.closed_loop_inputs(y_.data(), yp_.data(), u_, u_plant_);
-  dae_.evaluate(y_.data(), u_plant_);
+  if (dae_.feedback()) {
+    dae_.closed_loop_inputs(y_.data(), yp_.data(), u_, u_plant_);  // kinematics at y inside
+    dae_.forces(y_.data(), u_plant_);
+  } else {
+    u_plant_ = u_;
+    dae_.evaluate(y_.data(), u_plant_);
+  }
   return u_plant_;
 }
 

@@ -265,42 +265,51 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   core::Simulator sim(model, schedule, sc.solver, loop.get());
   std::vector<SignalStats> stats(signals.size());
   std::vector<double> outs(output_sel.size());
-  char buf[64];
   double max_pos_violation = 0.0, max_vel_violation = 0.0;
   // Numbers are written shortest round-trip (std::to_chars): read back, they are the doubles
-  // vsim computed. The time is first rounded to 12 significant digits so that the output grid
-  // k * dt reads 0.3, not 0.30000000000000004.
-  auto put = [&](std::ostream& out, bool comma, double v) {
+  // vsim computed. A row is formatted into one buffer and written with one call. The time is
+  // first rounded to 12 significant digits so that the output grid k * dt reads 0.3, not
+  // 0.30000000000000004.
+  std::string row;
+  auto put = [&row](bool comma, double v) {
+    char buf[40];
     char* p = buf;
     if (comma) *p++ = ',';
     p = std::to_chars(p, buf + sizeof buf, v + 0.0).ptr;  // + 0.0: no "-0" in the files
-    out.write(buf, p - buf);
+    row.append(buf, static_cast<std::size_t>(p - buf));
   };
   auto write_row = [&]() {
-    const auto [gpos, gvel] = sim.constraint_violation();
+    // The commands in place, with IDA's rates at the output time (no re-solve per row); the
+    // kinematics evaluated there also serve the constraint check.
+    const Eigen::VectorXd& u_plant = sim.sample_plant_inputs();
+    const auto [gpos, gvel] = sim.dae().constraint_violation_at_kinematics();
     max_pos_violation = std::max(max_pos_violation, gpos);
     max_vel_violation = std::max(max_vel_violation, gvel);
-    // The commands in place, with IDA's rates at the output time (no re-solve per row).
-    const Eigen::VectorXd& u_plant = sim.sample_plant_inputs();
     evaluator.evaluate(sim.dae().data(), sim.y().data(), sim.yp().data(), outs.data());
-    const auto r12 = std::to_chars(buf, buf + sizeof buf, sim.time(), std::chars_format::general, 12);
+    char tbuf[40];
+    const auto r12 =
+        std::to_chars(tbuf, tbuf + sizeof tbuf, sim.time(), std::chars_format::general, 12);
     double t = 0.0;
-    std::from_chars(buf, r12.ptr, t);  // the time as written, also for summary.json
-    put(os, false, t);
+    std::from_chars(tbuf, r12.ptr, t);  // the time as written, also for summary.json
+    row.clear();
+    put(false, t);
     for (std::size_t c = 0; c < signals.size(); ++c) {
       const int src = column_source[c];
       const double v = src >= 0           ? outs[static_cast<std::size_t>(src)]
                        : src > kStateBase ? u_plant[-src - 1]
                        : src == kNoState  ? 0.0
                                           : sim.y()[model.ny() + (kStateBase - src)];
-      put(os, true, v);
+      put(true, v);
       stats[c].add(t, v + 0.0);
     }
-    os << '\n';
-    put(ss, false, t);
-    for (int d = 0; d < model.nq(); ++d) put(ss, true, sim.y()[d]);
-    for (Eigen::Index i = 0; i < u_plant.size(); ++i) put(ss, true, u_plant[i]);
-    ss << '\n';
+    row += '\n';
+    os.write(row.data(), static_cast<std::streamsize>(row.size()));
+    row.clear();
+    put(false, t);
+    for (int d = 0; d < model.nq(); ++d) put(true, sim.y()[d]);
+    for (Eigen::Index i = 0; i < u_plant.size(); ++i) put(true, u_plant[i]);
+    row += '\n';
+    ss.write(row.data(), static_cast<std::streamsize>(row.size()));
     ++result.rows;
   };
 

@@ -134,6 +134,8 @@ class MultibodyDae {
 
   /// Largest |g_k| (m) and largest of |G v|, |A v| (m/s) at y; zeros without constraints.
   std::pair<double, double> constraint_violation(const double* y);
+  /// As constraint_violation() at the y of the last kinematics() or evaluate().
+  std::pair<double, double> constraint_violation_at_kinematics();
 
   /// True for the components of y that are algebraic (the multipliers).
   bool is_algebraic(int i) const { return i >= model_.lambda_offset(); }
