@@ -167,13 +167,18 @@ void MultibodyDae::closed_loop_inputs(const double* y, const double* yp, const E
 
 void MultibodyDae::residual(const double* y, const double* yp, const Eigen::VectorXd& u,
                             double* res) {
-  if (!fb_) {
-    plant_residual(y, yp, u, res);
-    return;
-  }
   // One position/velocity stage for both the measurements and the plant (MuJoCo's
   // mj_fwdPosition / mj_fwdVelocity before mj_fwdActuation): the commands change only the forces.
   kinematics(y);
+  residual_at_kinematics(y, yp, u, res);
+}
+
+void MultibodyDae::residual_at_kinematics(const double* y, const double* yp,
+                                          const Eigen::VectorXd& u, double* res) {
+  if (!fb_) {
+    plant_residual_at_kinematics(y, yp, u, res);
+    return;
+  }
   feedback_commands(y, yp, u, xcdot_.data());
   const int n0 = model_.ny();
   plant_residual_at_kinematics(y, yp, uf_, res);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include <Eigen/LU>
 #include <ida/ida.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -99,12 +100,17 @@ int Simulator::residual_callback(double t, const double* y, const double* yp, do
   try {
     schedule_.values(t, u_cb_);
     dae_.set_time(t);
-    dae_.residual(y, yp, u_cb_, res);
+    if (minimal_) {
+      if (minimal_residual(y, yp, res) != 0) return 1;  // the loops do not close: cut the step
+    } else {
+      dae_.residual(y, yp, u_cb_, res);
+    }
   } catch (...) {
     pending_ = std::current_exception();
     return -1;
   }
-  for (int i = 0; i < dae_.size(); ++i)
+  const int n = minimal_ ? static_cast<int>(N_VGetLength(ida_->y)) : dae_.size();
+  for (int i = 0; i < n; ++i)
     if (!std::isfinite(res[i])) return 1;  // recoverable: IDA cuts the step
   return 0;
 }
@@ -159,14 +165,20 @@ void Simulator::initialize(double t0, const Eigen::VectorXd& y0, const std::vect
     start_segment(t0);
   }
   dae_.make_consistent(y_.data(), u_, yp_.data(), keep_q, keep_v);
-  Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->y), y_.size()) = y_;
-  Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->yp), y_.size()) = yp_;
+  minimal_ = options_.formulation == Formulation::Minimal && dae_.model().constrained();
+  if (minimal_) {
+    setup_minimal();
+    write_minimal_state();
+  } else {
+    Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->y), y_.size()) = y_;
+    Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->yp), y_.size()) = yp_;
+  }
   void* mem = ida_->mem;
   check(IDASetErrHandlerFn(mem, ida_error_handler, this), "IDASetErrHandlerFn");
   check(IDAInit(mem, residual_fn, t0, ida_->y, ida_->yp), "IDAInit");
   check(IDASStolerances(mem, options_.rtol, options_.atol), "IDASStolerances");
   check(IDASetUserData(mem, this), "IDASetUserData");
-  const auto n = static_cast<sunindextype>(y_.size());
+  const auto n = N_VGetLength(ida_->y);
   if (ida_->A) SUNMatDestroy(ida_->A);
   ida_->A = SUNDenseMatrix(n, n, ida_->ctx);
   if (ida_->LS) SUNLinSolFree(ida_->LS);
@@ -175,13 +187,14 @@ void Simulator::initialize(double t0, const Eigen::VectorXd& y0, const std::vect
                  : detail::make_eigen_dense_solver(static_cast<long>(n), ida_->ctx);
   if (!ida_->A || !ida_->LS) throw Error("IDA: out of memory for the dense linear solver");
   check(IDASetLinearSolver(mem, ida_->LS, ida_->A), "IDASetLinearSolver");
-  if (options_.analytic_jacobian) check(IDASetJacFn(mem, jacobian_fn), "IDASetJacFn");
+  // Minimal coordinates: IDA's difference-quotient Newton matrix (nz columns).
+  if (options_.analytic_jacobian && !minimal_) check(IDASetJacFn(mem, jacobian_fn), "IDASetJacFn");
   check(IDASetMaxNumSteps(mem, options_.max_steps), "IDASetMaxNumSteps");
   check(IDASetMaxOrd(mem, options_.max_order), "IDASetMaxOrd");
   if (options_.max_step > 0) check(IDASetMaxStep(mem, options_.max_step), "IDASetMaxStep");
   if (options_.initial_step > 0) check(IDASetInitStep(mem, options_.initial_step), "IDASetInitStep");
   if (std::isfinite(segment_end_)) check(IDASetStopTime(mem, segment_end_), "IDASetStopTime");
-  if (dae_.model().constrained()) {
+  if (dae_.model().constrained() && !minimal_) {
     // The multipliers are algebraic: marked for IDA and left out of its error test (their
     // accuracy follows from that of q and v; Brenan, Campbell & Petzold 1996, sec. 5.4).
     if (!ida_->id) ida_->id = N_VNew_Serial(n, ida_->ctx);
@@ -213,7 +226,17 @@ void Simulator::advance_to(double t_out) {
     const int flag = IDASolve(mem, target, &tret, ida_->y, ida_->yp, IDA_NORMAL);
     t_ = tret;
     check(flag, "IDASolve");
-    y_ = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(ida_->y), y_.size());
+    if (minimal_) {
+      schedule_.values(t_, u_cb_);
+      dae_.set_time(t_);
+      if (!expand_minimal(N_VGetArrayPointer(ida_->y), N_VGetArrayPointer(ida_->yp)))
+        throw Error("minimal coordinates: the loops of model '" + dae_.model().name +
+                    "' do not close at t = " + std::to_string(t_) +
+                    " s with the chosen independent coordinates (use solver: {formulation: ggl})");
+      y_ = min_work_y();
+    } else {
+      y_ = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(ida_->y), y_.size());
+    }
     if (hits_breakpoint) {
       // Restart on the next input segment with rates consistent with the new inputs.
       t_ = segment_end_;
@@ -222,8 +245,12 @@ void Simulator::advance_to(double t_out) {
       start_segment(t_);
       // With constraints this also re-solves the multipliers for the new inputs.
       dae_.make_consistent(y_.data(), u_, yp_.data());
-      Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->y), y_.size()) = y_;
-      Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->yp), y_.size()) = yp_;
+      if (minimal_) {
+        write_minimal_state();
+      } else {
+        Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->y), y_.size()) = y_;
+        Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->yp), y_.size()) = yp_;
+      }
       totals_ = stats();
       check(IDAReInit(mem, t_, ida_->y, ida_->yp), "IDAReInit");
       // SUNDIALS 6.4 has no IDAClearStopTime: a stop time far away releases the old one.
@@ -232,7 +259,10 @@ void Simulator::advance_to(double t_out) {
       ++reinits_;
     } else {
       t_ = target;
-      yp_ = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(ida_->yp), yp_.size());
+      if (minimal_)
+        yp_ = min_work_yp();
+      else
+        yp_ = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(ida_->yp), yp_.size());
     }
   }
   t_ = std::max(t_, t_out);
@@ -276,6 +306,165 @@ void Simulator::take_sample() {
   // t0 + k T, not an accumulated sum: the instants stay exact over long runs.
   ++samples_;
   next_sample_ = sample_t0_ + static_cast<double>(samples_) * fb->sample_period();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Minimal coordinates (coordinate partitioning; Wehage & Haug, J. Mech. Des. 104, 1982, and
+// AutoSim's dependent-coordinate solve). z = [q_i, v_i, x, x_c] with the independent coordinates
+// and speeds of MultibodyDae::partition() at the start. Per residual: Newton on g(q) = 0 for the
+// dependent coordinates from the last solution; v_d from C v = 0 and a_d from C a + Cdot v = 0
+// (C = [G; A]); then the full residual at (y, y') with zero multipliers, whose dynamics rows
+// tau are projected onto the independent speeds: Z^T tau = tau_i - C_i^T C_d^-T tau_d, the
+// constraint forces dropping out (Z spans the null space of C).
+
+struct Simulator::Minimal {
+  std::vector<int> iq, iv, dq, dv;
+  int nz = 0;
+  Eigen::VectorXd yw, ypw, fw, rhs, sol;
+  Eigen::MatrixXd C, Gd, Cd;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_q, lu_v;
+};
+
+const Eigen::VectorXd& Simulator::min_work_y() const { return min_->yw; }
+const Eigen::VectorXd& Simulator::min_work_yp() const { return min_->ypw; }
+
+void Simulator::setup_minimal() {
+  const Model& m = dae_.model();
+  const int nv = m.nv(), nx = m.nx(), n = dae_.size(), nc = n - m.ny();
+  min_ = std::make_unique<Minimal>();
+  Minimal& w = *min_;
+  const CoordinatePartition p = dae_.partition(y_.data(), u_);
+  w.dq = p.dependent_q;
+  w.dv = p.dependent_v;
+  for (int d = 0; d < nv; ++d) {
+    if (std::find(w.dq.begin(), w.dq.end(), d) == w.dq.end()) w.iq.push_back(d);
+    if (std::find(w.dv.begin(), w.dv.end(), d) == w.dv.end()) w.iv.push_back(d);
+  }
+  w.nz = static_cast<int>(w.iq.size() + w.iv.size()) + nx + nc;
+  w.yw = y_;
+  w.ypw = yp_;
+  w.fw = Eigen::VectorXd::Zero(n);
+  const int ng = m.num_position_constraints(), ncon = ng + m.num_speed_constraints();
+  w.C.resize(ncon, nv);
+  w.Gd.resize(ng, ng);
+  w.Cd.resize(ncon, ncon);
+  w.rhs.resize(std::max(ncon, 1));
+  w.sol.resize(std::max(ncon, 1));
+  w.lu_q = Eigen::PartialPivLU<Eigen::MatrixXd>(ng);
+  w.lu_v = Eigen::PartialPivLU<Eigen::MatrixXd>(ncon);
+  // IDA's vectors are z and z' now.
+  N_VDestroy(ida_->y);
+  N_VDestroy(ida_->yp);
+  ida_->y = N_VNew_Serial(w.nz, ida_->ctx);
+  ida_->yp = N_VNew_Serial(w.nz, ida_->ctx);
+  if (!ida_->y || !ida_->yp) throw Error("IDA: out of memory");
+}
+
+void Simulator::write_minimal_state() {
+  const Model& m = dae_.model();
+  const Minimal& w = *min_;
+  const int nv = m.nv(), nx = m.nx(), nc = dae_.size() - m.ny();
+  double* z = N_VGetArrayPointer(ida_->y);
+  double* zp = N_VGetArrayPointer(ida_->yp);
+  int k = 0;
+  for (int d : w.iq) {
+    z[k] = y_[d];
+    zp[k++] = y_[nv + d];  // q' = v on the consistent state (mu = 0)
+  }
+  for (int d : w.iv) {
+    z[k] = y_[nv + d];
+    zp[k++] = yp_[nv + d];
+  }
+  for (int i = 0; i < nx; ++i, ++k) {
+    z[k] = y_[2 * nv + i];
+    zp[k] = yp_[2 * nv + i];
+  }
+  for (int i = 0; i < nc; ++i, ++k) {
+    z[k] = y_[m.ny() + i];
+    zp[k] = yp_[m.ny() + i];
+  }
+  min_->yw = y_;
+  min_->ypw = yp_;
+}
+
+bool Simulator::expand_minimal(const double* z, const double* zp) {
+  const Model& m = dae_.model();
+  Minimal& w = *min_;
+  const int nv = m.nv(), nx = m.nx(), n0 = m.ny(), nc = dae_.size() - n0;
+  const int ng = m.num_position_constraints(), ncon = static_cast<int>(w.dv.size());
+  const int niq = static_cast<int>(w.iq.size()), niv = static_cast<int>(w.iv.size());
+  Eigen::VectorXd& y = w.yw;
+  Eigen::VectorXd& yp = w.ypw;
+  for (int k = 0; k < niq; ++k) y[w.iq[static_cast<std::size_t>(k)]] = z[k];
+  for (int k = 0; k < niv; ++k) y[nv + w.iv[static_cast<std::size_t>(k)]] = z[niq + k];
+  for (int i = 0; i < nx; ++i) y[2 * nv + i] = z[niq + niv + i];
+  for (int i = n0 - (2 * ng + m.num_speed_constraints()); i < n0; ++i) y[i] = 0.0;
+  for (int i = 0; i < nc; ++i) y[n0 + i] = z[niq + niv + nx + i];
+  // Dependent coordinates: Newton on g(q) = 0 from the last solution (one or two iterations
+  // along a smooth trajectory).
+  for (int it = 0;; ++it) {
+    dae_.kinematics(y.data());
+    const ConstraintTerms& ct = dae_.constraints_at_kinematics(false);
+    const double err = ng > 0 ? ct.g.cwiseAbs().maxCoeff() : 0.0;
+    if (err <= 1e-13) break;
+    if (it == 20 || !std::isfinite(err)) return false;
+    for (int k = 0; k < ng; ++k) w.Gd.col(k) = ct.G.col(w.dq[static_cast<std::size_t>(k)]);
+    w.lu_q.compute(w.Gd);
+    w.rhs.head(ng).noalias() = w.lu_q.solve(-ct.g);
+    for (int k = 0; k < ng; ++k) y[w.dq[static_cast<std::size_t>(k)]] += w.rhs[k];
+  }
+  // Dependent speeds from C v = 0 at the closed configuration.
+  {
+    const ConstraintTerms& ct = dae_.constraints_at_kinematics(false);
+    w.C.topRows(ng) = ct.G;
+    w.C.bottomRows(ncon - ng) = ct.A;
+  }
+  for (int k = 0; k < ncon; ++k) {
+    w.Cd.col(k) = w.C.col(w.dv[static_cast<std::size_t>(k)]);
+    y[nv + w.dv[static_cast<std::size_t>(k)]] = 0.0;
+  }
+  w.lu_v.compute(w.Cd);
+  w.rhs.head(ncon).noalias() = -(w.C * y.segment(nv, nv));
+  w.sol.head(ncon).noalias() = w.lu_v.solve(w.rhs.head(ncon));
+  for (int k = 0; k < ncon; ++k) y[nv + w.dv[static_cast<std::size_t>(k)]] = w.sol[k];
+  // Accelerations: a_i from z', a_d from C a + Cdot v = 0.
+  dae_.kinematics(y.data());
+  const ConstraintTerms& ct = dae_.constraints_at_kinematics(true);
+  for (int d = 0; d < nv; ++d) yp[d] = y[nv + d];
+  for (int k = 0; k < niv; ++k) yp[nv + w.iv[static_cast<std::size_t>(k)]] = zp[niq + k];
+  for (int k = 0; k < ncon; ++k) yp[nv + w.dv[static_cast<std::size_t>(k)]] = 0.0;
+  w.rhs.head(ng).noalias() = -(w.C.topRows(ng) * yp.segment(nv, nv));
+  w.rhs.head(ng) -= ct.Gdot_v;
+  w.rhs.segment(ng, ncon - ng).noalias() = -(w.C.bottomRows(ncon - ng) * yp.segment(nv, nv));
+  w.rhs.segment(ng, ncon - ng) -= ct.Adot_v;
+  w.sol.head(ncon).noalias() = w.lu_v.solve(w.rhs.head(ncon));
+  for (int k = 0; k < ncon; ++k) yp[nv + w.dv[static_cast<std::size_t>(k)]] = w.sol[k];
+  for (int i = 0; i < nx; ++i) yp[2 * nv + i] = zp[niq + niv + i];
+  for (int i = 2 * nv + nx; i < n0; ++i) yp[i] = 0.0;
+  for (int i = 0; i < nc; ++i) yp[n0 + i] = zp[niq + niv + nx + i];
+  return true;
+}
+
+int Simulator::minimal_residual(const double* z, const double* zp, double* res) {
+  if (!expand_minimal(z, zp)) return 1;
+  const Model& m = dae_.model();
+  Minimal& w = *min_;
+  const int nv = m.nv(), nx = m.nx(), n0 = m.ny(), nc = dae_.size() - n0;
+  const int ncon = static_cast<int>(w.dv.size());
+  const int niq = static_cast<int>(w.iq.size()), niv = static_cast<int>(w.iv.size());
+  // Kinematics are current at the expanded (q, v).
+  dae_.residual_at_kinematics(w.yw.data(), w.ypw.data(), u_cb_, w.fw.data());
+  for (int k = 0; k < niq; ++k) res[k] = zp[k] - w.yw[nv + w.iq[static_cast<std::size_t>(k)]];
+  // Z^T tau = tau_i - C_i^T C_d^-T tau_d.
+  for (int k = 0; k < ncon; ++k) w.rhs[k] = w.fw[nv + w.dv[static_cast<std::size_t>(k)]];
+  w.sol.head(ncon).noalias() = w.lu_v.transpose().solve(w.rhs.head(ncon));
+  for (int k = 0; k < niv; ++k) {
+    const int d = w.iv[static_cast<std::size_t>(k)];
+    res[niq + k] = w.fw[nv + d] - w.C.col(d).dot(w.sol.head(ncon));
+  }
+  for (int i = 0; i < nx; ++i) res[niq + niv + i] = w.fw[2 * nv + i];
+  for (int i = 0; i < nc; ++i) res[niq + niv + nx + i] = w.fw[n0 + i];
+  return 0;
 }
 
 SolverStats Simulator::stats() const {

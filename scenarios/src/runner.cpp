@@ -375,7 +375,9 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   const auto& s = result.stats;
   const bool eigen_lu = sc.solver.linear_solver == core::LinearSolver::EigenDense;
   j["solver"] = {{"integrator", "SUNDIALS IDA (BDF), dense direct linear solver"},
-                 {"formulation", model.constrained() ? "GGL stabilised index 2" : "ODE (no constraints)"},
+                 {"formulation", !model.constrained() ? "ODE (no constraints)"
+                                 : sim.minimal()     ? "minimal coordinates"
+                                                     : "GGL stabilised index 2"},
                  {"linear_solver", eigen_lu ? "eigen" : "sundials"},
                  {"jacobian", sc.solver.analytic_jacobian ? "analytic" : "finite_difference"},
                  {"newton_matrix", !sc.solver.analytic_jacobian ? "ida_difference_quotients"

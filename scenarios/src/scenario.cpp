@@ -312,7 +312,7 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
   }
   if (auto so = root["solver"]) {
     r.mapping(so, "solver", {"rtol", "atol", "max_step", "initial_step", "max_order", "jacobian",
-                             "newton_matrix", "linear_solver"});
+                             "newton_matrix", "linear_solver", "formulation"});
     if (so["rtol"]) s.solver.rtol = r.positive(so["rtol"], "solver.rtol");
     if (so["atol"]) s.solver.atol = r.positive(so["atol"], "solver.atol");
     if (so["max_step"]) s.solver.max_step = r.positive(so["max_step"], "solver.max_step");
@@ -336,6 +336,12 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
         r.expected(so["newton_matrix"], "solver.newton_matrix", "analytic or difference");
       s.solver.newton_matrix =
           j == "analytic" ? core::NewtonMatrix::Analytic : core::NewtonMatrix::Difference;
+    }
+    if (so["formulation"]) {
+      const std::string j = r.string(so["formulation"], "solver.formulation");
+      if (j != "ggl" && j != "minimal")
+        r.expected(so["formulation"], "solver.formulation", "ggl or minimal");
+      s.solver.formulation = j == "ggl" ? core::Formulation::Ggl : core::Formulation::Minimal;
     }
     if (so["linear_solver"]) {
       const std::string j = r.string(so["linear_solver"], "solver.linear_solver");

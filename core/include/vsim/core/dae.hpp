@@ -87,6 +87,15 @@ class MultibodyDae {
 
   /// F(y, y') for inputs u. Leaves data() holding the kinematics and element values of y.
   void residual(const double* y, const double* yp, const Eigen::VectorXd& u, double* res);
+  /// residual() with kinematics(y) already done.
+  void residual_at_kinematics(const double* y, const double* yp, const Eigen::VectorXd& u,
+                              double* res);
+  /// The constraints at the kinematics of the last kinematics() or evaluate(), with the
+  /// velocity-product terms Gdot v, Adot v if with_bias.
+  const ConstraintTerms& constraints_at_kinematics(bool with_bias) {
+    evaluate_constraint_terms(with_bias);
+    return ct_;
+  }
 
   /// As jacobian(y, u, cj, J), with the rates y' at which IDA forms the Newton matrix (the
   /// feedback coupling through acceleration measurements depends on them).

@@ -21,6 +21,14 @@ namespace vsim::core {
 /// (the default), or SUNDIALS' own dense LU (SUNLinSol_Dense), kept for comparison.
 enum class LinearSolver { EigenDense, SundialsDense };
 
+/// How constrained models are integrated (docs/performance.md):
+///  - Ggl: y = [q, v, x, lambda, mu, lambda_A] in the stabilised index-2 form (dae.hpp);
+///  - Minimal: coordinate partitioning as AutoSim does: IDA integrates the independent
+///    coordinates and speeds (and the element and controller states); the dependent ones are
+///    solved from g(q) = 0 by Newton and from [G; A] v = 0 at every residual, so |g| and |G v|
+///    stay at round-off. Models without constraints are ODEs either way.
+enum class Formulation { Ggl, Minimal };
+
 struct SolverOptions {
   double rtol = 1e-6;
   double atol = 1e-8;
@@ -31,6 +39,7 @@ struct SolverOptions {
   bool analytic_jacobian = true;  ///< false: IDA's difference-quotient Jacobian
   LinearSolver linear_solver = LinearSolver::EigenDense;
   NewtonMatrix newton_matrix = NewtonMatrix::Analytic;  ///< with analytic_jacobian (measured: docs/performance.md)
+  Formulation formulation = Formulation::Ggl;
 };
 
 struct SolverStats {
@@ -80,6 +89,10 @@ class Simulator {
   const Model& model() const { return dae_.model(); }
   SolverStats stats() const;
 
+  /// True when this run integrates minimal coordinates (Formulation::Minimal on a model with
+  /// constraints).
+  bool minimal() const { return minimal_; }
+
   // Used by the IDA callbacks.
   int residual_callback(double t, const double* y, const double* yp, double* res);
   int jacobian_callback(double t, double cj, const double* y, const double* yp, double* J);
@@ -100,6 +113,18 @@ class Simulator {
   double sample_t0_ = 0.0;  ///< sample k is at sample_t0_ + k * period
   long samples_ = 0;        ///< samples taken
   void take_sample();
+  // Formulation::Minimal (simulator.cpp, "minimal coordinates").
+  struct Minimal;
+  std::unique_ptr<Minimal> min_;
+  bool minimal_ = false;
+  void setup_minimal();
+  /// z, z' (IDA's vectors) to the full y, y' in min_'s work vectors; false when the loops do
+  /// not close there (IDA then cuts the step).
+  bool expand_minimal(const double* z, const double* zp);
+  int minimal_residual(const double* z, const double* zp, double* res);
+  void write_minimal_state();
+  const Eigen::VectorXd& min_work_y() const;
+  const Eigen::VectorXd& min_work_yp() const;  ///< y_, yp_ to IDA's z, z' 
   long reinits_ = 0;
   SolverStats totals_;
   std::string last_error_;
