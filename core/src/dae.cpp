@@ -76,6 +76,10 @@ void MultibodyDae::plant_residual_at_kinematics(const double* y, const double* y
   for (int i = 0; i < nx; ++i) res[2 * nv + i] = yp[2 * nv + i] - xdot_[i];
   if (!model_.constrained()) return;
   const int ng = model_.num_position_constraints(), na = model_.num_speed_constraints();
+  if (!constraint_rows_) {
+    for (int i = model_.lambda_offset(); i < model_.ny(); ++i) res[i] = 0.0;
+    return;
+  }
   evaluate_constraint_terms(false);
   const Eigen::Map<const Eigen::VectorXd> lambda(y + model_.lambda_offset(), ng);
   const Eigen::Map<const Eigen::VectorXd> mu(y + model_.mu_offset(), ng);

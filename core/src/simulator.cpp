@@ -413,9 +413,10 @@ bool Simulator::expand_minimal(const double* z, const double* zp) {
     w.rhs.head(ng).noalias() = w.lu_q.solve(-ct.g);
     for (int k = 0; k < ng; ++k) y[w.dq[static_cast<std::size_t>(k)]] += w.rhs[k];
   }
-  // Dependent speeds from C v = 0 at the closed configuration.
+  // Dependent speeds from C v = 0 at the closed configuration (the constraints of the last
+  // Newton pass are those of the closed configuration).
   {
-    const ConstraintTerms& ct = dae_.constraints_at_kinematics(false);
+    const ConstraintTerms& ct = dae_.constraint_terms();
     w.C.topRows(ng) = ct.G;
     w.C.bottomRows(ncon - ng) = ct.A;
   }
@@ -452,8 +453,11 @@ int Simulator::minimal_residual(const double* z, const double* zp, double* res) 
   const int nv = m.nv(), nx = m.nx(), n0 = m.ny(), nc = dae_.size() - n0;
   const int ncon = static_cast<int>(w.dv.size());
   const int niq = static_cast<int>(w.iq.size()), niv = static_cast<int>(w.iv.size());
-  // Kinematics are current at the expanded (q, v).
+  // Kinematics are current at the expanded (q, v); the constraint rows and multiplier terms of
+  // the GGL residual are not needed (zero multipliers, constraints met by construction).
+  dae_.set_constraint_rows(false);
   dae_.residual_at_kinematics(w.yw.data(), w.ypw.data(), u_cb_, w.fw.data());
+  dae_.set_constraint_rows(true);
   for (int k = 0; k < niq; ++k) res[k] = zp[k] - w.yw[nv + w.iq[static_cast<std::size_t>(k)]];
   // Z^T tau = tau_i - C_i^T C_d^-T tau_d.
   for (int k = 0; k < ncon; ++k) w.rhs[k] = w.fw[nv + w.dv[static_cast<std::size_t>(k)]];

@@ -96,6 +96,11 @@ class MultibodyDae {
     evaluate_constraint_terms(with_bias);
     return ct_;
   }
+  /// The constraints as last evaluated (by constraints_at_kinematics, residual, ...).
+  const ConstraintTerms& constraint_terms() const { return ct_; }
+  /// false: residual() leaves the constraint rows and the multiplier terms out (they are then
+  /// zero), for the minimal-coordinate formulation, which meets the constraints by construction.
+  void set_constraint_rows(bool on) { constraint_rows_ = on; }
 
   /// As jacobian(y, u, cj, J), with the rates y' at which IDA forms the Newton matrix (the
   /// feedback coupling through acceleration measurements depends on them).
@@ -184,6 +189,7 @@ class MultibodyDae {
   Eigen::MatrixXd fb_a_, fb_b_, fb_c_, fb_d_, dm_, ru_, d_dm_;
   Eigen::VectorXd m0_, uf0_, yv_, mp_, rows_p_, rows_m_;
   NewtonMatrix newton_ = NewtonMatrix::Analytic;
+  bool constraint_rows_ = true;
   Eigen::VectorXd fd_y_, fd_r0_, fd_r1_;  ///< work space of the difference columns
 
   /// Overwrites the q and v columns of J (n x n, column-major) with forward differences of
