@@ -15,6 +15,7 @@
 #include "linear_common.hpp"
 #include "render_common.hpp"
 #include "vsim/render/plot.hpp"
+#include "vsim/tyres/magic_formula.hpp"
 #include "vsim/tyres/tyre.hpp"
 
 namespace vsim::app {
@@ -75,14 +76,17 @@ void add_tyre_command(CLI::App& app) {
   struct Options {
     std::string tyre, fz, slip, slip_angle = "0", out, plot;
     double camber = 0.0, speed = 10.0;
+    tyres::TyreOptions tyre_options;
+    bool check = false;
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
       "tyre",
-      "Print tyre characteristic curves as CSV with the columns fz,slip,slip_angle,fx,fy,mz: one "
-      "row per load, slip angle and slip. Units SI, ISO/TYDEX W-axes (docs/tyres.md): fz in N, "
-      "slip is the longitudinal slip RATIO (not percent; positive when driving), slip_angle in "
-      "rad (positive gives a negative, rightward fy), fx and fy in N, mz in N m");
+      "Print tyre characteristic curves as CSV with the columns fz,slip,slip_angle,fx,fy,mz,mx,my: "
+      "one row per load, slip angle and slip. Units SI, ISO/TYDEX W-axes (docs/tyres.md): fz in "
+      "N, slip is the longitudinal slip RATIO (not percent; positive when driving), slip_angle in "
+      "rad (positive gives a negative, rightward fy), fx and fy in N, mz (aligning), mx "
+      "(overturning) and my (rolling resistance) in N m");
   cmd->add_option("TYRE", opt->tyre,
                   "the built-in 'mf1987' (the thesis's 1987 Magic Formula) or a .tir file "
                   "(Magic Formula 5.2 or 6.1, SI units)")
@@ -97,6 +101,25 @@ void add_tyre_command(CLI::App& app) {
   cmd->add_option("--speed", opt->speed,
                   "forward speed of the wheel, m/s (default 10; only its sign matters to the "
                   "Magic Formula's aligning moment)");
+  cmd->add_option("--pressure", opt->tyre_options.pressure,
+                  "inflation pressure, Pa (default: the file's INFLPRES)");
+  cmd->add_option("--limits", opt->tyre_options.limits,
+                  "the file's validity ranges: clip (default; inputs outside are evaluated at "
+                  "the limit, as MF-Tyre does), warn (clip and say so) or off")
+      ->check(CLI::IsMember({"clip", "warn", "off"}));
+  cmd->add_option("--equations", opt->tyre_options.equations,
+                  "mf-tyre (default: TNO MF-Tyre's equations) or book (Pacejka's book, 3rd ed.; "
+                  "docs/tyres.md tables the differences)")
+      ->check(CLI::IsMember({"mf-tyre", "book"}));
+  cmd->add_option("--alpha-star", opt->tyre_options.alpha_star,
+                  "tan (alpha* = tan alpha, gamma* = sin gamma, the book's 4.E3/4.E4) or plain "
+                  "(MF-Tyre; the default except for --equations book with MF 6.x)")
+      ->check(CLI::IsMember({"tan", "plain"}));
+  cmd->add_flag("--turn-slip", opt->tyre_options.turn_slip,
+                "evaluate with turn slip (refused: turn slip is not modelled)");
+  cmd->add_flag("--check", opt->check,
+                "also list on standard error what the file gave (keys used, accepted without "
+                "being modelled, defaulted) and which rows the validity ranges clip");
   cmd->add_option("-o,--output", opt->out, "CSV file (default: standard output)");
   cmd->add_option("--plot", opt->plot,
                   "also write a PNG of the curves (through gnuplot): fx (and fy, mz for .tir "
@@ -111,12 +134,16 @@ void add_tyre_command(CLI::App& app) {
     if (fzs.size() * slips.size() * angles.size() > kMaxRows)
       throw CLI::ValidationError("--fz, --slip, --slip-angle: more than " +
                                  std::to_string(kMaxRows) + " rows");
-    const auto tyre = tyres::make_tyre(opt->tyre);  // file errors: exit 1
+    const auto tyre = tyres::make_tyre(opt->tyre, opt->tyre_options);  // file errors: exit 1
+    for (const auto& w : tyre->warnings()) std::cerr << w << "\n";
+    const auto* mf = dynamic_cast<const tyres::MagicFormulaTyre*>(tyre.get());
+    if (opt->check) std::cerr << (mf ? mf->check_report() : opt->tyre + ": built-in\n");
+    std::size_t n_clipped = 0;
 
     // Rows in the order fz, slip angle, slip; each (fz, angle) or (fz, slip) is one curve.
     const bool over_slip = slips.size() > 1 || angles.size() == 1;
     std::ostringstream csv;
-    csv << "fz,slip,slip_angle,fx,fy,mz\n";
+    csv << "fz,slip,slip_angle,fx,fy,mz,mx,my\n";
     struct Curve {
       std::string label;
       std::ostringstream rows;
@@ -138,7 +165,17 @@ void add_tyre_command(CLI::App& app) {
           in.vx = opt->speed;
           const tyres::TyreForces f = tyre->forces(in);
           const std::string row = fmt(in.fz) + "," + fmt(in.kappa) + "," + fmt(in.alpha) + "," +
-                                  fmt(f.fx) + "," + fmt(f.fy) + "," + fmt(f.mz) + "\n";
+                                  fmt(f.fx) + "," + fmt(f.fy) + "," + fmt(f.mz) + "," + fmt(f.mx) +
+                                  "," + fmt(f.my) + "\n";
+          if (opt->check && mf) {
+            const auto clipped = mf->clipped(in);
+            if (!clipped.empty() && n_clipped++ < 20) {
+              std::cerr << "  would clip at fz " << fmt(in.fz) << ", slip " << fmt(in.kappa)
+                        << ", slip_angle " << fmt(in.alpha) << ":";
+              for (const auto& what : clipped) std::cerr << " " << what << ";";
+              std::cerr << "\n";
+            }
+          }
           csv << row;
           c->rows << fmt(over_slip ? in.kappa : in.alpha) << "," << fmt(f.fx) << "," << fmt(f.fy)
                   << "," << fmt(f.mz) << "\n";
@@ -146,6 +183,9 @@ void add_tyre_command(CLI::App& app) {
         curves.push_back(std::move(c));
       }
     }
+    if (opt->check && mf)
+      std::cerr << "  " << n_clipped << " row(s) outside the validity ranges"
+                << (n_clipped > 20 ? " (the first 20 listed)" : "") << "\n";
     if (opt->out.empty())
       std::cout << csv.str();
     else

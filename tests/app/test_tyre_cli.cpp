@@ -67,7 +67,7 @@ TEST(TyreCli, Mf1987CsvHeaderAndValues) {
   std::ifstream f(csv);
   std::string header;
   std::getline(f, header);
-  EXPECT_EQ(header, "fz,slip,slip_angle,fx,fy,mz");
+  EXPECT_EQ(header, "fz,slip,slip_angle,fx,fy,mz,mx,my");
   const testing::Csv c = testing::read_csv(csv.string());
   ASSERT_EQ(c.rows.size(), 2u * 9u);
   for (std::size_t i = 0; i < c.rows.size(); ++i) {
@@ -78,6 +78,8 @@ TEST(TyreCli, Mf1987CsvHeaderAndValues) {
     EXPECT_NEAR(r[3], mf1987_by_hand(r[0], r[1]), 1e-6 * 5000.0);
     EXPECT_EQ(r[4], 0.0);
     EXPECT_EQ(r[5], 0.0);
+    EXPECT_EQ(r[6], 0.0);
+    EXPECT_EQ(r[7], 0.0);
   }
 }
 
@@ -89,11 +91,46 @@ TEST(TyreCli, TirToStandardOutput) {
       << slurp(t.path / "err");
   const testing::Csv c = testing::read_csv((t.path / "out").string());
   ASSERT_EQ(c.rows.size(), 2u);
-  // Fz = 3000 N, alpha = 0.05 rad: the point computed by hand in tests/tyres.
+  // Fz = 3000 N, alpha = 0.05 rad: the point computed by hand in tests/tyres. MFeval 4.0's
+  // values (MF-Tyre's equations; the book's alpha* = tan alpha gave -1668.048343, 24.4153447),
+  // its mz at vx = 1e6 m/s, where its guard cos(alpha') = vx / (Vc + 1e-6) is exact to 1e-12
+  // (vsim has no such guard, so its mz does not depend on |vx|; at MFeval's vx = 10 m/s the
+  // guard alone moves mz by 3e-6 N m).
   EXPECT_NEAR(c.rows[0][2], 0.05, 1e-15);
-  EXPECT_NEAR(c.rows[0][4], -1668.048343, 1e-5);
-  EXPECT_NEAR(c.rows[0][5], 24.4153447, 1e-6);
+  EXPECT_NEAR(c.rows[0][4], -1666.909378672201, 1e-5);
+  EXPECT_NEAR(c.rows[0][5], 24.40170286393254, 1e-6);
   EXPECT_GT(c.rows[1][4], 0.0);  // the other side
+}
+
+// The options of a .tir tyre, the Mx/My columns and --check.
+TEST(TyreCli, OptionsMomentsAndCheck) {
+  TempDir t;
+  const std::string file =
+      std::string(VSIM_SOURCE_DIR) + "/tests/tyres/data/MFeval_MagicFormula61.tir";
+  ASSERT_EQ(vsim("tyre " + file +
+                     " --fz 6752,20000 --slip 0.05 --slip-angle 0.05 --camber 0.05 --speed 16 "
+                     "--pressure 221000 --check",
+                 t.path / "out", t.path / "err"),
+            0)
+      << slurp(t.path / "err");
+  const testing::Csv c = testing::read_csv((t.path / "out").string());
+  ASSERT_EQ(c.rows.size(), 2u);
+  ASSERT_EQ(c.rows[0].size(), 8u);
+  EXPECT_NE(c.rows[0][6], 0.0);  // mx
+  EXPECT_LT(c.rows[0][7], 0.0);  // my: rolling resistance opposes forward rolling
+  const std::string err = slurp(t.path / "err");
+  EXPECT_THAT(err, HasSubstr("warning: accepted, not modelled by vsim:"));
+  EXPECT_THAT(err, HasSubstr("Magic Formula 6.1"));
+  EXPECT_THAT(err, HasSubstr("pressure: 221000 Pa"));
+  EXPECT_THAT(err, HasSubstr("would clip at fz 20000"));
+  EXPECT_THAT(err, HasSubstr("fz 20000 > FZMAX 18000"));
+  // Turn slip is refused; an unknown option value is a usage error.
+  EXPECT_EQ(
+      vsim("tyre " + file + " --fz 4000 --slip 0 --turn-slip", t.path / "out", t.path / "err"), 1);
+  EXPECT_THAT(slurp(t.path / "err"), HasSubstr("turn slip is not modelled"));
+  EXPECT_EQ(
+      vsim("tyre " + file + " --fz 4000 --slip 0 --limits maybe", t.path / "out", t.path / "err"),
+      2);
 }
 
 TEST(TyreCli, Plot) {

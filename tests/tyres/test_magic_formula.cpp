@@ -1,5 +1,9 @@
-// Magic Formula 6.1 / 5.2 from .tir files against hand evaluations of Pacejka's equations
-// (Tyre and Vehicle Dynamics, 3rd ed., 4.E1-4.E78) with the shipped file's coefficients.
+// Magic Formula 6.1 / 5.2 from .tir files against hand evaluations of the equations with the
+// shipped file's coefficients: MF-Tyre's (the default; alpha used as given) and the book's
+// (Pacejka, Tyre and Vehicle Dynamics, 3rd ed., 4.E1-4.E78; equations = "book"). The literal
+// expected values are MFeval 4.0's (useMode 111; 121 for the book's alpha* = tan alpha) for the
+// default and the earlier independent Python evaluation of the book's equations for "book".
+// tests/tyres/test_mfeval_reference.cpp checks many more points against MFeval.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -64,7 +68,7 @@ TEST(MagicFormulaTir, LongitudinalForceByHand) {
 // Point 2: Fz = 3000 N (dfz = -0.25), kappa = 0, alpha = 0.05 rad, gamma = 0.
 TEST(MagicFormulaTir, LateralForceAndAligningMomentByHand) {
   const auto t = make_tyre(kExample);
-  const double dfz = -0.25, a = std::tan(0.05);  // alpha* = tan(alpha)
+  const double dfz = -0.25, a = 0.05;  // MF-Tyre: alpha as given (no alpha* = tan alpha)
   // SHy = PHY1 + PHY2 dfz = 0.003 + 0.00025; SVy = Fz (PVY1 + PVY2 dfz) = 3000 * 0.051.
   const double shy = 0.003 + (-0.001) * dfz, svy = 3000.0 * (0.045 + (-0.024) * dfz);
   const double ay = a + shy;
@@ -80,7 +84,7 @@ TEST(MagicFormulaTir, LateralForceAndAligningMomentByHand) {
   const TyreForces f = eval(*t, 3000.0, 0.0, 0.05);
   EXPECT_NEAR(f.fy, Fy0, 1e-9 * 4000.0);
   EXPECT_LT(f.fy, 0.0);  // ISO: a positive slip angle pushes the tyre to the right
-  EXPECT_NEAR(f.fy, -1668.048343, 1e-4);
+  EXPECT_NEAR(f.fy, -1666.909378672201, 1e-4);  // MFeval; -1668.048343 with alpha* = tan
 
   // Fx at kappa = 0 is the shift's: kappa_x = SHx = -0.002 + 0.002 dfz, reduced by G_x alpha.
   const double kx = -0.002 + 0.002 * dfz;
@@ -104,19 +108,34 @@ TEST(MagicFormulaTir, LateralForceAndAligningMomentByHand) {
   const double Mzr = 3000.0 * 0.313 * (-0.008) * std::cos(0.05) * std::cos(std::atan(18.47 * ar));
   const double s = 0.313 * (0.043 + 0.001 * Fy0 / 4000.0);
   EXPECT_NEAR(f.mz, -trail * Fy0 + Mzr + s * Fx, 1e-9 * 1000.0);
-  EXPECT_NEAR(f.mz, 24.4153447, 1e-5);
-  EXPECT_GT(f.mz, 0.0);  // aligning: turns the wheel towards its velocity
+  EXPECT_NEAR(f.mz, 24.40170076321863, 1e-5);  // MFeval; 24.4153447 with alpha* = tan
+  EXPECT_GT(f.mz, 0.0);                        // aligning: turns the wheel towards its velocity
 }
 
-// Point 3: combined slip, Fz = 5000 N, kappa = -0.1, alpha = -0.03 (values from the Python
-// script that evaluates 4.E1-4.E78 independently of the C++ code).
+// Point 3: combined slip, Fz = 5000 N, kappa = -0.1, alpha = -0.03, and Fz = 4000 N,
+// kappa = 0.2, alpha = 0.1. MF-Tyre (default): MFeval 4.0's values (useMode 111). The book's
+// equations: the Python script that evaluates 4.E1-4.E78 independently of the C++ code (its Fx
+// and Fy are MFeval's with alpha* = tan alpha, useMode 121, to 1e-9; its Mz is the book's,
+// which MF-Tyre's differs from by the equivalent slip angle and the trail terms).
 TEST(MagicFormulaTir, CombinedSlipMatchesIndependentEvaluation) {
   const auto t = make_tyre(kExample);
   TyreForces f = eval(*t, 5000.0, -0.1, -0.03);
+  EXPECT_NEAR(f.fx, -5749.094553492693, 1e-4);
+  EXPECT_NEAR(f.fy, 1229.739968159379, 1e-4);
+  EXPECT_NEAR(f.mz, -85.00443901123577, 1e-5);
+  f = eval(*t, 4000.0, 0.2, 0.1);
+  EXPECT_NEAR(f.fx, 4032.528898729442, 1e-4);
+  EXPECT_NEAR(f.fy, -1852.939626039011, 1e-4);
+  EXPECT_NEAR(f.mz, 45.53096738388134, 1e-5);
+
+  vsim::tyres::TyreOptions book;
+  book.equations = "book";
+  const auto b = make_tyre(kExample, book);
+  f = eval(*b, 5000.0, -0.1, -0.03);
   EXPECT_NEAR(f.fx, -5748.99767, 1e-4);
   EXPECT_NEAR(f.fy, 1230.135762, 1e-4);
   EXPECT_NEAR(f.mz, -84.58747385, 1e-5);
-  f = eval(*t, 4000.0, 0.2, 0.1);
+  f = eval(*b, 4000.0, 0.2, 0.1);
   EXPECT_NEAR(f.fx, 4028.903129, 1e-4);
   EXPECT_NEAR(f.fy, -1856.499928, 1e-4);
   EXPECT_NEAR(f.mz, 44.96823574, 1e-5);

@@ -39,9 +39,32 @@ bool is_identifier(std::string_view s) {
   });
 }
 
-// Sections that hold tables rather than KEY = value lines.
+// Sections that hold tables rather than KEY = value lines (others are recognised by their
+// first line: a '{...}' header or a number).
 bool is_table_section(std::string_view name) {
-  return name == "SHAPE";
+  return name == "SHAPE" || name == "DEFLECTION_LOAD_CURVE" || name == "BOTTOMING_CURVE";
+}
+
+bool looks_like_row(std::string_view line) {
+  const char c = line.front();
+  return c == '{' || c == '-' || c == '+' || c == '.' ||
+         std::isdigit(static_cast<unsigned char>(c));
+}
+
+// The numbers of a table row, or nullopt-like false when one is not a number.
+bool row_numbers(std::string_view line, std::vector<double>& out) {
+  std::string s(line);
+  for (char& c : s)
+    if (c == ',') c = ' ';
+  std::istringstream in(s);
+  for (std::string tok; in >> tok;) {
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(tok.c_str(), &end);
+    if (end != tok.c_str() + tok.size() || errno != 0 || !std::isfinite(v)) return false;
+    out.push_back(v);
+  }
+  return !out.empty();
 }
 
 }  // namespace
@@ -78,6 +101,7 @@ TirFile parse_tir(std::string_view text, const std::string& path) {
   TirFile f;
   f.path = path;
   TirSection* current = nullptr;
+  bool skipping = false;
   int lineno = 0;
   std::size_t pos = 0;
   while (pos <= text.size()) {
@@ -87,8 +111,10 @@ TirFile parse_tir(std::string_view text, const std::string& path) {
     pos = nl == std::string_view::npos ? text.size() + 1 : nl + 1;
     ++lineno;
     if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
+    bool failed = false;
     const auto fail = [&](const std::string& what) {
-      throw std::runtime_error(f.where(lineno) + what);
+      f.errors.push_back(f.where(lineno) + what);
+      failed = true;
     };
 
     // Cut the comment ('$' or '!' outside quotes) and note where a quoted value lies.
@@ -111,32 +137,61 @@ TirFile parse_tir(std::string_view text, const std::string& path) {
     if (line.front() == '[') {
       const std::string_view name =
           line.back() == ']' ? trim(line.substr(1, line.size() - 2)) : std::string_view{};
-      if (!is_identifier(name))
+      if (!is_identifier(name)) {
         fail("malformed section header '" + std::string(line) + "': expected [SECTION_NAME]");
+        current = nullptr;
+        skipping = true;  // the lines up to the next header belong to no section
+        continue;
+      }
+      skipping = false;
+      bool twice = false;
       for (const auto& s : f.sections)
-        if (iequal(s.name, name))
+        if (iequal(s.name, name)) {
           fail("section [" + upper(name) + "] given twice (first at line " +
                std::to_string(s.line) + ")");
-      f.sections.push_back({upper(name), lineno, {}});
+          twice = true;
+        }
+      f.sections.push_back({upper(name), lineno, {}, is_table_section(upper(name)), {}});
+      if (twice) f.sections.back().name += "#" + std::to_string(lineno);  // kept apart
       current = &f.sections.back();
       continue;
     }
-    if (!current) fail("'" + std::string(line) + "' before the first [SECTION] header");
-    if (is_table_section(current->name)) continue;  // table rows are not KEY = value
+    if (!current) {
+      if (!skipping) fail("'" + std::string(line) + "' before the first [SECTION] header");
+      continue;
+    }
+    // A table: its first line decides (a '{...}' header or a number), or its name.
+    if (current->entries.empty() && current->rows.empty() && looks_like_row(line))
+      current->table = true;
+    if (current->table) {
+      TirRow row{lineno, std::string(line), {}};
+      if (line.front() != '{' && !row_numbers(line, row.values))
+        fail("malformed row '" + std::string(line) + "' in the table [" + current->name +
+             "]: expected numbers");
+      current->rows.push_back(std::move(row));
+      continue;
+    }
 
     const std::size_t eq = line.find('=');
     const std::string_view key = trim(line.substr(0, eq == std::string_view::npos ? 0 : eq));
-    if (eq == std::string_view::npos || !is_identifier(key))
+    if (eq == std::string_view::npos || !is_identifier(key)) {
       fail("malformed line '" + std::string(line) + "' in [" + current->name +
            "]: expected KEY = value");
+      continue;
+    }
     const std::string k(key);
     std::string_view value = trim(line.substr(eq + 1));
     TirEntry e{k, {}, false, lineno};
-    if (value.empty()) fail("key '" + k + "' in [" + current->name + "]: the value is missing");
+    if (value.empty()) {
+      fail("key '" + k + "' in [" + current->name + "]: the value is missing");
+      continue;
+    }
     if (value.front() == '\'' || value.front() == '"') {
       const std::size_t close = value.find(value.front(), 1);
-      if (close == std::string_view::npos)
+      if (close == std::string_view::npos) {
         fail("key '" + k + "' in [" + current->name + "]: unterminated quoted string");
+        continue;
+      }
       if (!trim(value.substr(close + 1)).empty())
         fail("key '" + k + "' in [" + current->name + "]: unexpected text after the quoted value");
       e.text = std::string(value.substr(1, close - 1));
@@ -148,9 +203,12 @@ TirFile parse_tir(std::string_view text, const std::string& path) {
              std::string(value) + "'");
       e.text = std::string(value);
     }
-    if (const TirEntry* prev = current->find(k))
+    if (failed) continue;
+    if (const TirEntry* prev = current->find(k)) {
       fail("key '" + k + "' in [" + current->name + "] given twice (first at line " +
            std::to_string(prev->line) + ")");
+      continue;
+    }
     current->entries.push_back(std::move(e));
   }
   return f;

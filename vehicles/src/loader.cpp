@@ -4,6 +4,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -907,7 +908,8 @@ class Builder {
     else if (type == "magic_formula")
       r.allow({"name", "wheel", "centre", "type", "model", "radius", "kt", "ct", "road", "preload",
                "up", "forward", "relaxation_length", "low_speed", "lift_off", "lateral",
-               "relaxation_length_y"});
+               "relaxation_length_y", "pressure", "limits", "equations", "alpha_star",
+               "turn_slip"});
     else
       r.fail_attr("type",
                   "rolling (rigid disc rolling without slip on a compliant virtual "
@@ -929,11 +931,19 @@ class Builder {
         if (p.is_relative()) p = std::filesystem::path(file_).parent_path() / p;
         spec = p.string();
       }
+      // .tir options (docs/tyres.md, "Options"); the characteristic checks their values.
+      tyres::TyreOptions topt;
+      if (r.has("pressure")) topt.pressure = r.positive("pressure");
+      if (r.has("limits")) topt.limits = r.str("limits");
+      if (r.has("equations")) topt.equations = r.str("equations");
+      if (r.has("alpha_star")) topt.alpha_star = r.str("alpha_star");
+      topt.turn_slip = r.boolean("turn_slip", false);
       try {
-        characteristic = tyres::make_tyre(spec);
+        characteristic = tyres::make_tyre(spec, topt);
       } catch (const std::exception& err) {
         r.fail("attribute 'model': " + std::string(err.what()));
       }
+      for (const auto& w : characteristic->warnings()) std::cerr << w << "\n";
     }
     double radius = 0.0;
     if (r.has("radius"))

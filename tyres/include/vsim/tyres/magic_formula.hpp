@@ -1,7 +1,9 @@
-// Magic Formula 5.2 and 6.1 tyres from .tir property files: steady-state longitudinal, lateral
-// and combined-slip forces and the aligning moment, after Pacejka, Tyre and Vehicle Dynamics
-// (3rd ed., 2012, §4.3.2 and App. 3, eqs. 4.E1-4.E78; MF 5.2 as in the 2nd ed.'s §4.3 and the
-// MF-Tyre 5.2 documentation). docs/tyres.md lists the coefficients used, read and rejected.
+// Magic Formula 5.2 (and PAC2002), 6.1 and 6.2 tyres from .tir property files: steady-state
+// longitudinal, lateral and combined-slip forces, the aligning, overturning and rolling-resistance
+// moments. By default the equations of TNO MF-Tyre (Besselink, Schmeitz and Pacejka, Vehicle
+// System Dynamics 48 S1, 2010, as reproduced by MFeval), with the forms of Pacejka, Tyre and
+// Vehicle Dynamics (3rd ed., 2012, 4.E1-4.E78) behind the option equations = "book".
+// docs/tyres.md lists the coefficients used, accepted and refused, and the differences.
 #pragma once
 
 #include <memory>
@@ -14,14 +16,14 @@
 
 namespace vsim::tyres {
 
-enum class MfVersion { mf52, mf61 };
+enum class MfVersion { mf52, mf61, mf62 };
 
 /// A Magic Formula tyre with its coefficients read from a .tir file.
 class MagicFormulaTyre final : public TyreModel {
  public:
   /// Validates the file's sections, keys and units and reads the coefficients. Throws
-  /// std::runtime_error naming file:line and the key (or the file and the missing key).
-  explicit MagicFormulaTyre(const TirFile& file);
+  /// std::runtime_error with all of the file's problems, one "file:line: ..." line each.
+  explicit MagicFormulaTyre(const TirFile& file, const TyreOptions& options = {});
 
   std::string_view type() const override;
   const std::string& source() const override { return source_; }
@@ -31,6 +33,16 @@ class MagicFormulaTyre final : public TyreModel {
   double relaxation_length_y(double fz) const override;
   double longitudinal_slip_stiffness(double fz) const override;
   double cornering_stiffness(double fz) const override;
+  std::vector<std::string> warnings() const override { return warnings_; }
+
+  /// What `vsim tyre --check` prints: the version, the options, the keys used, accepted
+  /// without being modelled and defaulted, and the validity ranges applied.
+  std::string check_report() const;
+  /// The inputs a call of forces() would clip (empty: none), e.g. "fz 12000 > FZMAX 10000".
+  std::vector<std::string> clipped(const SlipInput& in) const;
+  /// Vertical stiffness (N/m) at FNOMIN from [DEFLECTION_LOAD_CURVE] (the slope of the curve
+  /// there) or VERTICAL_STIFFNESS; 0 when the file has neither.
+  double vertical_stiffness() const { return vertical_stiffness_; }
 
   MfVersion version() const { return version_; }
   /// A coefficient as used (the file's value or its default), by .tir key (e.g. "PKX1").
@@ -47,19 +59,33 @@ class MagicFormulaTyre final : public TyreModel {
   static constexpr double kMaxLoadFactor = 10.0;
 
  private:
+  struct Limited;  // inputs after the validity ranges
   double c(int index) const { return c_[static_cast<std::size_t>(index)]; }
   double kx_per_fz(double dfz, double dpi) const;
   double kya_per_fz(double fz, double dfz, double dpi, double gamma) const;
+  Limited limit(const SlipInput& in) const;
+  TyreForces forces_book(const Limited& in) const;
+  TyreForces forces_mftyre(const Limited& in) const;
+  void moments_x_y(const Limited& in, TyreForces& f) const;
 
-  MfVersion version_;
+  MfVersion version_ = MfVersion::mf61;
   std::string source_;
   std::vector<double> c_;
-  double dpi_ = 0.0;  // (INFLPRES - NOMPRES) / NOMPRES, MF 6.1 only
+  std::vector<bool> given_;
+  double pressure_ = 0.0;  // the inflation pressure evaluated (Pa), 0 when the file has none
+  double dpi_ = 0.0;       // (pressure - NOMPRES) / NOMPRES
+  bool book_ = false, tan_alpha_ = false;
+  enum class Limits { clip, warn, off } limits_ = Limits::clip;
   bool carcass_relaxation_ = false, ptx_ = false, pty_ = false;
   std::string relaxation_source_;
+  std::string version_note_;
+  std::vector<std::string> warnings_, accepted_;
+  double vertical_stiffness_ = 0.0;
+  std::string stiffness_source_;
 };
 
 /// Reads a .tir file and builds its tyre (make_tyre does this for a path).
-std::unique_ptr<MagicFormulaTyre> load_tir_tyre(const std::string& path);
+std::unique_ptr<MagicFormulaTyre> load_tir_tyre(const std::string& path,
+                                                const TyreOptions& options = {});
 
 }  // namespace vsim::tyres

@@ -19,10 +19,22 @@ struct TirEntry {
   int line = 0;
 };
 
+/// A row of a table section ([SHAPE], [DEFLECTION_LOAD_CURVE] ...): its numbers, or for a
+/// '{...}' header row none (the text is kept).
+struct TirRow {
+  int line = 0;
+  std::string text;
+  std::vector<double> values;
+};
+
 struct TirSection {
   std::string name;  // upper case, without brackets
   int line = 0;      // of the header
   std::vector<TirEntry> entries;
+  /// A table section: rows of numbers (after an optional '{col col}' header) instead of
+  /// KEY = value lines.
+  bool table = false;
+  std::vector<TirRow> rows;
   /// The entry with this key (case-insensitive), or nullptr.
   const TirEntry* find(std::string_view key) const;
 };
@@ -30,11 +42,14 @@ struct TirSection {
 /// A parsed file. Syntax rules (docs/file-formats.md): '$' and '!' start a comment outside
 /// quotes; blank lines are ignored; nothing but comments before the first section; a key is
 /// a letter or '_' followed by letters, digits and '_'; a key may appear once per section and
-/// a section once per file. Sections whose content is not KEY = value (the [SHAPE] table) are
-/// kept with their raw lines unparsed.
+/// a section once per file. A section whose first line is a '{...}' header or a row of
+/// numbers ([SHAPE], [DEFLECTION_LOAD_CURVE], [BOTTOMING_CURVE] ...) is a table.
 struct TirFile {
   std::string path;
   std::vector<TirSection> sections;
+  /// Syntax problems, each "path:line: what" (parsing goes on past them, so that all of a
+  /// file's problems are reported in one run).
+  std::vector<std::string> errors;
   const TirSection* section(std::string_view name) const;
 
   /// "path:line: " for messages.
@@ -43,8 +58,8 @@ struct TirFile {
   double number(const TirSection& s, const TirEntry& e) const;
 };
 
-/// Parses .tir text; `path` is only used in messages. Throws std::runtime_error naming
-/// path:line for a malformed line.
+/// Parses .tir text; `path` is only used in messages. Malformed lines are recorded in
+/// TirFile::errors (the Magic Formula reader reports them with its own findings).
 TirFile parse_tir(std::string_view text, const std::string& path);
 /// Reads and parses a file; a file that cannot be opened is an error naming it.
 TirFile read_tir(const std::string& path);

@@ -8,7 +8,8 @@
 //          contact point moves to the left; a positive alpha gives a negative (rightward) fy
 //   gamma  inclination (camber) angle (rad), positive when the top of the wheel leans right
 //   vx     forward speed of the wheel centre (m/s), used only by speed-dependent terms
-// Forces: fx forward (N), fy left (N), mz aligning moment about +z (N m).
+// Forces: fx forward (N), fy left (N), mz aligning moment about +z (N m); mx overturning moment
+// about +x and my rolling-resistance moment about +y (N m; Magic Formula .tir tyres only).
 //
 // A TyreModel is the memoryless characteristic. The dynamics (slip relaxation, low-speed
 // behaviour) and the coupling to the multibody model are the force elements' business.
@@ -17,6 +18,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace vsim::tyres {
 
@@ -32,8 +34,29 @@ struct TyreForces {
   double fx = 0.0;
   double fy = 0.0;
   double mz = 0.0;
+  double mx = 0.0;
+  double my = 0.0;
 };
 
+/// Options of a .tir characteristic (docs/tyres.md, "Options"); mf1987 accepts only the
+/// defaults.
+struct TyreOptions {
+  /// "mf-tyre" (default): the equations of TNO MF-Tyre 5.2/6.1/6.2 as MFeval reproduces them;
+  /// "book": the forms of Pacejka's book (3rd ed., 4.E1-4.E78), differences tabled in the docs.
+  std::string equations = "mf-tyre";
+  /// "tan" (alpha* = tan(alpha), gamma* = sin(gamma), the book's 4.E3/4.E4) or "plain"
+  /// (alpha, gamma as given, what MF-Tyre does); empty: plain for "mf-tyre", and for "book"
+  /// tan in MF 6.x and plain in MF 5.2.
+  std::string alpha_star;
+  /// Validity ranges of the file ([VERTICAL_FORCE_RANGE] ...): "clip" (default: inputs
+  /// outside are evaluated at the limit, as MF-Tyre does), "warn" (clip and say so once) or
+  /// "off" (evaluate as given).
+  std::string limits = "clip";
+  /// Inflation pressure (Pa); 0: the file's INFLPRES.
+  double pressure = 0.0;
+  /// Turn slip is not modelled: true is refused with a message.
+  bool turn_slip = false;
+};
 class TyreModel {
  public:
   virtual ~TyreModel() = default;
@@ -57,12 +80,18 @@ class TyreModel {
   /// Slopes at zero slip: dfx/dkappa (N) and dfy/dalpha (N/rad) at load fz.
   virtual double longitudinal_slip_stiffness(double fz) const = 0;
   virtual double cornering_stiffness(double fz) const = 0;
+
+  /// What loading the characteristic found worth telling (e.g. the .tir keys it accepted but
+  /// does not model), one message per entry, "FILE: warning: ..."; printed once by the caller.
+  virtual std::vector<std::string> warnings() const { return {}; }
 };
 
 /// "mf1987" (the thesis's 1987 Bakker-Nyborg-Pacejka set, App. E.3) or a path to a .tir
-/// property file (MF 5.2 / 6.1). Relative paths are taken as given (the caller resolves them
-/// against the file that names the tyre). Throws std::runtime_error naming the file, the line
-/// and what was expected.
-std::unique_ptr<TyreModel> make_tyre(const std::string& name_or_path);
+/// property file (MF 5.2 / PAC2002 / 6.1 / 6.2). Relative paths are taken as given (the caller
+/// resolves them against the file that names the tyre). Throws std::runtime_error naming the file,
+/// the line and what was expected (a .tir file's problems all at once, one line each). `options`
+/// are those of a .tir characteristic; "mf1987" refuses any but the defaults.
+std::unique_ptr<TyreModel> make_tyre(const std::string& name_or_path,
+                                     const TyreOptions& options = {});
 
 }  // namespace vsim::tyres
