@@ -133,6 +133,9 @@ TEST(MfevalReference, Mf61) {
 TEST(MfevalReference, Mf62) {
   compare("MFeval_MagicFormula62");
 }
+TEST(MfevalReference, Mf61ReferenceTyreOfTheBook) {
+  compare("OpenTire_reference_tire_tvd3");
+}
 TEST(MfevalReference, Mf52) {
   compare("MFeval_MagicFormula52");
 }
