@@ -165,4 +165,21 @@ TEST(MfevalReference, EveryCollectedFileLoads) {
   EXPECT_GE(n, 4);
 }
 
+// A file of another tyre model (Harty's TYR501, OpenTire/Sandbox "Harty Fortran/tg2.tir") is
+// refused with one line that says so.
+TEST(MfevalReference, OtherTyreModelsAreRefusedWithOneReason) {
+  const std::string path = kData + "refused/Harty_tg2_TYR501.tir";
+  try {
+    vsim::tyres::make_tyre(path);
+    ADD_FAILURE() << "loaded";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m, path +
+                     ": not a Magic Formula property file: it has no [MODEL] FITTYP and no "
+                     "[LONGITUDINAL_COEFFICIENTS] or [LATERAL_COEFFICIENTS] (PROPERTY_FILE_FORMAT "
+                     "'USER', FUNCTION_NAME 'HTire501_2013::TYR501'); vsim reads MF 5.2 / PAC2002, "
+                     "6.1 and 6.2 files");
+  }
+}
+
 }  // namespace

@@ -442,6 +442,19 @@ MagicFormulaTyre::MagicFormulaTyre(const TirFile& file, const TyreOptions& optio
   // MF 5.2 / PAC2002 coefficient sections is read as MF 5.2.
   const TirSection* model = file.section("MODEL");
   const TirEntry* fittyp = model ? model->find("FITTYP") : nullptr;
+  if (!fittyp && !file.section("LONGITUDINAL_COEFFICIENTS") &&
+      !file.section("LATERAL_COEFFICIENTS")) {
+    // Not a Magic Formula file at all (another tyre model's property file): one message.
+    std::string what;
+    for (const char* k : {"PROPERTY_FILE_FORMAT", "FUNCTION_NAME"})
+      if (const TirEntry* e = model ? model->find(k) : nullptr)
+        what += std::string(what.empty() ? " (" : ", ") + k + " '" + e->text + "'";
+    throw std::runtime_error(file.path +
+                             ": not a Magic Formula property file: it has no [MODEL] FITTYP and no "
+                             "[LONGITUDINAL_COEFFICIENTS] or [LATERAL_COEFFICIENTS]" +
+                             (what.empty() ? "" : what + ")") +
+                             "; vsim reads MF 5.2 / PAC2002, 6.1 and 6.2 files");
+  }
   if (!fittyp) {
     // PAC2002 / MF 5.2 keys: PROPERTY_FILE_FORMAT = 'PAC2002', PHY3, LGAX, LGAY, LGAZ.
     const TirSection* lat = file.section("LATERAL_COEFFICIENTS");

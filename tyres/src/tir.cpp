@@ -101,7 +101,7 @@ TirFile parse_tir(std::string_view text, const std::string& path) {
   TirFile f;
   f.path = path;
   TirSection* current = nullptr;
-  bool skipping = false;
+  bool skipping = false, in_block = false;
   int lineno = 0;
   std::size_t pos = 0;
   while (pos <= text.size()) {
@@ -143,7 +143,7 @@ TirFile parse_tir(std::string_view text, const std::string& path) {
         skipping = true;  // the lines up to the next header belong to no section
         continue;
       }
-      skipping = false;
+      skipping = in_block = false;
       bool twice = false;
       for (const auto& s : f.sections)
         if (iequal(s.name, name)) {
@@ -160,6 +160,13 @@ TirFile parse_tir(std::string_view text, const std::string& path) {
       if (!skipping) fail("'" + std::string(line) + "' before the first [SECTION] header");
       continue;
     }
+    // An Adams sub-block "(COMMENTS)" with a '{...}' header and quoted rows: skipped.
+    if (line.front() == '(' && line.back() == ')') {
+      in_block = true;
+      continue;
+    }
+    if (in_block && (line.front() == '{' || line.front() == '\'' || line.front() == '"')) continue;
+    in_block = false;
     // A table: its first line decides (a '{...}' header or a number), or its name.
     if (current->entries.empty() && current->rows.empty() && looks_like_row(line))
       current->table = true;
