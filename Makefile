@@ -29,9 +29,11 @@ run: build
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# The benchmark table of issue 12 (bench/README.md); BENCH_ARGS e.g. "--repeats 5" or "--quick".
+# The older Google-Benchmark programs remain: build/bin/bench_full_car, bench_double_wishbone.
+BENCH_ARGS ?=
 bench: build
-	@$(BUILD)/bin/bench_full_car
-	@$(BUILD)/bin/bench_double_wishbone
+	@$(BUILD)/bin/bench_vsim $(BENCH_ARGS)
 
 format:
 	@find core vehicles scenarios app tests bench -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i

@@ -23,3 +23,43 @@ if(TARGET GTest::gtest_main)
   include(GoogleTest)
   gtest_discover_tests(test_handcoded_dw_quarter)
 endif()
+
+# The benchmark table of issue 12 (item 7): bench_vsim, run by `make bench` (bench/README.md).
+# Hand-coded double-wishbone full car (GGL, IDA), the third hand-coded baseline.
+add_library(vsim_handcoded_dw_full STATIC handcoded_dw_full.cpp)
+target_include_directories(vsim_handcoded_dw_full PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vsim_handcoded_dw_full PUBLIC vsim_handcoded PRIVATE vsim_warnings)
+
+# The hand-coded side of the whole-process pair: a program writing the same rows as `vsim run`.
+add_executable(handcoded_full_car_run handcoded_full_car_run.cpp)
+target_link_libraries(handcoded_full_car_run PRIVATE vsim_handcoded vsim_warnings)
+
+# MuJoCo (Debian libmujoco-dev) is optional: without it the MuJoCo row says "not built".
+find_package(mujoco QUIET)
+add_library(vsim_bench_mujoco STATIC mujoco_full_car.cpp)
+target_include_directories(vsim_bench_mujoco PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vsim_bench_mujoco PUBLIC vsim_handcoded PRIVATE vsim_warnings)
+if(TARGET mujoco::mujoco)
+  target_compile_definitions(vsim_bench_mujoco PRIVATE VSIM_HAVE_MUJOCO)
+  target_link_libraries(vsim_bench_mujoco PRIVATE mujoco::mujoco)
+  message(STATUS "bench: MuJoCo found, bench_vsim times it")
+else()
+  message(STATUS "bench: MuJoCo not found (libmujoco-dev), bench_vsim's MuJoCo row says not built")
+endif()
+
+add_executable(bench_vsim bench_vsim.cpp)
+target_compile_definitions(bench_vsim PRIVATE VSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           VSIM_BINARY_DIR="${PROJECT_BINARY_DIR}"
+                           VSIM_EXE="$<TARGET_FILE:vsim>"
+                           HANDCODED_RUN_EXE="$<TARGET_FILE:handcoded_full_car_run>")
+target_link_libraries(bench_vsim PRIVATE vsim_handcoded_dw_full vsim_handcoded_dw vsim_bench_mujoco
+                      vsim::scenarios vsim::vehicles vsim::core vsim_warnings)
+add_dependencies(bench_vsim vsim handcoded_full_car_run)
+
+if(TARGET GTest::gtest_main)
+  add_executable(test_handcoded_dw_full test_handcoded_dw_full.cpp)
+  target_compile_definitions(test_handcoded_dw_full PRIVATE VSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(test_handcoded_dw_full PRIVATE vsim_handcoded_dw_full vsim::vehicles
+                        vsim::core GTest::gtest_main vsim_warnings)
+  gtest_discover_tests(test_handcoded_dw_full)
+endif()

@@ -473,6 +473,10 @@ DwQuarterResult run_handcoded_dw_quarter(const std::map<std::string, double>& pa
     res.jac_evals += n;
     check(IDAGetNumNonlinSolvIters(ida.mem, &n), "IDAGetNumNonlinSolvIters");
     res.nonlinear_iterations += n;
+    check(IDAGetNumNonlinSolvConvFails(ida.mem, &n), "IDAGetNumNonlinSolvConvFails");
+    res.nonlinear_failures += n;
+    check(IDAGetNumErrTestFails(ida.mem, &n), "IDAGetNumErrTestFails");
+    res.error_test_failures += n;
   };
 
   const long n_out = static_cast<long>(std::floor(t_end / dt_out * (1.0 + 1e-12))) + 1;

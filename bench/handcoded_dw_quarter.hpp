@@ -21,6 +21,7 @@ namespace vsim::bench {
 
 struct DwQuarterResult {
   long steps = 0, residual_evals = 0, jac_evals = 0, nonlinear_iterations = 0;  // all segments
+  long nonlinear_failures = 0, error_test_failures = 0;  // convergence / error-test failures
   std::vector<double> times;                   // 0, dt_out, 2 dt_out, ... <= t_end
   std::vector<std::array<double, 3>> zs_zu_D;  // at `times`: heave, wheel-centre Z, strut
                                                // deflection (extension +), all from nominal

@@ -279,6 +279,10 @@ HandcodedResult run_handcoded_full_car(const std::map<std::string, double>& para
     res.residual_evals += n;
     check(IDAGetNumJacEvals(ida.mem, &n), "IDAGetNumJacEvals");
     res.jac_evals += n;
+    check(IDAGetNumNonlinSolvConvFails(ida.mem, &n), "IDAGetNumNonlinSolvConvFails");
+    res.nonlinear_failures += n;
+    check(IDAGetNumErrTestFails(ida.mem, &n), "IDAGetNumErrTestFails");
+    res.error_test_failures += n;
   };
 
   const long n_out = static_cast<long>(std::floor(t_end / dt_out * (1.0 + 1e-12))) + 1;

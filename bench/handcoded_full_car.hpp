@@ -27,6 +27,7 @@ struct HandcodedInputs {
 
 struct HandcodedResult {
   long steps = 0, residual_evals = 0, jac_evals = 0;  // summed over all segments
+  long nonlinear_failures = 0, error_test_failures = 0;  // convergence / error-test failures
   double final_zs = 0, final_ztheta = 0, final_zphi = 0;
   std::vector<double> times;                          // 0, dt_out, 2 dt_out, ... <= t_end
   std::vector<std::array<double, 3>> zs_ztheta_zphi;  // at `times`

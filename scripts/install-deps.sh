@@ -5,7 +5,7 @@ PKGS="build-essential cmake pkg-config libeigen3-dev libsundials-dev liburdfdom-
 liburdfdom-headers-dev libtinyxml2-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
 googletest libgtest-dev libgmock-dev libbenchmark-dev
 libosmesa6-dev libassimp-dev libpng-dev ffmpeg gnuplot-nox
-libslicot-dev liblapack-dev libblas-dev gfortran"
+libslicot-dev liblapack-dev libblas-dev gfortran libmujoco-dev"
 missing=""
 for p in $PKGS; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
