@@ -34,15 +34,19 @@ target_link_libraries(vsim_handcoded_dw_full PUBLIC vsim_handcoded PRIVATE vsim_
 add_executable(handcoded_full_car_run handcoded_full_car_run.cpp)
 target_link_libraries(handcoded_full_car_run PRIVATE vsim_handcoded vsim_warnings)
 
-# MuJoCo (Debian libmujoco-dev) is optional: without it the MuJoCo row says "not built".
-find_package(mujoco QUIET)
+# MuJoCo (Debian libmujoco-dev) is optional: without it the MuJoCo row says "not built". Found by
+# header and library (Debian's mujocoConfig.cmake names /usr/include/libqhull_r/, which only
+# libqhull-dev provides, and CMake rejects the imported target without it).
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(MUJOCO_LIBRARY mujoco)
 add_library(vsim_bench_mujoco STATIC mujoco_full_car.cpp)
 target_include_directories(vsim_bench_mujoco PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vsim_bench_mujoco PUBLIC vsim_handcoded PRIVATE vsim_warnings)
-if(TARGET mujoco::mujoco)
+if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
   target_compile_definitions(vsim_bench_mujoco PRIVATE VSIM_HAVE_MUJOCO)
-  target_link_libraries(vsim_bench_mujoco PRIVATE mujoco::mujoco)
-  message(STATUS "bench: MuJoCo found, bench_vsim times it")
+  target_include_directories(vsim_bench_mujoco PRIVATE ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(vsim_bench_mujoco PRIVATE ${MUJOCO_LIBRARY})
+  message(STATUS "bench: MuJoCo found (${MUJOCO_LIBRARY}), bench_vsim times it")
 else()
   message(STATUS "bench: MuJoCo not found (libmujoco-dev), bench_vsim's MuJoCo row says not built")
 endif()

@@ -106,6 +106,13 @@ struct Row {
   std::string check = "-";   // PASS / FAIL and the worst error over its bound
 };
 std::vector<Row> table;
+
+Row make_row(std::string id, std::string name) {
+  Row r;
+  r.id = std::move(id);
+  r.name = std::move(name);
+  return r;
+}
 std::vector<std::string> notes;
 
 std::string fmt(const char* f, double x) {
@@ -540,7 +547,7 @@ int main(int argc, char** argv) {
   const double hfc_per_s = t_hfc / kFcDuration;
   const Traj hfc_traj = traj3(hfc.times, hfc.zs_ztheta_zphi, {"zs", "ztheta", "zphi"});
   {
-    Row r{"baseline_full_car", "[HFC] hand-coded full car (IDA) 15 s"};
+    Row r = make_row("baseline_full_car", "[HFC] hand-coded full car (IDA) 15 s");
     r.rtf = kFcDuration / t_hfc;
     r.steps = hfc.steps, r.res = hfc.residual_evals, r.jac = hfc.jac_evals;
     r.nlf = hfc.nonlinear_failures, r.etf = hfc.error_test_failures;
@@ -556,7 +563,7 @@ int main(int argc, char** argv) {
       v = run_vsim(*fc.model, kFullCarInputs, {"zs", "ztheta", "zphi"}, kFcDuration, kFcRtol,
                    kFcAtol, kFcDt);
     });
-    Row r{"full_car", "full car 15 s, in-process"};
+    Row r = make_row("full_car", "full car 15 s, in-process");
     fill_run(r, v.stats, t, kFcDuration);
     r.value = t / t_hfc;
     r.value_text = fmt("%.2fx HFC", r.value);
@@ -574,13 +581,13 @@ int main(int argc, char** argv) {
     const auto ph = median_process({HANDCODED_RUN_EXE, hcsv.string()}, runs);
     proc_vsim = pv.wall;
     const Traj vt = read_csv(vdir / "timeseries.csv"), ht = read_csv(hcsv);
-    Row a{"full_car_process", "[HFP] hand-coded full car program 15 s"};
+    Row a = make_row("full_car_process", "[HFP] hand-coded full car program 15 s");
     a.rtf = kFcDuration / ph.wall;
     a.cost = time_text(ph.wall) + " (cpu " + time_text(ph.cpu) + ")";
     a.value_text = "process";
     a.check = check_text(compare(ht, hfc_traj, kFcRtol, kFcAtol), "HFC");
     table.push_back(a);
-    Row b{"full_car_process", "full car 15 s, whole process (vsim run)"};
+    Row b = make_row("full_car_process", "full car 15 s, whole process (vsim run)");
     b.rtf = kFcDuration / pv.wall;
     b.cost = time_text(pv.wall) + " (cpu " + time_text(pv.cpu) + ")";
     b.value = pv.wall / ph.wall;
@@ -591,7 +598,7 @@ int main(int argc, char** argv) {
     table.push_back(b);
   }
   if (selected("mujoco") || selected("full_car")) {
-    Row m{"mujoco", "[MJ] MuJoCo RK4 1 ms, full car 15 s"};
+    Row m = make_row("mujoco", "[MJ] MuJoCo RK4 1 ms, full car 15 s");
     vsim::bench::MujocoResult mr;
     double t = kNaN;
     try {
@@ -618,7 +625,7 @@ int main(int argc, char** argv) {
       m.value_text = fmt("%.2fx HFC", m.value);
       table.push_back(m);
       if (proc_vsim == proc_vsim) {
-        Row b{"mujoco", "full car 15 s, whole process (vsim run) / MJ"};
+        Row b = make_row("mujoco", "full car 15 s, whole process (vsim run) / MJ");
         b.value = proc_vsim / t;
         b.value_text = fmt("%.2fx MJ", b.value);
         b.target = 0.25;
@@ -638,7 +645,7 @@ int main(int argc, char** argv) {
     const double th = median_time([&] {
       h = vsim::bench::run_handcoded_dw_quarter(qp, qin, kDwqDuration, kFcRtol, kFcAtol, kFcDt);
     });
-    Row a{"dw_quarter", "[HDWQ] hand-coded DW quarter car 10 s"};
+    Row a = make_row("dw_quarter", "[HDWQ] hand-coded DW quarter car 10 s");
     a.rtf = kDwqDuration / th;
     a.steps = h.steps, a.res = h.residual_evals, a.jac = h.jac_evals;
     a.nlf = h.nonlinear_failures, a.etf = h.error_test_failures;
@@ -650,7 +657,7 @@ int main(int argc, char** argv) {
     const double tv = median_time([&] {
       v = run_vsim(*q.model, kDwqInputs, {"zs", "zu", "D"}, kDwqDuration, kFcRtol, kFcAtol, kFcDt);
     });
-    Row b{"dw_quarter", "DW quarter car 10 s, in-process"};
+    Row b = make_row("dw_quarter", "DW quarter car 10 s, in-process");
     fill_run(b, v.stats, tv, kDwqDuration);
     b.value = tv / th;
     b.value_text = fmt("%.2fx HDWQ", b.value);
@@ -684,7 +691,7 @@ int main(int argc, char** argv) {
   };
   for (const auto& c : cases) {
     if (!selected(c.id)) continue;
-    Row r{c.id, c.name};
+    Row r = make_row(c.id, c.name);
     try {
       const auto sr = run_scenario_timed(vsim::scenarios::load_scenario(c.file), c.id);
       fill_run(r, sr.stats, sr.wall, sr.duration);
@@ -705,7 +712,7 @@ int main(int argc, char** argv) {
 
   // ---- 6b. Hand-coded double-wishbone full car vs vsim on the same scenario.
   if (selected("dw_full")) {
-    Row r{"dw_full", "[HDWF] hand-coded DW full car 10 s"};
+    Row r = make_row("dw_full", "[HDWF] hand-coded DW full car 10 s");
     try {
       const auto sc = vsim::scenarios::load_scenario(kSource / "bench/scenarios/dw_full_bumps_loads.yaml");
       const auto v = vsim::vehicles::load_vehicle(sc.model);
@@ -746,7 +753,7 @@ int main(int argc, char** argv) {
     double per_body_5 = kNaN;
     for (int n : sizes) {
       const std::string id = "chain_" + std::to_string(n);
-      Row r{id, "chain of " + std::to_string(n) + " bodies 2 s"};
+      Row r = make_row(id, "chain of " + std::to_string(n) + " bodies 2 s");
       try {
         const fs::path model = opt.out / (id + ".urdf");
         {
@@ -816,8 +823,8 @@ int main(int argc, char** argv) {
       {"linearise_dw_full", "DW full car", kSource / "vehicles/models/double_wishbone_full.urdf", 1e-3}};
   for (const auto& l : lins) {
     if (!selected(l.id)) continue;
-    Row e{l.id, "static equilibrium, " + l.name};
-    Row r{l.id, "linearise in-process, " + l.name};
+    Row e = make_row(l.id, "static equilibrium, " + l.name);
+    Row r = make_row(l.id, "linearise in-process, " + l.name);
     try {
       const auto v = vsim::vehicles::load_vehicle(l.model);
       const auto& m = *v.model;

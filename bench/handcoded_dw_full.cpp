@@ -225,10 +225,12 @@ void evaluate(const Params& p, const S* q, const S* v, const S* e, const double*
     o.M[1][1] += p.Iy * c2 + p.Iz * s2;
     o.M[2][2] += p.Ix;
   }
-  // Loads: Fs up at the body origin, Ttheta about the body Y, Tphi about the body X.
+  // Loads: Fs up at the body origin; Ttheta about the world Y and Tphi about the world X (the
+  // model's vsim:moment elements, frame world), projected on the angular-velocity Jacobian
+  // (theta: e_Y; phi: Ry(theta) e_X).
   o.Q[0] = o.Q[0] + w[0];
-  o.Q[1] = o.Q[1] + w[1] * cph;
-  o.Q[2] = o.Q[2] + w[2];
+  o.Q[1] = o.Q[1] + w[1];
+  o.Q[2] = o.Q[2] + w[2] * ct;
 
   // Time jets of the body angles (q + v tau + v' tau^2 / 2).
   const Jet<S> jth{th, thd, S(thdd)}, jph{ph, phd, S(phdd)};

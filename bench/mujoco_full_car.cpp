@@ -137,7 +137,6 @@ MujocoResult run_mujoco_full_car(const std::map<std::string, double>& params,
     res.times.push_back(static_cast<double>(step) * h);
     res.zs_ztheta_zphi.push_back({d->qpos[0], d->qpos[1], d->qpos[2]});
   };
-  mj_forward(m, d);  // xmat for the first step's torques
   record(0);
   for (long s = 0; s < n_steps; ++s) {
     const double t = static_cast<double>(s) * h;
@@ -145,12 +144,10 @@ MujocoResult run_mujoco_full_car(const std::map<std::string, double>& params,
       m->qpos_spring[zu_adr[i]] = table(zr[i], t);
       m->tendon_lengthspring[strut[i]] = rest[i] + e[i];
     }
-    // Body-fixed moments Ttheta about +Y and Tphi about -X, in world axes (xmat row-major).
-    const double Ttheta = table("Ttheta", t), Tphi = table("Tphi", t);
-    const double tb[3] = {-Tphi, Ttheta, 0.0};
-    const mjtNum* R = d->xmat + 9 * body;
-    for (int a = 0; a < 3; ++a)
-      d->xfrc_applied[6 * body + 3 + a] = R[3 * a] * tb[0] + R[3 * a + 1] * tb[1] + R[3 * a + 2] * tb[2];
+    // Moments about world axes (the model's vsim:moment, frame world): Ttheta about +Y, Tphi
+    // about -X.
+    d->xfrc_applied[6 * body + 3] = -table("Tphi", t);
+    d->xfrc_applied[6 * body + 4] = table("Ttheta", t);
     d->xfrc_applied[6 * body + 2] = table("Fs", t);
     mj_step(m, d);
     // The actuator filter, RK4 with the command held over the step (as MuJoCo's inputs).

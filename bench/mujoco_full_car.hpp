@@ -5,8 +5,8 @@
 // and damping between the strut points, the tyres as slide-joint stiffness whose spring
 // reference is the road height (qpos_spring, set every step), the Sharp actuators as a
 // second-order filter integrated beside MuJoCo with the same RK4 step that moves each strut's
-// rest length (tendon_lengthspring), and the pitch and roll moments as body-fixed torques
-// (xfrc_applied, rotated to world every step). Inputs are held over each step (zero-order hold).
+// rest length (tendon_lengthspring), and the pitch and roll moments as torques about the world
+// axes (xfrc_applied), as the model's moments. Inputs are held over each step (zero-order hold).
 #pragma once
 
 #include <array>
