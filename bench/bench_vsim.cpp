@@ -5,7 +5,7 @@
 //
 //   bench_vsim [--repeats N] [--quick] [--only SUBSTRING] [--out DIR] [--write-references]
 //
-// --repeats N   timed repetitions per case (median; default 5; cheap cases repeat more)
+// --repeats N   timed repetitions per case (median; default 7; cheap cases repeat more)
 // --quick       one repetition, chain 5 and 10 only (a smoke run, seconds)
 // --only S      only the cases whose id contains S (the baselines always run)
 // --out DIR     scratch directory for run outputs and the chain plot (default build/bench_out)
@@ -58,7 +58,7 @@ const fs::path kSource = VSIM_SOURCE_DIR;
 const fs::path kReferenceDir = kSource / "bench" / "reference";
 
 struct Options {
-  int repeats = 5;
+  int repeats = 7;
   bool quick = false, write_references = false;
   std::string only;
   fs::path out = fs::path(VSIM_BINARY_DIR) / "bench_out";
@@ -79,7 +79,7 @@ double median(std::vector<double> v) {
 
 // Median wall time of f(); at least opt.repeats runs, and cheap functions repeat until about
 // `budget` seconds are spent (at most max_runs).
-double median_time(const std::function<void()>& f, double budget = 0.3, int max_runs = 51) {
+double median_time(const std::function<void()>& f, double budget = 1.0, int max_runs = 51) {
   std::vector<double> t;
   const auto start = Clock::now();
   do {
@@ -680,6 +680,17 @@ int main(int argc, char** argv) {
     b.target_text = "<= 1.5x";
     b.check = fc_check(vt);
     table.push_back(b);
+  }
+  if (selected("startup")) {
+    // Issue 12 item 1: start-up alone, CPU time of `vsim --version` (user + system).
+    const auto p = median_process({VSIM_EXE, "--version"}, std::max(opt.repeats, opt.quick ? 1 : 11));
+    Row r = make_row("startup", "start-up: vsim --version (process)");
+    r.cost = time_text(p.wall) + " (cpu " + time_text(p.cpu) + ")";
+    r.value = p.cpu;
+    r.value_text = time_text(p.cpu) + " cpu";
+    r.target = 5e-3;
+    r.target_text = "<= 5 ms";
+    table.push_back(r);
   }
   if (selected("mujoco") || selected("full_car")) {
     Row m = make_row("mujoco", "[MJ] MuJoCo RK4 1 ms, full car 15 s");
