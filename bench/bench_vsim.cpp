@@ -675,7 +675,7 @@ int main(int argc, char** argv) {
     b.rtf = kFcDuration / pv.wall;
     b.cost = time_text(pv.wall) + " (cpu " + time_text(pv.cpu) + ")";
     b.value = pv.wall / ph.wall;
-    b.value_text = fmt("%.2fx HFP", b.value);
+    b.value_text = fmt("%.2fx HFP", b.value) + fmt(" (cpu %.1fx)", pv.cpu / ph.cpu);
     b.target = 1.5;
     b.target_text = "<= 1.5x";
     b.check = fc_check(vt);
