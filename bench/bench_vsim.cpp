@@ -12,10 +12,10 @@
 // --write-references  re-create bench/reference/*.csv from tighter-tolerance runs (rtol and
 //               atol / 100) of the current code; done once when the references are created,
 //               never by `make bench`
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
-#include <spawn.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -65,7 +65,9 @@ struct Options {
 };
 Options opt;
 
-bool selected(const std::string& id) { return opt.only.empty() || id.find(opt.only) != std::string::npos; }
+bool selected(const std::string& id) {
+  return opt.only.empty() || id.find(opt.only) != std::string::npos;
+}
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -98,12 +100,12 @@ struct Row {
   std::string id, name;
   double rtf = kNaN;  // simulated seconds per wall second
   long steps = -1, res = -1, jac = -1, nlf = -1, etf = -1;
-  std::string cost;          // wall time per simulated second, per step, or per call
-  double value = kNaN;       // the compared quantity (a ratio, or a time in seconds)
-  std::string value_text;    // e.g. "3.1x HFC"
-  double target = kNaN;      // upper bound for value
-  std::string target_text;   // e.g. "<= 1.5x"
-  std::string check = "-";   // PASS / FAIL and the worst error over its bound
+  std::string cost;         // wall time per simulated second, per step, or per call
+  double value = kNaN;      // the compared quantity (a ratio, or a time in seconds)
+  std::string value_text;   // e.g. "3.1x HFC"
+  double target = kNaN;     // upper bound for value
+  std::string target_text;  // e.g. "<= 1.5x"
+  std::string check = "-";  // PASS / FAIL and the worst error over its bound
 };
 std::vector<Row> table;
 
@@ -128,7 +130,9 @@ std::string time_text(double s) {
   return fmt("%.3f s", s);
 }
 
-std::string count(long n) { return n < 0 ? "-" : std::to_string(n); }
+std::string count(long n) {
+  return n < 0 ? "-" : std::to_string(n);
+}
 
 std::string verdict(const Row& r) {
   if (!(r.value == r.value) || !(r.target == r.target)) return "";
@@ -141,8 +145,7 @@ void print_table() {
               "res", "jac", "fail nl+et", "cost", "ratio", "target", "", "check");
   std::printf("%s\n", std::string(160, '-').c_str());
   for (const auto& r : table) {
-    const std::string fails =
-        r.nlf < 0 ? "-" : std::to_string(r.nlf) + "+" + std::to_string(r.etf);
+    const std::string fails = r.nlf < 0 ? "-" : std::to_string(r.nlf) + "+" + std::to_string(r.etf);
     std::printf("%-46s %8s %7s %7s %6s %9s %13s %16s %-8s %-16s %s\n", r.name.c_str(),
                 r.rtf == r.rtf ? fmt("%.1f", r.rtf).c_str() : "-", count(r.steps).c_str(),
                 count(r.res).c_str(), count(r.jac).c_str(), fails.c_str(), r.cost.c_str(),
@@ -155,7 +158,7 @@ void print_table() {
 // Trajectories: columns by name on a time grid, CSV in and out, and the check.
 
 struct Traj {
-  std::vector<std::string> names;      // without "time"
+  std::vector<std::string> names;  // without "time"
   std::vector<double> t;
   std::vector<std::vector<double>> c;  // c[column][row]
 };
@@ -254,7 +257,8 @@ Check compare(const Traj& run, const Traj& ref, double rtol, double atol, double
     double scale = 0.0;
     for (double x : col) scale = std::max(scale, std::abs(x));
     double allowed = K * (rtol * scale + atol);
-    if (const auto b = baseline.find(name); b != baseline.end()) allowed = std::max(allowed, 3 * b->second);
+    if (const auto b = baseline.find(name); b != baseline.end())
+      allowed = std::max(allowed, 3 * b->second);
     const double w = err / allowed;
     if (w >= worst || ch.column.empty()) worst = std::max(worst, w), ch.column = name;
   }
@@ -281,7 +285,8 @@ Errors read_errors(const fs::path& f) {
   std::getline(in, line);
   while (std::getline(in, line)) {
     const auto comma = line.find(',');
-    if (comma != std::string::npos) e[line.substr(0, comma)] = std::strtod(line.c_str() + comma + 1, nullptr);
+    if (comma != std::string::npos)
+      e[line.substr(0, comma)] = std::strtod(line.c_str() + comma + 1, nullptr);
   }
   return e;
 }
@@ -304,7 +309,8 @@ Traj traj3(const std::vector<double>& t, const std::vector<std::array<double, 3>
   tr.t = t;
   tr.c.assign(3, {});
   for (const auto& r : v)
-    for (int j = 0; j < 3; ++j) tr.c[static_cast<std::size_t>(j)].push_back(r[static_cast<std::size_t>(j)]);
+    for (int j = 0; j < 3; ++j)
+      tr.c[static_cast<std::size_t>(j)].push_back(r[static_cast<std::size_t>(j)]);
   return tr;
 }
 
@@ -349,13 +355,15 @@ InProcess run_vsim(const vsim::core::Model& model, const std::map<std::string, R
                    double dt) {
   vsim::core::InputSchedule schedule(model.inputs.size());
   for (const auto& [name, rows] : tables)
-    schedule.set(static_cast<std::size_t>(model.find_input(name)), vsim::core::PiecewiseLinear(rows));
+    schedule.set(static_cast<std::size_t>(model.find_input(name)),
+                 vsim::core::PiecewiseLinear(rows));
   vsim::core::SolverOptions so;
   so.rtol = rtol;
   so.atol = atol;
   vsim::core::Simulator sim(model, schedule, so);
-  vsim::core::OutputEvaluator ev(model, {model.find_output(outputs[0]), model.find_output(outputs[1]),
-                                         model.find_output(outputs[2])});
+  vsim::core::OutputEvaluator ev(model,
+                                 {model.find_output(outputs[0]), model.find_output(outputs[1]),
+                                  model.find_output(outputs[2])});
   sim.initialize(0.0, Eigen::VectorXd::Zero(model.ny()));
   std::vector<double> out, times;
   std::vector<std::array<double, 3>> vals;
@@ -480,9 +488,9 @@ std::string chain_urdf(int n) {
   s << "<?xml version=\"1.0\"?>\n<robot name=\"chain" << n
     << "\" xmlns:vsim=\"https://github.com/vsim/vsim\">\n<link name=\"world\"/>\n";
   for (int i = 1; i <= n; ++i)
-    s << "<link name=\"l" << i << "\"><inertial><origin xyz=\"" << L / 2
-      << " 0 0\"/><mass value=\"" << m << "\"/><inertia ixx=\"1e-3\" ixy=\"0\" ixz=\"0\" iyy=\""
-      << I << "\" iyz=\"0\" izz=\"" << I << "\"/></inertial></link>\n";
+    s << "<link name=\"l" << i << "\"><inertial><origin xyz=\"" << L / 2 << " 0 0\"/><mass value=\""
+      << m << "\"/><inertia ixx=\"1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"" << I << "\" iyz=\"0\" izz=\""
+      << I << "\"/></inertial></link>\n";
   for (int i = 1; i <= n; ++i) {
     s << "<joint name=\"j" << i << "\" type=\"continuous\"><parent link=\""
       << (i == 1 ? std::string("world") : "l" + std::to_string(i - 1)) << "\"/><child link=\"l" << i
@@ -540,7 +548,8 @@ Check compare_eigenvalues(const std::vector<std::complex<double>>& ev,
   c.column = "eigenvalues";
   if (ev.size() != ref.size()) {
     c.worst = kNaN;
-    c.column = "eigenvalue count " + std::to_string(ev.size()) + " vs " + std::to_string(ref.size());
+    c.column =
+        "eigenvalue count " + std::to_string(ev.size()) + " vs " + std::to_string(ref.size());
     return c;
   }
   double worst = 0.0;
@@ -586,12 +595,18 @@ int usage(const char* argv0) {
 int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--repeats" && i + 1 < argc) opt.repeats = std::max(1, std::atoi(argv[++i]));
-    else if (a == "--quick") opt.quick = true, opt.repeats = 1;
-    else if (a == "--only" && i + 1 < argc) opt.only = argv[++i];
-    else if (a == "--out" && i + 1 < argc) opt.out = argv[++i];
-    else if (a == "--write-references") opt.write_references = true;
-    else return usage(argv[0]);
+    if (a == "--repeats" && i + 1 < argc)
+      opt.repeats = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--quick")
+      opt.quick = true, opt.repeats = 1;
+    else if (a == "--only" && i + 1 < argc)
+      opt.only = argv[++i];
+    else if (a == "--out" && i + 1 < argc)
+      opt.out = argv[++i];
+    else if (a == "--write-references")
+      opt.write_references = true;
+    else
+      return usage(argv[0]);
   }
   fs::create_directories(opt.out);
   if (opt.write_references) fs::create_directories(kReferenceDir);
@@ -607,7 +622,8 @@ int main(int argc, char** argv) {
   const auto fc_in = handcoded_inputs(kFullCarInputs);
   vsim::bench::HandcodedResult hfc;
   const double t_hfc = median_time([&] {
-    hfc = vsim::bench::run_handcoded_full_car(fc_params, fc_in, kFcDuration, kFcRtol, kFcAtol, kFcDt);
+    hfc =
+        vsim::bench::run_handcoded_full_car(fc_params, fc_in, kFcDuration, kFcRtol, kFcAtol, kFcDt);
   });
   const double hfc_per_s = t_hfc / kFcDuration;
   const Traj hfc_traj = traj3(hfc.times, hfc.zs_ztheta_zphi, {"zs", "ztheta", "zphi"});
@@ -618,11 +634,12 @@ int main(int argc, char** argv) {
     r.nlf = hfc.nonlinear_failures, r.etf = hfc.error_test_failures;
     r.cost = time_text(hfc_per_s) + "/s";
     r.value_text = "1 (unit)";
-    const auto tight = vsim::bench::run_handcoded_full_car(fc_params, fc_in, kFcDuration, kFcRtol / 100,
-                                                           kFcAtol / 100, kFcDt);
-    r.check = info_text(compare(hfc_traj, traj3(tight.times, tight.zs_ztheta_zphi, {"zs", "ztheta", "zphi"}),
-                                kFcRtol, kFcAtol),
-                        "HFC tol/100");
+    const auto tight = vsim::bench::run_handcoded_full_car(fc_params, fc_in, kFcDuration,
+                                                           kFcRtol / 100, kFcAtol / 100, kFcDt);
+    r.check = info_text(
+        compare(hfc_traj, traj3(tight.times, tight.zs_ztheta_zphi, {"zs", "ztheta", "zphi"}),
+                kFcRtol, kFcAtol),
+        "HFC tol/100");
     table.push_back(r);
   }
   // vsim's full car is the rigid-body (geometrically nonlinear) model, HFC the linear one: they
@@ -683,7 +700,8 @@ int main(int argc, char** argv) {
   }
   if (selected("startup")) {
     // Issue 12 item 1: start-up alone, CPU time of `vsim --version` (user + system).
-    const auto p = median_process({VSIM_EXE, "--version"}, std::max(opt.repeats, opt.quick ? 1 : 11));
+    const auto p =
+        median_process({VSIM_EXE, "--version"}, std::max(opt.repeats, opt.quick ? 1 : 11));
     Row r = make_row("startup", "start-up: vsim --version (process)");
     r.cost = time_text(p.wall) + " (cpu " + time_text(p.cpu) + ")";
     r.value = p.cpu;
@@ -747,8 +765,8 @@ int main(int argc, char** argv) {
     a.cost = time_text(th / kDwqDuration) + "/s";
     a.value = (th / kDwqDuration) / hfc_per_s;
     a.value_text = fmt("%.2fx HFC/s", a.value);
-    const auto tight =
-        vsim::bench::run_handcoded_dw_quarter(qp, qin, kDwqDuration, kFcRtol / 100, kFcAtol / 100, kFcDt);
+    const auto tight = vsim::bench::run_handcoded_dw_quarter(qp, qin, kDwqDuration, kFcRtol / 100,
+                                                             kFcAtol / 100, kFcDt);
     const Traj tight_traj = traj3(tight.times, tight.zs_zu_D, {"zs", "zu", "D"});
     const Traj h_traj = traj3(h.times, h.zs_zu_D, {"zs", "zu", "D"});
     const Errors h_err = worst_errors(h_traj, tight_traj);
@@ -765,7 +783,8 @@ int main(int argc, char** argv) {
     b.target = 3.0;
     b.target_text = "<= 3x";
     // No less accurate than the hand-coded program at the same tolerance (within 3x).
-    b.check = check_text(compare(v.traj, tight_traj, kFcRtol, kFcAtol, 100.0, h_err), "HDWQ tol/100");
+    b.check =
+        check_text(compare(v.traj, tight_traj, kFcRtol, kFcAtol, 100.0, h_err), "HDWQ tol/100");
     table.push_back(b);
   }
 
@@ -816,7 +835,8 @@ int main(int argc, char** argv) {
   if (selected("dw_full")) {
     Row r = make_row("dw_full", "[HDWF] hand-coded DW full car 10 s");
     try {
-      const auto sc = vsim::scenarios::load_scenario(kSource / "bench/scenarios/dw_full_bumps_loads.yaml");
+      const auto sc =
+          vsim::scenarios::load_scenario(kSource / "bench/scenarios/dw_full_bumps_loads.yaml");
       const auto v = vsim::vehicles::load_vehicle(sc.model);
       vsim::bench::HandcodedInputs in;
       for (const auto& s : sc.inputs) {
@@ -857,7 +877,8 @@ int main(int argc, char** argv) {
 
   // ---- 5. Synthetic chain: cost per step against bodies, and the plot.
   if (selected("chain")) {
-    const std::vector<int> sizes = opt.quick ? std::vector<int>{5, 10} : std::vector<int>{5, 10, 20, 30};
+    const std::vector<int> sizes =
+        opt.quick ? std::vector<int>{5, 10} : std::vector<int>{5, 10, 20, 30};
     std::vector<std::pair<int, double>> per_step;
     double per_body_5 = kNaN;
     for (int n : sizes) {
@@ -869,7 +890,8 @@ int main(int argc, char** argv) {
           std::ofstream f(model);
           f << chain_urdf(n);
         }
-        const auto sc = vsim::scenarios::load_scenario_from_string(chain_scenario(model), id, opt.out);
+        const auto sc =
+            vsim::scenarios::load_scenario_from_string(chain_scenario(model), id, opt.out);
         const auto sr = run_scenario_timed(sc, id);
         fill_run(r, sr.stats, sr.wall, sr.duration);
         const double c = sr.wall / static_cast<double>(sr.stats.steps);
@@ -887,14 +909,15 @@ int main(int argc, char** argv) {
       table.push_back(r);
     }
     if (per_step.size() >= 2) {
-      const fs::path dat = opt.out / "chain_cost_per_step.dat", gp = opt.out / "chain_cost_per_step.gp",
+      const fs::path dat = opt.out / "chain_cost_per_step.dat",
+                     gp = opt.out / "chain_cost_per_step.gp",
                      png = opt.out / "chain_cost_per_step.png";
       {
         std::ofstream d(dat);
         d << "# bodies  wall_us_per_step  linear_from_first\n";
         for (const auto& [n, c] : per_step)
-          d << n << " " << c * 1e6 << " " << per_step.front().second * 1e6 * n / per_step.front().first
-            << "\n";
+          d << n << " " << c * 1e6 << " "
+            << per_step.front().second * 1e6 * n / per_step.front().first << "\n";
         std::ofstream g(gp);
         g << "set terminal pngcairo size 800,500\nset output '" << png.string() << "'\n"
           << "set title 'vsim: cost per IDA step against bodies (synthetic chain, this run)'\n"
@@ -904,7 +927,8 @@ int main(int argc, char** argv) {
           << dat.string() << "' using 1:3 with lines dt 2 title 'linear from the smallest'\n";
       }
       const int rc = std::system(("gnuplot '" + gp.string() + "' 2>/dev/null").c_str());
-      if (rc == 0 && fs::exists(png)) notes.push_back("chain plot: " + png.string());
+      if (rc == 0 && fs::exists(png))
+        notes.push_back("chain plot: " + png.string());
       else {  // pngcairo may be missing in gnuplot-nox: the plain png terminal
         std::string s;
         {
@@ -929,7 +953,8 @@ int main(int argc, char** argv) {
   };
   const std::vector<Lin> lins = {
       {"linearise_full_car", "full car", kSource / "vehicles/models/full_car.urdf", 200e-6},
-      {"linearise_dw_full", "DW full car", kSource / "vehicles/models/double_wishbone_full.urdf", 1e-3}};
+      {"linearise_dw_full", "DW full car", kSource / "vehicles/models/double_wishbone_full.urdf",
+       1e-3}};
   for (const auto& l : lins) {
     if (!selected(l.id)) continue;
     Row e = make_row(l.id, "static equilibrium, " + l.name);
@@ -943,10 +968,10 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < m.outputs.size(); ++i) outs.push_back(static_cast<int>(i));
       vsim::core::OperatingPoint eq;
       const double te = median_time(
-          [&] { eq = vsim::core::static_equilibrium(m, vsim::core::nominal_point(m, u0)); }, 0.3, 201);
+          [&] { eq = vsim::core::static_equilibrium(m, vsim::core::nominal_point(m, u0)); }, 0.3,
+          201);
       vsim::core::LinearModel L;
-      const double tl =
-          median_time([&] { L = vsim::core::linearise(m, eq, ins, outs); }, 0.3, 201);
+      const double tl = median_time([&] { L = vsim::core::linearise(m, eq, ins, outs); }, 0.3, 201);
       e.cost = time_text(te);
       e.check = fmt("|y'| = %.2g", vsim::core::rate_norm(m, eq));
       r.cost = time_text(tl);
@@ -958,8 +983,9 @@ int main(int argc, char** argv) {
       const auto ev = eigenvalues(L.A);
       const fs::path f = kReferenceDir / (l.id + "_eigenvalues.csv");
       if (opt.write_references) write_eigenvalues(ev, f);
-      r.check = fs::exists(f) ? check_text(compare_eigenvalues(ev, read_eigenvalues(f)), "stored ref")
-                              : "no reference";
+      r.check = fs::exists(f)
+                    ? check_text(compare_eigenvalues(ev, read_eigenvalues(f)), "stored ref")
+                    : "no reference";
     } catch (const std::exception& ex) {
       r.check = std::string("error: ") + ex.what();
     }
@@ -970,6 +996,7 @@ int main(int argc, char** argv) {
   print_table();
   std::printf("bench_vsim: %.1f s\n", seconds_since(bench_start));
   bool failed = false;
-  for (const auto& r : table) failed = failed || r.check.rfind("FAIL", 0) == 0 || r.check.rfind("error", 0) == 0;
+  for (const auto& r : table)
+    failed = failed || r.check.rfind("FAIL", 0) == 0 || r.check.rfind("error", 0) == 0;
   return failed ? 1 : 0;
 }

@@ -29,13 +29,13 @@
 namespace vsim::bench {
 namespace {
 
-constexpr int kC = 4;                      // corners
-constexpr int kNq = 3 + 3 * kC;            // 15 coordinates
-constexpr int kNg = 2 * kC;                // 8 position constraints
+constexpr int kC = 4;            // corners
+constexpr int kNq = 3 + 3 * kC;  // 15 coordinates
+constexpr int kNg = 2 * kC;      // 8 position constraints
 constexpr int kV = kNq, kE = 2 * kNq, kEd = kE + kC, kL = kEd + kC, kMu = kL + kNg;
-constexpr int kN = kMu + kNg;              // 54
-constexpr int kND = 2 * kNq + kC;          // dual directions: q, v, e
-constexpr int kNw = 11;                    // Fs, Ttheta, Tphi, zr1..zr4, u1..u4
+constexpr int kN = kMu + kNg;      // 54
+constexpr int kND = 2 * kNq + kC;  // dual directions: q, v, e
+constexpr int kNw = 11;            // Fs, Ttheta, Tphi, zr1..zr4, u1..u4
 const std::array<const char*, kNw> kInputNames = {"Fs",  "Ttheta", "Tphi", "zr1", "zr2", "zr3",
                                                   "zr4", "u1",     "u2",   "u3",  "u4"};
 constexpr double kZ0 = 0.35;  // body origin height at the nominal configuration
@@ -72,16 +72,26 @@ inline Dual operator/(const Dual& a, const Dual& b) {
   for (int i = 0; i < kND; ++i) r.d[i] = (a.d[i] - r.v * b.d[i]) / b.v;
   return r;
 }
-inline Dual operator+(Dual a, double b) { return a.v += b, a; }
-inline Dual operator+(double b, Dual a) { return a.v += b, a; }
-inline Dual operator-(Dual a, double b) { return a.v -= b, a; }
-inline Dual operator-(double b, const Dual& a) { return Dual(b) - a; }
+inline Dual operator+(Dual a, double b) {
+  return a.v += b, a;
+}
+inline Dual operator+(double b, Dual a) {
+  return a.v += b, a;
+}
+inline Dual operator-(Dual a, double b) {
+  return a.v -= b, a;
+}
+inline Dual operator-(double b, const Dual& a) {
+  return Dual(b) - a;
+}
 inline Dual operator*(Dual a, double b) {
   a.v *= b;
   for (int i = 0; i < kND; ++i) a.d[i] *= b;
   return a;
 }
-inline Dual operator*(double b, const Dual& a) { return a * b; }
+inline Dual operator*(double b, const Dual& a) {
+  return a * b;
+}
 inline Dual sin(const Dual& a) {
   Dual r(std::sin(a.v));
   const double c = std::cos(a.v);
@@ -99,8 +109,12 @@ inline Dual sqrt(const Dual& a) {
   for (int i = 0; i < kND; ++i) r.d[i] = a.d[i] / (2.0 * r.v);
   return r;
 }
-inline double val(double x) { return x; }
-inline double val(const Dual& x) { return x.v; }
+inline double val(double x) {
+  return x;
+}
+inline double val(const Dual& x) {
+  return x.v;
+}
 
 // ---- second-order Taylor jets in time: (x, x', x'') ---------------------------------------
 template <class S>
@@ -161,7 +175,9 @@ struct Params {
   std::array<Corner, kC> corner;
 };
 
-V2 mirror(const V2& r, double sy) { return {sy * -r.y, r.z}; }  // side 1 has Y < 0
+V2 mirror(const V2& r, double sy) {
+  return {sy * -r.y, r.z};
+}  // side 1 has Y < 0
 
 template <class S>
 struct R2 {
@@ -285,9 +301,9 @@ void evaluate(const Params& p, const S* q, const S* v, const S* e, const double*
       o.inertia[idx[r]] =
           o.inertia[idx[r]] + k.m * (col[r][0] * acc[0] + col[r][1] * acc[1] + col[r][2] * acc[2]);
       for (int s = 0; s < 5; ++s)
-        o.M[idx[r]][idx[s]] += k.m * (val(col[r][0]) * val(col[s][0]) +
-                                      val(col[r][1]) * val(col[s][1]) +
-                                      val(col[r][2]) * val(col[s][2]));
+        o.M[idx[r]][idx[s]] +=
+            k.m * (val(col[r][0]) * val(col[s][0]) + val(col[r][1]) * val(col[s][1]) +
+                   val(col[r][2]) * val(col[s][2]));
     }
     // Upright rotation (isotropic I): theta-dot e_Y + (phi + a + c)-dot n, n = Ry e_X.
     o.inertia[1] = o.inertia[1] + k.I * thdd;

@@ -1,8 +1,8 @@
-// Hand-coded IDA baseline: the double-wishbone full car of vehicles/models/double_wishbone_full.urdf
-// (thesis Ch. 8.2 / F.2), in the stabilised index-2 (GGL) form of handcoded_dw_quarter.cpp:
-// y = [q, v, x (actuators), lambda, mu], F = [q' - v + G^T mu; M(q) v' + c(q, v) - Q + G^T lambda;
-// actuator rows; g(q); G(q) v], with an exact dense Newton matrix. Independent of the vsim
-// engine; used as a speed and accuracy baseline by bench_vsim.
+// Hand-coded IDA baseline: the double-wishbone full car of
+// vehicles/models/double_wishbone_full.urdf (thesis Ch. 8.2 / F.2), in the stabilised index-2 (GGL)
+// form of handcoded_dw_quarter.cpp: y = [q, v, x (actuators), lambda, mu], F = [q' - v + G^T mu;
+// M(q) v' + c(q, v) - Q + G^T lambda; actuator rows; g(q); G(q) v], with an exact dense Newton
+// matrix. Independent of the vsim engine; used as a speed and accuracy baseline by bench_vsim.
 #pragma once
 
 #include <map>

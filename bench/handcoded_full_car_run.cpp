@@ -19,10 +19,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::map<std::string, double> params = {
-      {"ms", 1600},  {"Itheta", 1000}, {"Iphi", 450}, {"mf", 50},    {"mr", 50},
-      {"kf", 20e3},  {"kr", 20e3},     {"cf", 5e3},   {"cr", 5e3},   {"ktf", 250e3},
-      {"ktr", 250e3}, {"lf", 1.15},    {"lr", 1.35},  {"tf", 0.75},  {"tr", 0.75},
-      {"wn", 100},   {"delta", 0.707}};
+      {"ms", 1600}, {"Itheta", 1000}, {"Iphi", 450}, {"mf", 50},     {"mr", 50},      {"kf", 20e3},
+      {"kr", 20e3}, {"cf", 5e3},      {"cr", 5e3},   {"ktf", 250e3}, {"ktr", 250e3},  {"lf", 1.15},
+      {"lr", 1.35}, {"tf", 0.75},     {"tr", 0.75},  {"wn", 100},    {"delta", 0.707}};
   vsim::bench::HandcodedInputs in;
   in.tables["Ttheta"].rows = {{0.5, 0}, {0.8, 3924}, {3.3, 3924}, {3.6, 0}};
   in.tables["zr1"].rows = {{5.0, 0}, {5.0, 0.02}};
@@ -39,8 +38,7 @@ int main(int argc, char** argv) {
     std::fputs("time,zs,ztheta,zphi\n", f);
     for (std::size_t k = 0; k < r.times.size(); ++k) {
       const auto& z = r.zs_ztheta_zphi[k];
-      std::fprintf(f, "%.12g,%.12g,%.12g,%.12g\n", r.times[k], z[0] + 0.0, z[1] + 0.0,
-                   z[2] + 0.0);
+      std::fprintf(f, "%.12g,%.12g,%.12g,%.12g\n", r.times[k], z[0] + 0.0, z[1] + 0.0, z[2] + 0.0);
     }
     if (std::fclose(f) != 0) {
       std::fprintf(stderr, "%s: write failed\n", argv[1]);

@@ -17,7 +17,9 @@ MujocoResult run_mujoco_full_car(const std::map<std::string, double>&, const Han
                                  double, double, double, const std::string&) {
   return {};
 }
-std::string mujoco_version() { return "not built"; }
+std::string mujoco_version() {
+  return "not built";
+}
 
 #else
 
@@ -69,9 +71,8 @@ std::string mjcf(const std::map<std::string, double>& p, double h) {
   s += "</worldbody>\n<tendon>\n";
   for (int i = 0; i < 4; ++i) {
     const std::string n = std::to_string(i + 1);
-    s += "<spatial name=\"strut" + n + "\" stiffness=\"" + num(k[i]) + "\" damping=\"" +
-         num(c[i]) + "\"><site site=\"bottom" + n + "\"/><site site=\"top" + n +
-         "\"/></spatial>\n";
+    s += "<spatial name=\"strut" + n + "\" stiffness=\"" + num(k[i]) + "\" damping=\"" + num(c[i]) +
+         "\"><site site=\"bottom" + n + "\"/><site site=\"top" + n + "\"/></spatial>\n";
   }
   s += "</tendon>\n</mujoco>\n";
   return s;
