@@ -673,7 +673,7 @@ int main(int argc, char** argv) {
   }
 
   // ---- 1b. Whole process: `vsim run` vs the hand-coded program, and MuJoCo (7).
-  double proc_vsim = kNaN;
+  double proc_vsim = kNaN, proc_hand = kNaN;
   if (selected("full_car")) {
     const fs::path scen = fc_scenario;
     const fs::path vdir = opt.out / "process_vsim", hcsv = opt.out / "process_handcoded.csv";
@@ -681,6 +681,7 @@ int main(int argc, char** argv) {
     const auto pv = median_process({VSIM_EXE, "run", scen.string(), "--out", vdir.string()}, runs);
     const auto ph = median_process({HANDCODED_RUN_EXE, hcsv.string()}, runs);
     proc_vsim = pv.wall;
+    proc_hand = ph.wall;
     const Traj vt = read_csv(vdir / "timeseries.csv"), ht = read_csv(hcsv);
     Row a = make_row("full_car_process", "[HFP] hand-coded full car program 15 s");
     a.rtf = kFcDuration / ph.wall;
@@ -708,6 +709,11 @@ int main(int argc, char** argv) {
     r.value_text = time_text(p.cpu) + " cpu";
     r.target = 5e-3;
     r.target_text = "<= 5 ms";
+    if (proc_vsim == proc_vsim)
+      notes.push_back("whole process: vsim run " + time_text(proc_vsim) +
+                      " wall, of which start-up and exit (vsim --version) " + time_text(p.wall) +
+                      "; the difference " + time_text(proc_vsim - p.wall) +
+                      fmt(" = %.2fx HFP", (proc_vsim - p.wall) / proc_hand));
     table.push_back(r);
   }
   if (selected("mujoco") || selected("full_car")) {
