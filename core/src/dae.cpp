@@ -14,7 +14,8 @@ namespace vsim::core {
 
 MultibodyDae::~MultibodyDae() = default;
 
-MultibodyDae::MultibodyDae(const Model& model) : model_(model), data_(model) {
+MultibodyDae::MultibodyDae(const Model& model)
+    : model_(model), data_(model), scratch_(model.nv()) {
   if (!model.finalized()) throw Error("model '" + model.name + "' is not finalized");
   q_.resize(model.nv());
   v_.resize(model.nv());
@@ -23,10 +24,19 @@ MultibodyDae::MultibodyDae(const Model& model) : model_(model), data_(model) {
 }
 
 void MultibodyDae::evaluate(const double* y, const Eigen::VectorXd& u) {
+  kinematics(y);
+  forces(y, u);
+}
+
+void MultibodyDae::kinematics(const double* y) {
   const int nv = model_.nv();
   q_ = Eigen::Map<const Eigen::VectorXd>(y, nv);
   v_ = Eigen::Map<const Eigen::VectorXd>(y + nv, nv);
   forward_kinematics(model_, data_, q_, v_);
+}
+
+void MultibodyDae::forces(const double* y, const Eigen::VectorXd& u) {
+  const int nv = model_.nv();
   for (auto& f : data_.f_ext) f.setZero();
   data_.u = u;
   const double* x = y + 2 * nv;
@@ -39,8 +49,24 @@ void MultibodyDae::evaluate(const double* y, const Eigen::VectorXd& u) {
 
 void MultibodyDae::plant_residual(const double* y, const double* yp, const Eigen::VectorXd& u,
                                   double* res) {
+  kinematics(y);
+  plant_residual_at_kinematics(y, yp, u, res);
+}
+
+void MultibodyDae::force_rows(const double* y, const double* yp, const Eigen::VectorXd& u,
+                              double* rows) {
   const int nv = model_.nv(), nx = model_.nx();
-  evaluate(y, u);
+  forces(y, u);
+  a_ = Eigen::Map<const Eigen::VectorXd>(yp + nv, nv);
+  rnea(model_, data_, a_);
+  for (int i = 0; i < nv; ++i) rows[i] = data_.tau[i];
+  for (int i = 0; i < nx; ++i) rows[nv + i] = yp[2 * nv + i] - xdot_[i];
+}
+
+void MultibodyDae::plant_residual_at_kinematics(const double* y, const double* yp,
+                                                const Eigen::VectorXd& u, double* res) {
+  const int nv = model_.nv(), nx = model_.nx();
+  forces(y, u);
   a_ = Eigen::Map<const Eigen::VectorXd>(yp + nv, nv);
   rnea(model_, data_, a_);
   for (int i = 0; i < nv; ++i) {
@@ -50,6 +76,10 @@ void MultibodyDae::plant_residual(const double* y, const double* yp, const Eigen
   for (int i = 0; i < nx; ++i) res[2 * nv + i] = yp[2 * nv + i] - xdot_[i];
   if (!model_.constrained()) return;
   const int ng = model_.num_position_constraints(), na = model_.num_speed_constraints();
+  if (!constraint_rows_) {
+    for (int i = model_.lambda_offset(); i < model_.ny(); ++i) res[i] = 0.0;
+    return;
+  }
   evaluate_constraint_terms(false);
   const Eigen::Map<const Eigen::VectorXd> lambda(y + model_.lambda_offset(), ng);
   const Eigen::Map<const Eigen::VectorXd> mu(y + model_.mu_offset(), ng);
@@ -84,7 +114,7 @@ void MultibodyDae::plant_jacobian(const double* y, const Eigen::VectorXd& u, dou
   const double* x = y + 2 * nv;
   for (std::size_t e = 0; e < model_.elements.size(); ++e) {
     const int off = model_.state_offset(static_cast<int>(e));
-    JacobianView view{J, nv, 2 * nv + off};
+    JacobianView view{J, nv, 2 * nv + off, scratch_};
     model_.elements[e]->add_jacobian(model_, data_, x + off, u, view);
   }
   if (!model_.constrained()) return;
@@ -92,7 +122,7 @@ void MultibodyDae::plant_jacobian(const double* y, const Eigen::VectorXd& u, dou
   // d(G^T mu)/dq, d(G^T lambda + A^T lambda_A)/dq and d(G v)/dq, d(A v)/dq, which vanish with
   // the multipliers and G v, A v on the solution (the Newton matrix need not be exact).
   const int ng = model_.num_position_constraints(), na = model_.num_speed_constraints();
-  evaluate_constraint_terms(false);
+  evaluate_constraints(model_, data_, ct_, false);  // motion subspaces are current
   const int lo = model_.lambda_offset(), mo = model_.mu_offset(), ao = model_.lambda_a_offset();
   J.block(0, mo, nv, ng) = ct_.G.transpose();
   J.block(nv, lo, nv, ng) = ct_.G.transpose();
@@ -100,6 +130,35 @@ void MultibodyDae::plant_jacobian(const double* y, const Eigen::VectorXd& u, dou
   J.block(lo, 0, ng, nv) = ct_.G;
   J.block(mo, nv, ng, nv) = ct_.G;
   J.block(ao, nv, na, nv) = ct_.A;
+}
+
+void MultibodyDae::difference_columns(const double* y, const double* yp,
+                                      const Eigen::VectorXd& u, double cj, double* Jp) {
+  const int n = size(), nv = model_.nv();
+  Eigen::Map<Eigen::MatrixXd> J(Jp, n, n);
+  if (fd_y_.size() != n) {
+    fd_y_.resize(n);
+    fd_r0_.resize(n);
+    fd_r1_.resize(n);
+  }
+  fd_y_ = Eigen::Map<const Eigen::VectorXd>(y, n);
+  residual(fd_y_.data(), yp, u, fd_r0_.data());
+  // sqrt(eps) relative steps: truncation and rounding errors both near 1e-8 relative, far below
+  // what Newton's convergence needs (Dennis & Schnabel 1996, sec. 5.4).
+  const double rel = 1.4901161193847656e-08;
+  for (int j = 0; j < 2 * nv; ++j) {
+    const double y0 = fd_y_[j];
+    const double h = rel * std::max(1.0, std::fabs(y0));
+    fd_y_[j] = y0 + h;
+    const double hh = fd_y_[j] - y0;  // the step as represented
+    residual(fd_y_.data(), yp, u, fd_r1_.data());
+    fd_y_[j] = y0;
+    J.col(j) = (fd_r1_ - fd_r0_) / hh;
+  }
+  for (int j = 0; j < nv; ++j) J(j, j) += cj;
+  J.block(nv, nv, nv, nv) += cj * data_.M;
+  // Leave data_ at y, as residual() does.
+  residual(fd_y_.data(), yp, u, fd_r1_.data());
 }
 
 void MultibodyDae::plant_consistent_rates(const double* y, const Eigen::VectorXd& u,
@@ -293,10 +352,12 @@ void MultibodyDae::complete(double* y, const Eigen::VectorXd& u, double* yp,
 
 std::pair<double, double> MultibodyDae::constraint_violation(const double* y) {
   if (!model_.constrained()) return {0.0, 0.0};
-  const int nv = model_.nv();
-  q_ = Eigen::Map<const Eigen::VectorXd>(y, nv);
-  v_ = Eigen::Map<const Eigen::VectorXd>(y + nv, nv);
-  forward_kinematics(model_, data_, q_, v_);
+  kinematics(y);
+  return constraint_violation_at_kinematics();
+}
+
+std::pair<double, double> MultibodyDae::constraint_violation_at_kinematics() {
+  if (!model_.constrained()) return {0.0, 0.0};
   evaluate_constraint_terms(false);
   double pos = 0.0, vel = 0.0;
   if (ct_.g.size() > 0) {

@@ -27,6 +27,7 @@
 #include "vsim/core/constraints.hpp"
 
 #include "vsim/core/data.hpp"
+#include "vsim/core/element.hpp"
 #include "vsim/core/feedback.hpp"
 #include "vsim/core/model.hpp"
 
@@ -39,6 +40,17 @@ class OutputEvaluator;
 /// The others are independent: the minimal coordinates of linearisation.
 struct CoordinatePartition {
   std::vector<int> dependent_q, dependent_v;
+};
+
+/// How the Newton matrix J = dF/dy + cj dF/dy' is formed (docs/performance.md).
+enum class NewtonMatrix {
+  /// Analytic blocks only: mass matrix, element stiffness and damping, constraint Jacobians;
+  /// drops the second-order terms (see jacobian()).
+  Analytic,
+  /// The q and v columns of dF/dy by forward differences of the whole residual, so every term
+  /// is in (dM/dq v', Coriolis, gravity, geometric stiffness, d(G^T lambda)/dq, tyre and
+  /// controller couplings); the other columns and the cj dF/dy' terms analytic.
+  Difference,
 };
 
 class MultibodyDae {
@@ -58,6 +70,9 @@ class MultibodyDae {
   /// commanded input (an algebraic loop through the plant) or an index is out of range.
   /// See feedback.hpp for the extended residual.
   void set_feedback(Feedback* feedback);
+  /// How jacobian() forms the Newton matrix (default NewtonMatrix::Analytic).
+  void set_newton_matrix(NewtonMatrix kind) { newton_ = kind; }
+  NewtonMatrix newton_matrix() const { return newton_; }
   Feedback* feedback() const { return fb_; }
   /// Time passed to the feedback (the residual of an autonomous plant does not need it).
   void set_time(double t) { t_ = t; }
@@ -72,6 +87,20 @@ class MultibodyDae {
 
   /// F(y, y') for inputs u. Leaves data() holding the kinematics and element values of y.
   void residual(const double* y, const double* yp, const Eigen::VectorXd& u, double* res);
+  /// residual() with kinematics(y) already done.
+  void residual_at_kinematics(const double* y, const double* yp, const Eigen::VectorXd& u,
+                              double* res);
+  /// The constraints at the kinematics of the last kinematics() or evaluate(), with the
+  /// velocity-product terms Gdot v, Adot v if with_bias.
+  const ConstraintTerms& constraints_at_kinematics(bool with_bias) {
+    evaluate_constraint_terms(with_bias);
+    return ct_;
+  }
+  /// The constraints as last evaluated (by constraints_at_kinematics, residual, ...).
+  const ConstraintTerms& constraint_terms() const { return ct_; }
+  /// false: residual() leaves the constraint rows and the multiplier terms out (they are then
+  /// zero), for the minimal-coordinate formulation, which meets the constraints by construction.
+  void set_constraint_rows(bool on) { constraint_rows_ = on; }
 
   /// As jacobian(y, u, cj, J), with the rates y' at which IDA forms the Newton matrix (the
   /// feedback coupling through acceleration measurements depends on them).
@@ -119,12 +148,20 @@ class MultibodyDae {
 
   /// Largest |g_k| (m) and largest of |G v|, |A v| (m/s) at y; zeros without constraints.
   std::pair<double, double> constraint_violation(const double* y);
+  /// As constraint_violation() at the y of the last kinematics() or evaluate().
+  std::pair<double, double> constraint_violation_at_kinematics();
 
   /// True for the components of y that are algebraic (the multipliers).
   bool is_algebraic(int i) const { return i >= model_.lambda_offset(); }
 
   /// Evaluates kinematics and elements at y (no dynamics). data().element_values current after.
+  /// The two stages: kinematics(y), then forces(y, u).
   void evaluate(const double* y, const Eigen::VectorXd& u);
+  /// Position and velocity stage: forward kinematics at (q, v) of y into data().
+  void kinematics(const double* y);
+  /// Force stage for inputs u with the kinematics of y current: every element's forces,
+  /// quantities and state rates.
+  void forces(const double* y, const Eigen::VectorXd& u);
 
   /// Total mechanical energy: kinetic + gravity + element potential.
   double energy(const double* y, const Eigen::VectorXd& u);
@@ -135,6 +172,7 @@ class MultibodyDae {
   Eigen::VectorXd q_, v_, a_, xdot_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
   ConstraintTerms ct_;
+  JacobianScratch scratch_;
   Eigen::MatrixXd kkt_;
   Eigen::VectorXd kkt_rhs_, kkt_sol_;
 
@@ -144,8 +182,36 @@ class MultibodyDae {
   std::unique_ptr<OutputEvaluator> measure_;
   Eigen::VectorXd ybuf_, ypbuf_, m_, uc_, uf_, xcdot_, jyp_;
   Eigen::MatrixXd jplant_;
+  // The feedback's Newton-matrix terms (feedback.hpp), sized once in set_feedback().
+  std::vector<int> measured_elements_;  ///< elements whose quantities are measured
+  std::vector<int> measure_columns_;    ///< columns of y the measurements can depend on
+  bool fb_lti_ = false;                 ///< fb_a_ .. fb_d_ are constant, taken once
+  Eigen::MatrixXd fb_a_, fb_b_, fb_c_, fb_d_, dm_, ru_, d_dm_;
+  Eigen::VectorXd m0_, uf0_, yv_, mp_, rows_p_, rows_m_;
+  NewtonMatrix newton_ = NewtonMatrix::Analytic;
+  bool constraint_rows_ = true;
+  Eigen::VectorXd fd_y_, fd_r0_, fd_r1_;  ///< work space of the difference columns
+
+  /// Overwrites the q and v columns of J (n x n, column-major) with forward differences of
+  /// residual() plus their analytic cj dF/dy' terms: cj on q's own row, cj M in the dynamics
+  /// rows of the v columns (data_.M current). Leaves data_ evaluated at y.
+  void difference_columns(const double* y, const double* yp, const Eigen::VectorXd& u, double cj,
+                          double* J);
+
+  /// The elements' pass of closed_loop_inputs(): only the measured elements (the kinematics
+  /// of y current).
+  void measured_forces(const double* y, const Eigen::VectorXd& u);
+  /// Commands and feedback state rates at (y, y') into uf_ and xcdot_ (kinematics of y current).
+  void feedback_commands(const double* y, const double* yp, const Eigen::VectorXd& u,
+                         double* xcdot);
+  /// The rows of F that the inputs can change, [ID - Q (nv); x' - f (nx)], into rows (size
+  /// nv + nx), with the kinematics of y current.
+  void force_rows(const double* y, const double* yp, const Eigen::VectorXd& u, double* rows);
 
   void plant_residual(const double* y, const double* yp, const Eigen::VectorXd& u, double* res);
+  /// plant_residual() with the kinematics of y already current.
+  void plant_residual_at_kinematics(const double* y, const double* yp, const Eigen::VectorXd& u,
+                                    double* res);
   void plant_jacobian(const double* y, const Eigen::VectorXd& u, double cj, double* J);
   void plant_consistent_rates(const double* y, const Eigen::VectorXd& u, double* yp);
   /// Measurements at (y, y') with data_ evaluated at y; into m_.
