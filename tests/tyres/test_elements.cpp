@@ -559,6 +559,25 @@ TEST(TyreElementErrors, NameFileLineElementAndWhatWasExpected) {
       HasSubstr("attribute 'wheel': expected a wheel link on a revolute or continuous joint"));
 }
 
+// The .tir options of the magic_formula tyre element reach the characteristic (issue 17).
+TEST(TyreElementErrors, TirOptionsArePassedToTheCharacteristic) {
+  const std::string tir = std::string(VSIM_SOURCE_DIR) + "/tyres/data/example_205_60R15.tir";
+  const std::string base = R"(type="magic_formula" model=")" + tir + R"(" kt="1e5" )";
+  EXPECT_THAT(load_error(cart(base + R"(turn_slip="true")")),
+              AllOf(HasSubstr("bad.urdf:17: <vsim:tyre name=\"tyre\">: attribute 'model': "),
+                    HasSubstr("turn slip is not modelled")));
+  EXPECT_THAT(load_error(cart(base + R"(limits="maybe")")),
+              HasSubstr("option limits: expected 'clip', 'warn' or 'off', found 'maybe'"));
+  EXPECT_THAT(load_error(cart(base + R"(equations="pac")")),
+              HasSubstr("option equations: expected 'mf-tyre' or 'book'"));
+  EXPECT_THAT(load_error(cart(base + R"(pressure="-2")")),
+              HasSubstr("attribute 'pressure': expected a positive number"));
+  // Valid options load (the example's NOMPRES allows a pressure).
+  EXPECT_EQ(load_error(cart(base + R"(pressure="200000" limits="off" equations="book" )"
+                                   R"(alpha_star="tan")")),
+            "(no error)");
+}
+
 TEST(WheelTorqueErrors, NameFileLineElementAndWhatWasExpected) {
   const std::string ok = cart(R"(type="rolling" radius="0.3" kt="1e5")");
   auto with = [&](const std::string& attrs) {
