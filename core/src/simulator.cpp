@@ -191,6 +191,9 @@ void Simulator::initialize(double t0, const Eigen::VectorXd& y0, const std::vect
   if (options_.analytic_jacobian && !minimal_) check(IDASetJacFn(mem, jacobian_fn), "IDASetJacFn");
   check(IDASetMaxNumSteps(mem, options_.max_steps), "IDASetMaxNumSteps");
   check(IDASetMaxOrd(mem, options_.max_order), "IDASetMaxOrd");
+  // IDA's default 0.33; 0.1 saves 12-15 % of the steps on the loop and tyre models but fails
+  // harder cases (docs/performance.md), so it is a scenario's choice.
+  check(IDASetNonlinConvCoef(mem, options_.newton_convergence), "IDASetNonlinConvCoef");
   if (options_.max_step > 0) check(IDASetMaxStep(mem, options_.max_step), "IDASetMaxStep");
   if (options_.initial_step > 0) check(IDASetInitStep(mem, options_.initial_step), "IDASetInitStep");
   if (std::isfinite(segment_end_)) check(IDASetStopTime(mem, segment_end_), "IDASetStopTime");

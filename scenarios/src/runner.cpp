@@ -385,6 +385,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
                                        ? "difference"
                                        : "analytic"},
                  {"rtol", sc.solver.rtol},
+                 {"newton_convergence", sc.solver.newton_convergence},
                  {"atol", sc.solver.atol},
                  {"steps", s.steps},
                  {"residual_evals", s.residual_evals},

@@ -312,7 +312,8 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
   }
   if (auto so = root["solver"]) {
     r.mapping(so, "solver", {"rtol", "atol", "max_step", "initial_step", "max_order", "jacobian",
-                             "newton_matrix", "linear_solver", "formulation"});
+                             "newton_matrix", "linear_solver", "formulation",
+                             "newton_convergence"});
     if (so["rtol"]) s.solver.rtol = r.positive(so["rtol"], "solver.rtol");
     if (so["atol"]) s.solver.atol = r.positive(so["atol"], "solver.atol");
     if (so["max_step"]) s.solver.max_step = r.positive(so["max_step"], "solver.max_step");
@@ -337,6 +338,9 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
       s.solver.newton_matrix =
           j == "analytic" ? core::NewtonMatrix::Analytic : core::NewtonMatrix::Difference;
     }
+    if (so["newton_convergence"])
+      s.solver.newton_convergence =
+          r.positive(so["newton_convergence"], "solver.newton_convergence");
     if (so["formulation"]) {
       const std::string j = r.string(so["formulation"], "solver.formulation");
       if (j != "ggl" && j != "minimal")

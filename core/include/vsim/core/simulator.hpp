@@ -40,6 +40,8 @@ struct SolverOptions {
   LinearSolver linear_solver = LinearSolver::EigenDense;
   NewtonMatrix newton_matrix = NewtonMatrix::Analytic;  ///< with analytic_jacobian (measured: docs/performance.md)
   Formulation formulation = Formulation::Ggl;
+  /// IDA's nonlinear convergence coefficient (IDASetNonlinConvCoef; IDA's default 0.33).
+  double newton_convergence = 0.33;
 };
 
 struct SolverStats {
