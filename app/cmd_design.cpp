@@ -12,24 +12,18 @@
 
 #include "commands.hpp"
 #include "linear_common.hpp"
-#include "vsim/controllers/design.hpp"
-#include "vsim/controllers/design_file.hpp"
-#include "vsim/controllers/passivity.hpp"
+#include "vsim/analysis/design.hpp"
+#include "vsim/analysis/design_file.hpp"
+#include "vsim/analysis/structure_check.hpp"
+#include "vsim/lti/algebra.hpp"
+#include "vsim/lti/polynomial.hpp"
+#include "vsim/lti/response.hpp"
 
 namespace vsim::app {
 namespace {
 
 namespace fs = std::filesystem;
-using controllers::LtiSystem;
-
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
+using analysis::split_list;
 
 std::string join(const std::vector<std::string>& v) {
   std::string s;
@@ -45,16 +39,16 @@ std::string concat_csv(const std::vector<std::vector<std::string>>& parts) {
 }
 
 /// Linear model with the given inputs and outputs (names checked by prepare_linear_problem).
-core::LinearModel linear_model(const LinearOptions& base,
-                               const std::vector<std::vector<std::string>>& inputs,
-                               const std::vector<std::vector<std::string>>& outputs,
-                               std::string* point = nullptr) {
+lti::StateSpace linear_model(const LinearOptions& base,
+                             const std::vector<std::vector<std::string>>& inputs,
+                             const std::vector<std::vector<std::string>>& outputs,
+                             std::string* point = nullptr) {
   LinearOptions o = base;
   o.inputs = concat_csv(inputs);
   o.outputs = concat_csv(outputs);
   const LinearProblem p = prepare_linear_problem(o);
   if (point) *point = p.point_description;
-  return linearise(p);
+  return analysis::linearise(p);
 }
 
 void add_plant_options(CLI::App* cmd, LinearOptions& o) {
@@ -81,15 +75,9 @@ std::string model_name(const std::string& file) {
   return fs::path(file).stem().string();
 }
 
-std::string fmt(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", x);
-  return b;
-}
-
 std::string poly_text(const std::vector<double>& p) {
   std::string s = "[";
-  for (std::size_t i = 0; i < p.size(); ++i) s += (i ? ", " : "") + fmt(p[i]);
+  for (std::size_t i = 0; i < p.size(); ++i) s += (i ? ", " : "") + short_number(p[i]);
   return s + "]";
 }
 
@@ -106,21 +94,21 @@ std::string roots_text(const std::vector<double>& p) {
   std::string s;
   for (auto z : r) {
     if (z.imag() < -1e-12 * std::abs(z)) continue;
-    s += (s.empty() ? "" : ", ") + fmt(z.real());
-    if (z.imag() > 1e-12 * std::abs(z)) s += " +- " + fmt(z.imag()) + "j";
+    s += (s.empty() ? "" : ", ") + short_number(z.real());
+    if (z.imag() > 1e-12 * std::abs(z)) s += " +- " + short_number(z.imag()) + "j";
   }
   return s;
 }
 
 /// Prints every entry of g as num/den with its zeros and poles, after a minimal realisation of
 /// the entry.
-void print_entries(const LtiSystem& g, const std::vector<std::string>& rows,
+void print_entries(const lti::StateSpace& g, const std::vector<std::string>& rows,
                    const std::vector<std::string>& cols) {
-  for (int i = 0; i < g.outputs(); ++i)
-    for (int j = 0; j < g.inputs(); ++j) {
-      const LtiSystem e =
-          controllers::minimal_realisation(controllers::subsystem(g, {i}, {j}), 1e-10);
-      const controllers::Polynomials p = controllers::to_polynomials(e);
+  for (int i = 0; i < g.num_outputs(); ++i)
+    for (int j = 0; j < g.num_inputs(); ++j) {
+      const lti::StateSpace e =
+          analysis::minimal_realisation(lti::subsystem(g, {i}, {j}), 1e-10);
+      const lti::Polynomials p = lti::to_polynomials(e);
       std::vector<double> num = p.num;
       // Leading coefficients that are rounding noise of the two characteristic polynomials
       // (to_polynomials) are dropped for display.
@@ -128,9 +116,9 @@ void print_entries(const LtiSystem& g, const std::vector<std::string>& rows,
       for (double c : num) scale = std::max(scale, std::abs(c));
       for (double c : p.den) scale = std::max(scale, std::abs(c));
       while (num.size() > 1 && std::abs(num.front()) <= 1e-11 * scale) num.erase(num.begin());
-      if (e.order() == 0) {
+      if (e.num_states() == 0) {
         std::printf("  %s <- %s: %s\n", rows[static_cast<std::size_t>(i)].c_str(),
-                    cols[static_cast<std::size_t>(j)].c_str(), fmt(e.D(0, 0)).c_str());
+                    cols[static_cast<std::size_t>(j)].c_str(), short_number(e.D(0, 0)).c_str());
         continue;
       }
       std::printf("  %s <- %s: num %s / den %s\n", rows[static_cast<std::size_t>(i)].c_str(),
@@ -146,67 +134,8 @@ std::vector<std::string> numbered(const std::string& stem, int n) {
   return v;
 }
 
-/// max over the grid of ||A(jw) B(jw)|| / (||A(jw)|| ||B(jw)||), and where.
-std::pair<double, double> annihilation_residual(const LtiSystem& U, const LtiSystem& T,
-                                                const std::vector<double>& grid) {
-  double worst = 0, at = 0;
-  for (double w : grid) {
-    const Eigen::MatrixXcd u = controllers::frequency_response(U, w),
-                           t = controllers::frequency_response(T, w);
-    const double den = u.norm() * t.norm();
-    if (den <= 0) continue;
-    const double r = (u * t).norm() / den;
-    if (r > worst) worst = r, at = w;
-  }
-  return {worst, at};
-}
-
-LtiSystem read_weight(const std::string& text, int channels,
-                      const controllers::ParameterLookup& parameters) {
-  if (fs::exists(text)) {
-    const auto d = controllers::read_design_file(text, parameters);
-    return d.system;
-  }
-  LtiSystem w;
-  if (!text.empty() && text.front() == '{') {
-    w = controllers::parse_block_text(text, "--weight", parameters);
-  } else {
-    const auto slash = text.find('/');
-    if (slash == std::string::npos)
-      throw std::runtime_error("--weight " + text +
-                               ": expected NUM/DEN coefficient lists (e.g. 10,800/1,8 for "
-                               "10(s+80)/(s+8)), a YAML block or a controller file");
-    auto coeffs = [&](const std::string& s) {
-      std::vector<double> v;
-      for (const auto& c : split_list(s)) {
-        char* end = nullptr;
-        const double x = std::strtod(c.c_str(), &end);
-        if (end == c.c_str() || *end)
-          throw std::runtime_error("--weight " + text + ": '" + c + "' is not a number");
-        v.push_back(x);
-      }
-      if (v.empty()) throw std::runtime_error("--weight " + text + ": empty coefficient list");
-      return v;
-    };
-    try {
-      w = controllers::transfer_function(coeffs(text.substr(0, slash)),
-                                         coeffs(text.substr(slash + 1)));
-    } catch (const std::invalid_argument& e) {
-      throw std::runtime_error("--weight " + text + ": " + e.what());
-    }
-  }
-  if (w.inputs() == 1 && w.outputs() == 1 && channels > 1)
-    w = controllers::repeat_diagonal(w, channels);
-  if (w.inputs() != channels || w.outputs() != channels)
-    throw std::runtime_error("--weight: W1 is " + std::to_string(w.outputs()) + "x" +
-                             std::to_string(w.inputs()) + ", the shaped plant needs " +
-                             std::to_string(channels) + "x" + std::to_string(channels) +
-                             " (or a scalar)");
-  return w;
-}
-
 std::vector<double> design_grid() {
-  return controllers::log_grid(1e-2, 1e4, 400);
+  return lti::log_grid(1e-2, 1e4, 400);
 }
 
 void add_structure(CLI::App* design) {
@@ -241,7 +170,7 @@ void add_structure(CLI::App* design) {
     const auto road = split_list(o->road), meas = split_list(o->measure),
                ctrl = split_list(o->control);
     std::string point;
-    const core::LinearModel L = linear_model(*o, {road, ctrl}, {meas}, &point);
+    const lti::StateSpace L = linear_model(*o, {road, ctrl}, {meas}, &point);
     std::vector<int> pivot;
     if (o->pivot.empty()) {
       for (std::size_t i = 0; i < meas.size() && pivot.size() < road.size(); ++i)
@@ -261,18 +190,18 @@ void add_structure(CLI::App* design) {
         pivot.push_back(static_cast<int>(it - meas.begin()));
       }
     }
-    const LtiSystem T31 = controllers::channels(L, meas, road),
-                    P22 = controllers::channels(L, meas, ctrl);
-    const controllers::Structure s = controllers::controller_structure(T31, pivot, o->order);
-    const auto [res, at] = annihilation_residual(s.U2, T31, design_grid());
-    const auto w = numbered("w", s.U2.outputs());
+    const lti::StateSpace T31 = lti::channels(L, meas, road),
+                    P22 = lti::channels(L, meas, ctrl);
+    const analysis::Structure s = analysis::controller_structure(T31, pivot, o->order);
+    const auto [res, at] = analysis::annihilation_residual(s.U2, T31, design_grid());
+    const auto w = numbered("w", s.U2.num_outputs());
     std::vector<std::string> pv;
     for (int i : pivot) pv.push_back(meas[static_cast<std::size_t>(i)]);
     std::printf("U2 of %s about the %s point: %d x %d, order %d\n", model_name(o->model).c_str(),
-                point.c_str(), s.U2.outputs(), s.U2.inputs(), s.U2.order());
+                point.c_str(), s.U2.num_outputs(), s.U2.num_inputs(), s.U2.num_states());
     std::printf("  road inputs %s; T31 = s^%d T^ (F = s^%d I); M rows %s\n", join(road).c_str(),
                 s.zeros_at_origin, s.zeros_at_origin, join(pv).c_str());
-    std::printf("  L = N M^-1 has order %d, %s\n", s.L.order(),
+    std::printf("  L = N M^-1 has order %d, %s\n", s.L.num_states(),
                 s.coprime_identity ? "stable: M~ = I, U2 = [-L, I]"
                                    : "unstable: normalised left coprime factors");
     std::printf("  Hankel singular values:");
@@ -283,12 +212,12 @@ void add_structure(CLI::App* design) {
                 res, at);
     std::printf("U2 entries (row <- measurement):\n");
     print_entries(s.U2, w, meas);
-    const LtiSystem shaped =
-        controllers::minimal_realisation(controllers::series(P22, s.U2), 1e-10);
+    const lti::StateSpace shaped =
+        analysis::minimal_realisation(lti::series(P22, s.U2), 1e-10);
     std::printf("transformed plant U2 P22 (%s <- %s), order %d:\n", join(w).c_str(),
-                join(ctrl).c_str(), shaped.order());
+                join(ctrl).c_str(), shaped.num_states());
     print_entries(shaped, w, ctrl);
-    controllers::DesignFile f;
+    analysis::DesignFile f;
     f.name = o->name.empty() ? fs::path(o->out).stem().string() : o->name;
     f.model = model_name(o->model);
     f.description = "U2 (controller structure) of " + f.model + " for road inputs " + join(road) +
@@ -299,12 +228,12 @@ void add_structure(CLI::App* design) {
         "vsim design compose to get a controller for the loop.",
         "road: " + join(road),
         "control: " + join(ctrl),
-        "residual max |U2 P21|/(|U2||P21|): " + fmt(res)};
+        "residual max |U2 P21|/(|U2||P21|): " + short_number(res)};
     f.inputs = meas;
     f.outputs = w;
     f.blocks = {{"U2", s.U2}};
     f.controller = "U2";
-    write_atomic(o->out, controllers::format_design_file(f));
+    write_atomic(o->out, analysis::format_design_file(f));
     std::printf("wrote %s\n", o->out.c_str());
   });
 }
@@ -339,31 +268,31 @@ void add_loopshape(CLI::App* design) {
   cmd->add_option("--name", o->name, "name in the file (default: the file's stem)");
   cmd->callback([o]() {
     const controllers::ParameterLookup parameters = plant_parameters(*o);
-    const controllers::LoadedDesign U = controllers::read_design_file(o->structure, parameters);
+    const analysis::LoadedDesign U = analysis::read_design_file(o->structure, parameters);
     const auto ctrl = split_list(o->control);
-    const core::LinearModel L = linear_model(*o, {ctrl}, {U.inputs});
-    const LtiSystem P22 = controllers::channels(L, U.inputs, ctrl);
-    const LtiSystem Pt =
-        controllers::minimal_realisation(controllers::series(P22, U.system), 1e-10);
-    const LtiSystem W1 = read_weight(o->weight, Pt.inputs(), parameters);
-    const LtiSystem Gs = controllers::minimal_realisation(controllers::series(W1, Pt), 1e-10);
-    const controllers::LoopShaping r = controllers::ncf_loop_shaping(Gs, o->factor);
-    LtiSystem K1 = controllers::series(r.controller, W1);  // u = W1 K_inf w
-    const int full = K1.order();
+    const lti::StateSpace L = linear_model(*o, {ctrl}, {U.inputs});
+    const lti::StateSpace P22 = lti::channels(L, U.inputs, ctrl);
+    const lti::StateSpace Pt =
+        analysis::minimal_realisation(lti::series(P22, U.system), 1e-10);
+    const lti::StateSpace W1 = analysis::parse_weight(o->weight, Pt.num_inputs(), parameters);
+    const lti::StateSpace Gs = analysis::minimal_realisation(lti::series(W1, Pt), 1e-10);
+    const analysis::LoopShaping r = analysis::ncf_loop_shaping(Gs, o->factor);
+    lti::StateSpace K1 = lti::series(r.controller, W1);  // u = W1 K_inf w
+    const int full = K1.num_states();
     double bound = 0;
-    if (o->order >= 0 && o->order < K1.order()) {
-      const auto bt = controllers::balanced_truncation(K1, o->order);
+    if (o->order >= 0 && o->order < K1.num_states()) {
+      const auto bt = analysis::balanced_truncation(K1, o->order);
       K1 = bt.system;
       bound = bt.error_bound;
     }
     // Closed loop of the final K1 with U2 P22 (positive feedback), and for an unreduced K1 its
     // margin b(Gs, K_inf) computed directly from the closed loop.
     const bool stable =
-        controllers::is_stable(controllers::positive_feedback(Pt, K1, Pt.outputs(), Pt.inputs()));
+        lti::is_stable(lti::lower_lft(Pt, K1, Pt.num_outputs(), Pt.num_inputs()));
     double final_margin = 0.0;
-    if (K1.order() == full) final_margin = r.achieved_margin;
+    if (K1.num_states() == full) final_margin = r.achieved_margin;
     std::printf("H-infinity loop shaping of U2 P22 W1 (%s), shaped plant order %d\n",
-                fs::path(o->structure).filename().string().c_str(), Gs.order());
+                fs::path(o->structure).filename().string().c_str(), Gs.num_states());
     std::printf("  gamma_min %.6g (maximum margin eps_max = 1/gamma_min = %.6g)\n", r.gamma_min,
                 1 / r.gamma_min);
     std::printf(
@@ -372,8 +301,8 @@ void add_loopshape(CLI::App* design) {
         r.gamma, o->factor, r.achieved_margin);
     std::printf("  Riccati residuals X %.2g, Z %.2g\n", r.residual_X, r.residual_Z);
     std::printf("  K1 = W1 K_inf: order %d", full);
-    if (K1.order() != full)
-      std::printf(" -> %d by balanced truncation (error bound %.3g)", K1.order(), bound);
+    if (K1.num_states() != full)
+      std::printf(" -> %d by balanced truncation (error bound %.3g)", K1.num_states(), bound);
     else if (final_margin > 0)
       std::printf(" (not reduced; margin %.6g)", final_margin);
     std::printf("\n  closed loop K1 with U2 P22 (positive feedback): %s\n",
@@ -383,7 +312,7 @@ void add_loopshape(CLI::App* design) {
     const auto w = U.outputs;
     std::printf("K1 entries (actuator <- filtered signal):\n");
     print_entries(K1, ctrl, w);
-    controllers::DesignFile f;
+    analysis::DesignFile f;
     f.name = o->name.empty() ? fs::path(o->out).stem().string() : o->name;
     f.model = U.model;
     f.description =
@@ -391,13 +320,13 @@ void add_loopshape(CLI::App* design) {
     f.comments = {
         "Written by vsim design loopshape (controllers.md 11). A stage: its inputs are the",
         "structure's outputs; vsim design compose makes K = K1 U2.",
-        "weight: " + o->weight + "; gamma_min " + fmt(r.gamma_min) + ", gamma " + fmt(r.gamma) +
-            ", achieved margin " + fmt(r.achieved_margin)};
+        "weight: " + o->weight + "; gamma_min " + short_number(r.gamma_min) + ", gamma " + short_number(r.gamma) +
+            ", achieved margin " + short_number(r.achieved_margin)};
     f.inputs = w;
     f.outputs = ctrl;
     f.blocks = {{"K1", K1}};
     f.controller = "K1";
-    write_atomic(o->out, controllers::format_design_file(f));
+    write_atomic(o->out, analysis::format_design_file(f));
     std::printf("wrote %s\n", o->out.c_str());
   });
 }
@@ -427,23 +356,23 @@ void add_compose(CLI::App* design) {
   cmd->add_option("--name", o->name, "name in the file (default: the file's stem)");
   cmd->callback([o]() {
     const controllers::ParameterLookup parameters = plant_parameters(*o);
-    const controllers::LoadedDesign U = controllers::read_design_file(o->structure, parameters);
-    const controllers::LoadedDesign K1 = controllers::read_design_file(o->k1, parameters);
+    const analysis::LoadedDesign U = analysis::read_design_file(o->structure, parameters);
+    const analysis::LoadedDesign K1 = analysis::read_design_file(o->k1, parameters);
     if (K1.inputs != U.outputs)
       throw std::runtime_error(o->k1 + ": K1's inputs (" + join(K1.inputs) +
                                ") are not the structure's outputs (" + join(U.outputs) + ")");
-    const LtiSystem K = controllers::series(U.system, K1.system);
+    const lti::StateSpace K = lti::series(U.system, K1.system);
     const auto road = split_list(o->road), loads = split_list(o->loads);
     std::vector<std::string> resp = split_list(o->responses);
     if (resp.empty()) {
       const auto v = vehicles::load_vehicle(o->model, {o->params, parse_sets(o->sets)});
       for (const auto& out : v.model->outputs) resp.push_back(out.name);
     }
-    const core::LinearModel L = linear_model(*o, {road, loads, K1.outputs}, {resp, U.inputs});
-    const LtiSystem P = controllers::from_linear_model(L);
+    const lti::StateSpace L = linear_model(*o, {road, loads, K1.outputs}, {resp, U.inputs});
+    const lti::StateSpace& P = L;
     const int ny = static_cast<int>(U.inputs.size()), nu = static_cast<int>(K1.outputs.size());
-    const LtiSystem cl = controllers::positive_feedback(P, K, ny, nu);
-    const Eigen::VectorXcd ev = controllers::poles(cl);
+    const lti::StateSpace cl = lti::lower_lft(P, K, ny, nu);
+    const Eigen::VectorXcd ev = lti::poles(cl);
     double maxre = -1e300;
     for (auto z : ev) maxre = std::max(maxre, z.real());
     const int nr = static_cast<int>(road.size()), nl = static_cast<int>(loads.size()),
@@ -452,17 +381,17 @@ void add_compose(CLI::App* design) {
     for (int i = 0; i < nz; ++i) zrows.push_back(i);
     for (int j = 0; j < nr; ++j) rcols.push_back(j);
     for (int j = 0; j < nl; ++j) lcols.push_back(nr + j);
-    const LtiSystem open_road = controllers::subsystem(P, zrows, rcols),
-                    closed_road = controllers::subsystem(cl, zrows, rcols);
+    const lti::StateSpace open_road = lti::subsystem(P, zrows, rcols),
+                    closed_road = lti::subsystem(cl, zrows, rcols);
     double worst = 0, at = 0;
     for (double w : design_grid()) {
-      const Eigen::MatrixXcd a = controllers::frequency_response(open_road, w),
-                             b = controllers::frequency_response(closed_road, w);
+      const Eigen::MatrixXcd a = lti::frequency_response(open_road, w),
+                             b = lti::frequency_response(closed_road, w);
       const double r = (b - a).norm() / std::max(a.norm(), 1e-300);
       if (r > worst) worst = r, at = w;
     }
     std::printf("K = K1 U2 for %s: %d states, %d measurements -> %d actuators\n",
-                model_name(o->model).c_str(), K.order(), ny, nu);
+                model_name(o->model).c_str(), K.num_states(), ny, nu);
     std::printf(
         "  closed loop (positive feedback u = K y): %d eigenvalues, largest real part %.6g -> %s\n",
         static_cast<int>(ev.size()), maxre, maxre < 0 ? "stable" : "UNSTABLE");
@@ -472,13 +401,15 @@ void add_compose(CLI::App* design) {
         join(road).c_str(), join(resp).c_str(), worst, at);
     if (nl > 0) {
       std::printf("  d.c. gains of the load paths (passive -> active):\n");
-      auto dc = [](const LtiSystem& g) -> Eigen::MatrixXd {
-        Eigen::FullPivLU<Eigen::MatrixXd> lu(g.A);
-        if (g.order() > 0 && !lu.isInvertible()) return Eigen::MatrixXd();
-        return g.order() ? Eigen::MatrixXd(g.D - g.C * lu.solve(g.B)) : g.D;
+      auto dc = [](const lti::StateSpace& g) -> Eigen::MatrixXd {
+        try {
+          return lti::dc_gain(g);
+        } catch (const lti::Error&) {
+          return Eigen::MatrixXd();  // a free integrator
+        }
       };
-      const Eigen::MatrixXd a = dc(controllers::subsystem(P, zrows, lcols)),
-                            b = dc(controllers::subsystem(cl, zrows, lcols));
+      const Eigen::MatrixXd a = dc(lti::subsystem(P, zrows, lcols)),
+                            b = dc(lti::subsystem(cl, zrows, lcols));
       for (int i = 0; i < nz; ++i)
         for (int j = 0; j < nl; ++j) {
           if (a.size() == 0 || b.size() == 0) {
@@ -498,20 +429,20 @@ void add_compose(CLI::App* design) {
     if (maxre >= 0)
       throw std::runtime_error(
           "K = K1 U2 does not stabilise the linearised plant; nothing written");
-    controllers::DesignFile f;
+    analysis::DesignFile f;
     f.name = o->name.empty() ? fs::path(o->out).stem().string() : o->name;
     f.model = model_name(o->model);
     f.description = "K = K1 U2 (" + U.name + ", " + K1.name + "), positive feedback u = K y";
     f.comments = {
         "Written by vsim design compose. Closed loop with the linearised plant: largest real "
         "part " +
-            fmt(maxre) + ";",
-        "road-response invariance: max relative difference " + fmt(worst) + "."};
+            short_number(maxre) + ";",
+        "road-response invariance: max relative difference " + short_number(worst) + "."};
     f.inputs = U.inputs;
     f.outputs = K1.outputs;
     f.blocks = {{"U2", U.system}, {"K1", K1.system}};
     f.controller = "{series: [U2, K1]}";
-    write_atomic(o->out, controllers::format_design_file(f));
+    write_atomic(o->out, analysis::format_design_file(f));
     std::printf("wrote %s\n", o->out.c_str());
   });
 }
@@ -519,9 +450,7 @@ void add_compose(CLI::App* design) {
 }  // namespace
 
 void add_design_command(CLI::App& app) {
-  auto* design = app.add_subcommand("design",
-                                    "Controller design from a model file (thesis Ch. 4, 8.1, 11): "
-                                    "structure (U2), loopshape (K1), compose (K = K1 U2)");
+  auto* design = app.add_subcommand("design", analysis_description("design"));
   design->require_subcommand(1);
   add_structure(design);
   add_loopshape(design);

@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "linear_common.hpp"
+#include "vsim/lti/response.hpp"
 
 namespace vsim::app {
 
@@ -36,7 +37,7 @@ void add_freqresp_command(CLI::App& app) {
       throw std::runtime_error("--from and --to: expected 0 < from < to (rad/s)");
     if (opt->points < 2) throw std::runtime_error("--points: expected at least 2");
     const LinearProblem p = prepare_linear_problem(*opt);
-    const core::LinearModel L = linearise(p);
+    const lti::StateSpace L = analysis::linearise(p);
     std::ostringstream os;
     os << "omega_rad_s,frequency_hz";
     for (const auto& o : L.outputs)
@@ -50,7 +51,7 @@ void add_freqresp_command(CLI::App& app) {
     for (int k = 0; k < opt->points; ++k) {
       const double w =
           opt->from * std::pow(opt->to / opt->from, static_cast<double>(k) / (opt->points - 1));
-      const Eigen::MatrixXcd G = core::frequency_response(L, w);
+      const Eigen::MatrixXcd G = lti::frequency_response(L, w);
       std::snprintf(buf, sizeof buf, "%.10g,%.10g", w, w / (2 * std::numbers::pi));
       os << buf;
       if (k == 0) last_phase = Eigen::MatrixXd::Zero(G.rows(), G.cols());
@@ -87,13 +88,13 @@ void add_freqresp_command(CLI::App& app) {
     }
     // D.c. gains go to stderr so that the CSV on stdout stays clean.
     try {
-      const Eigen::MatrixXd G0 = core::dc_gain(L);
+      const Eigen::MatrixXd G0 = lti::dc_gain(L);
       std::fprintf(stderr, "d.c. gains of %s:\n", p.vehicle.model->name.c_str());
       for (Eigen::Index r = 0; r < G0.rows(); ++r)
         for (Eigen::Index c = 0; c < G0.cols(); ++c)
           std::fprintf(stderr, "  %s/%s = %.10g\n", L.outputs[static_cast<std::size_t>(r)].c_str(),
                        L.inputs[static_cast<std::size_t>(c)].c_str(), G0(r, c));
-    } catch (const core::Error& e) {
+    } catch (const lti::Error& e) {
       std::fprintf(stderr, "d.c. gains: %s\n", e.what());
     }
   });

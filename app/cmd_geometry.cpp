@@ -5,17 +5,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <sstream>
 
 #include "commands.hpp"
-#include "vsim/controllers/geometry.hpp"
-#include "vsim/scenarios/scenario.hpp"
+#include "vsim/analysis/anti_squat.hpp"
 
 namespace vsim::app {
 namespace {
 
 namespace fs = std::filesystem;
-using controllers::Reaction;
+using analysis::Reaction;
 
 struct GeometryOptions {
   std::string model, params, condition = "anti-squat", brakes = "outboard";
@@ -27,55 +25,15 @@ struct GeometryOptions {
   double accel = NAN, duration = 1.0;
 };
 
-std::string fmt(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", x);
-  return b;
-}
-
 struct Result {
   double x1, y1, x2, y2;
 };
-
-double max_abs_pitch(const GeometryOptions& o, const vehicles::Vehicle& v,
-                     const std::vector<std::pair<std::string, std::string>>& sets, double T1,
-                     double T2, double v0, bool outboard) {
-  std::ostringstream y;
-  y << "name: geometry_verify\nmodel: " << fs::absolute(v.file).string()
-    << "\nduration: " << o.duration << "\n";
-  y << "initial:\n  velocities: {body.t1: " << v0 << "}\n";
-  y << "inputs:\n  T1: {constant: " << T1 << "}\n  T2: {constant: " << T2 << "}\n";
-  y << "output:\n  dt: 0.01\n  signals: [phi3, v_forward]\nsolver: {rtol: 1.0e-9, atol: 1.0e-11}\n";
-  scenarios::Scenario s =
-      scenarios::load_scenario_from_string(y.str(), "geometry --verify", fs::current_path());
-  scenarios::RunOptions ro;
-  ro.out_dir = fs::temp_directory_path() / ("vsim_geometry_" + std::to_string(::getpid()));
-  ro.parameter_set = o.params;
-  ro.quiet = true;
-  for (const auto& s2 : parse_sets(o.sets)) ro.overrides.emplace_back(s2.name, s2.value);
-  for (const auto& kv : sets) ro.overrides.push_back(kv);
-  // Rigid tyres (analysis.md §3.1): a very stiff virtual-road spring.
-  ro.overrides.emplace_back("kt1", "1e9");
-  ro.overrides.emplace_back("kt2", "1e9");
-  ro.overrides.emplace_back("outboard1", outboard ? "1" : "0");
-  ro.overrides.emplace_back("outboard2", outboard ? "1" : "0");
-  const scenarios::RunResult r = scenarios::run_scenario(s, ro);
-  fs::remove_all(ro.out_dir);
-  for (const auto& sig : r.signals)
-    if (sig.name == "phi3") return std::max(std::abs(sig.min), std::abs(sig.max));
-  throw std::runtime_error("geometry --verify: the run reported no phi3");
-}
 
 }  // namespace
 
 void add_geometry_command(CLI::App& app) {
   auto o = std::make_shared<GeometryOptions>();
-  auto* cmd = app.add_subcommand(
-      "geometry",
-      "Anti-squat / anti-dive pivot positions of the trailing-arm half car (thesis eqs. 3.1-3.11 "
-      "with wheel masses and inertias, --massless for the classical forms, arm-length "
-      "parametrisation of Ch. 3.5); prints them as --set overrides; --verify simulates the "
-      "model with them and reports the body pitch");
+  auto* cmd = app.add_subcommand("geometry", analysis_description("geometry"));
   cmd->add_option("MODEL", o->model,
                   "trailing-arm model file (vehicles/models/trailing_arm.urdf or one with the same "
                   "parameters)")
@@ -123,12 +81,9 @@ void add_geometry_command(CLI::App& app) {
                                "' (vsim geometry needs the trailing-arm parameters ms, m1, m2, I1, "
                                "I2, r1, r2, h, C1_x, C2_x)");
     };
-    controllers::TrailingArmData d{param("ms"), param("m1"), param("m2"),
-                                   param("I1"), param("I2"), param("r1"),
-                                   param("r2"), param("h"),  param("C1_x") - param("C2_x")};
+    analysis::TrailingArmData d = analysis::trailing_arm_data(param);
     d.check();
     if (o->massless) d = d.massless();
-    const double Mass = param("ms") + param("m1") + param("m2");
     if (o->condition != "anti-squat" && o->condition != "anti-dive")
       throw std::runtime_error("--condition " + o->condition +
                                ": expected anti-squat or anti-dive");
@@ -140,10 +95,10 @@ void add_geometry_command(CLI::App& app) {
     if (std::isnan(o->torque_ratio) == std::isnan(o->force_ratio))
       throw std::runtime_error("give exactly one of --torque-ratio and --force-ratio");
     const double p = std::isnan(o->force_ratio)
-                         ? controllers::force_ratio_from_torque_ratio(d, o->torque_ratio)
+                         ? analysis::force_ratio_from_torque_ratio(d, o->torque_ratio)
                          : o->force_ratio;
     if (!(p >= 0 && p <= 1))
-      throw std::runtime_error("the force ratio p = " + fmt(p) + " is outside [0, 1]");
+      throw std::runtime_error("the force ratio p = " + short_number(p) + " is outside [0, 1]");
     const double fh = std::isnan(o->front_height) ? o->pivot_height : o->front_height;
     const double rh = std::isnan(o->rear_height) ? o->pivot_height : o->rear_height;
     const double fl = std::isnan(o->front_arm) ? o->arm_length : o->front_arm;
@@ -155,20 +110,20 @@ void add_geometry_command(CLI::App& app) {
       if (std::isnan(o->brake_force_ratio))
         throw std::runtime_error("--combined needs --brake-force-ratio q");
       q = o->brake_force_ratio;
-      const auto A = controllers::combined_front(d, p, q), B = controllers::combined_rear(d, p, q);
+      const auto A = analysis::combined_front(d, p, q), B = analysis::combined_rear(d, p, q);
       g = {A.x, A.y, B.x, B.y};
       how = "combined anti-squat (3.6, 3.8) and outboard anti-dive (3.10, 3.11)";
     } else if (!std::isnan(fh) && !std::isnan(rh)) {
-      g = {fh, controllers::front_distance(d, p, reaction, fh), rh,
-           controllers::rear_distance(d, p, reaction, rh)};
+      g = {fh, analysis::front_distance(d, p, reaction, fh), rh,
+           analysis::rear_distance(d, p, reaction, rh)};
       how = "pivot heights given, distances solved";
     } else if (!std::isnan(fl) && !std::isnan(rl)) {
-      const double f4 = controllers::front_arm_angle(d, p, reaction, fl),
-                   f5 = controllers::rear_arm_angle(d, p, reaction, rl);
+      const double f4 = analysis::front_arm_angle(d, p, reaction, fl),
+                   f5 = analysis::rear_arm_angle(d, p, reaction, rl);
       g = {fl * std::cos(f4) + d.r1, fl * std::sin(f4), rl * std::cos(f5) + d.r2,
            rl * std::sin(f5)};
-      how = "arm lengths " + fmt(fl) + ", " + fmt(rl) + " m given; angles phi4 = " + fmt(f4) +
-            ", phi5 = " + fmt(f5) + " rad from the downward vertical";
+      how = "arm lengths " + short_number(fl) + ", " + short_number(rl) + " m given; angles phi4 = " + short_number(f4) +
+            ", phi5 = " + short_number(f5) + " rad from the downward vertical";
     } else {
       throw std::runtime_error(
           "choose the free parameters: --pivot-height (or --front-height and --rear-height), "
@@ -185,7 +140,7 @@ void add_geometry_command(CLI::App& app) {
     std::printf("  %s force ratio p = F1/(F1+F2) = %.6g%s\n", dive ? "braking" : "tractive", p,
                 std::isnan(o->torque_ratio)
                     ? ""
-                    : (" (from T1/T2 = " + fmt(o->torque_ratio) + ")").c_str());
+                    : (" (from T1/T2 = " + short_number(o->torque_ratio) + ")").c_str());
     if (!std::isnan(q)) std::printf("  braking force ratio q = %.6g\n", q);
     std::printf("  equations %s\n", eqs);
     std::printf("  pivot A: height x1 = %.6g m, %.6g m behind the front contact point\n", g.x1,
@@ -195,8 +150,8 @@ void add_geometry_command(CLI::App& app) {
     const double C1x = param("C1_x"), C2x = param("C2_x"), h = param("h");
     const double Ax = C1x - g.y1, Az = g.x1 - h, Bx = C2x + g.y2, Bz = g.x2 - h;
     auto res = [&](Reaction r, double share) {
-      return std::max(std::abs(controllers::front_condition(d, share, r, g.x1, g.y1)),
-                      std::abs(controllers::rear_condition(d, share, r, g.x2, g.y2)));
+      return std::max(std::abs(analysis::front_condition(d, share, r, g.x1, g.y1)),
+                      std::abs(analysis::rear_condition(d, share, r, g.x2, g.y2)));
     };
     if (o->combined)
       std::printf("  residuals: anti-squat %.3g, anti-dive %.3g (kg m)\n", res(Reaction::Body, p),
@@ -209,22 +164,25 @@ void add_geometry_command(CLI::App& app) {
         Ax, Az, Bx, Bz);
     if (!o->verify) return;
     const std::vector<std::pair<std::string, std::string>> sets = {
-        {"A_x", fmt(Ax)}, {"A_z", fmt(Az)}, {"B_x", fmt(Bx)}, {"B_z", fmt(Bz)}};
+        {"A_x", short_number(Ax)}, {"A_z", short_number(Az)}, {"B_x", short_number(Bx)}, {"B_z", short_number(Bz)}};
     // Torques in the design ratio for a chosen acceleration (analysis.md §3.4, full masses).
-    controllers::TrailingArmData full{param("ms"), param("m1"), param("m2"),
-                                      param("I1"), param("I2"), param("r1"),
-                                      param("r2"), h,           C1x - C2x};
-    (void)Mass;
+    const analysis::TrailingArmData full = analysis::trailing_arm_data(param);
     auto check = [&](bool braking, double share, bool outboard) {
       const double a = std::isnan(o->accel) ? (braking ? -5.0 : 3.0) : o->accel;
-      const auto [T1, T2] = controllers::wheel_torques(full, share, a);
+      const auto [T1, T2] = analysis::wheel_torques(full, share, a);
       const double v0 = braking ? 15.0 : 1e-3;
-      const double pitch = max_abs_pitch(*o, v, sets, T1, T2, v0, outboard);
+      analysis::PitchRun run{v.file, o->params, {}, T1, T2, v0, o->duration, outboard};
+      for (const auto& s2 : parse_sets(o->sets)) run.overrides.emplace_back(s2.name, s2.value);
+      const std::size_t user = run.overrides.size();
+      run.overrides.insert(run.overrides.end(), sets.begin(), sets.end());
+      const double pitch = analysis::verify_pitch(run);
       // Reference: the same torques with both pivots at the wheel-centre height, level with the
       // wheel centres (no anti effect from the arms).
       const std::vector<std::pair<std::string, std::string>> ref = {
-          {"A_x", fmt(Ax)}, {"A_z", fmt(d.r1 - h)}, {"B_x", fmt(Bx)}, {"B_z", fmt(d.r2 - h)}};
-      const double pitch_ref = max_abs_pitch(*o, v, ref, T1, T2, v0, outboard);
+          {"A_x", short_number(Ax)}, {"A_z", short_number(d.r1 - h)}, {"B_x", short_number(Bx)}, {"B_z", short_number(d.r2 - h)}};
+      run.overrides.resize(user);
+      run.overrides.insert(run.overrides.end(), ref.begin(), ref.end());
+      const double pitch_ref = analysis::verify_pitch(run);
       std::printf(
           "  verify %s (a = %.3g m/s^2: T1 = %.6g, T2 = %.6g N m, %s reactions, rigid tyres, %.3g "
           "s):\n",

@@ -107,19 +107,6 @@ void print_info(const vehicles::Vehicle& v) {
 
 }  // namespace
 
-std::vector<vehicles::Override> parse_sets(const std::vector<std::string>& sets) {
-  std::vector<vehicles::Override> out;
-  for (const auto& s : sets) {
-    try {
-      auto [name, value] = vehicles::parse_assignment(s, "--set");
-      out.push_back({name, value});
-    } catch (const vehicles::LoadError& e) {
-      throw CLI::ValidationError(e.what());  // a usage error: exit code 2
-    }
-  }
-  return out;
-}
-
 void add_info_command(CLI::App& app) {
   struct Options {
     std::string model, params;

@@ -28,7 +28,7 @@ void add_linearise_command(CLI::App& app) {
   cmd->callback([opt]() {
     const LinearFormat f = linear_format(opt->format, opt->out);
     const LinearProblem p = prepare_linear_problem(*opt);
-    const core::LinearModel L = linearise(p);
+    const lti::StateSpace L = analysis::linearise(p);
     write_linear_model(L, p, f, opt->out);
     if (!opt->out.empty())
       std::fprintf(stderr, "vsim: linear model of %s (%zu states, %zu inputs, %zu outputs) "

@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "linear_common.hpp"
+#include "vsim/lti/response.hpp"
 
 namespace vsim::app {
 
@@ -26,7 +27,7 @@ void add_modes_command(CLI::App& app) {
     if (opt->format != "text" && opt->format != "json")
       throw std::runtime_error("--format " + opt->format + ": expected text or json");
     const LinearProblem p = prepare_linear_problem(*opt);
-    const auto modes = core::modes(linearise(p));
+    const auto modes = lti::modes(analysis::linearise(p));
     if (opt->format == "json") {
       nlohmann::ordered_json j = nlohmann::json::array();
       for (const auto& m : modes)

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,6 +12,46 @@
 #include "vsim/vehicles/vehicle.hpp"
 
 namespace vsim::app {
+
+/// The commands that use vsim::analysis (SLICOT, LAPACK, gfortran). They are built into the
+/// helper program lib/vsim/vsim-analysis, which vsim runs for them (main.cpp).
+struct CommandInfo {
+  const char* name;
+  const char* description;
+};
+inline const std::vector<CommandInfo>& analysis_commands() {
+  static const std::vector<CommandInfo> c = {
+      {"passivity",
+       "Passivity test (thesis Ch. 2): eigenvalues of Y(jw) + Y(jw)* for the ports of a model, "
+       "load ports from its hard parameter set and road ports from its soft one; a negative "
+       "eigenvalue means no passive suspension can be both"},
+      {"design",
+       "Controller design from a model file (thesis Ch. 4, 8.1, 11): structure (U2), loopshape "
+       "(K1), compose (K = K1 U2)"},
+      {"geometry",
+       "Anti-squat / anti-dive pivot positions of the trailing-arm half car (thesis eqs. "
+       "3.1-3.11 with wheel masses and inertias, --massless for the classical forms, arm-length "
+       "parametrisation of Ch. 3.5); prints them as --set overrides; --verify simulates the "
+       "model with them and reports the body pitch"}};
+  return c;
+}
+inline bool is_analysis_command(const std::string& name) {
+  for (const auto& c : analysis_commands())
+    if (name == c.name) return true;
+  return false;
+}
+inline const char* analysis_description(const std::string& name) {
+  for (const auto& c : analysis_commands())
+    if (name == c.name) return c.description;
+  return "";
+}
+
+/// A number for summaries and messages: 6 significant digits.
+inline std::string short_number(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", x);
+  return b;
+}
 
 /// Parses repeated --set name=value options.
 std::vector<vehicles::Override> parse_sets(const std::vector<std::string>& sets);

@@ -1,19 +1,19 @@
-// Shared by vsim linearise, modes and freqresp: loading the model, choosing the operating
-// point and the channels, and writing linear models.
+// Shared by the linear-model commands (linearise, modes, freqresp, equilibrium, passivity,
+// design): their options, mapped onto analysis::LinearProblemSpec, and writing files.
 #pragma once
 
 #include <CLI/CLI.hpp>
 
-#include <memory>
 #include <string>
 #include <vector>
 
-#include "vsim/controllers/controller.hpp"
-#include "vsim/core/linearise.hpp"
+#include "vsim/analysis/linear_problem.hpp"
+#include "vsim/lti/state_space.hpp"
 #include "vsim/render/plot.hpp"
-#include "vsim/vehicles/vehicle.hpp"
 
 namespace vsim::app {
+
+using analysis::LinearProblem;
 
 struct LinearOptions {
   std::string model, params, at = "equilibrium";
@@ -25,17 +25,11 @@ struct LinearOptions {
 /// Adds MODEL, --params, --set, --at, --input-value and (if `channels`) --inputs/--outputs.
 void add_linear_options(CLI::App* cmd, LinearOptions& o, bool channels);
 
-struct LinearProblem {
-  vehicles::Vehicle vehicle;
-  core::OperatingPoint point;
-  std::string point_description;  ///< "equilibrium", "nominal" or the file
-  std::vector<int> inputs, outputs;
-  /// The controller in the loop (--controller), or null.
-  std::shared_ptr<controllers::LoopController> controller;
-};
+/// The options as a problem spec (--set parsed, channel lists split).
+analysis::LinearProblemSpec linear_spec(const LinearOptions& o);
 
+/// analysis::prepare_linear_problem(linear_spec(o)).
 LinearProblem prepare_linear_problem(const LinearOptions& o);
-core::LinearModel linearise(const LinearProblem& p);
 
 /// Writes `text` to `path` as PATH.partial, renamed into place once complete.
 void write_atomic(const std::string& path, const std::string& text);
@@ -48,7 +42,7 @@ LinearFormat linear_format(const std::string& format, const std::string& out_fil
 
 /// Writes the model in `format` to `out` (a file; for CSV a prefix: out_A.csv ... out_D.csv),
 /// or to standard output when `out` is empty (not for CSV).
-void write_linear_model(const core::LinearModel& L, const LinearProblem& p, LinearFormat format,
+void write_linear_model(const lti::StateSpace& L, const LinearProblem& p, LinearFormat format,
                         const std::string& out);
 
 }  // namespace vsim::app

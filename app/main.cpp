@@ -1,10 +1,46 @@
 // vsim: the command-line program. Thin: parses arguments and calls the libraries.
+//
+// Built twice. `vsim` holds the simulation commands; the analysis and design commands (those
+// that use vsim::analysis and so SLICOT, LAPACK and gfortran) are built into a helper program,
+// lib/vsim/vsim-analysis, which `vsim` runs in its place (execv: same arguments, same output,
+// same exit code) when one of them is asked for. So `vsim run`, `info`, `linearise`, `modes`,
+// `freqresp` and `tyre` neither link nor load the Fortran design stack (docs/decisions.md).
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <filesystem>
+#include <string>
+
+#include <unistd.h>
 
 #include "commands.hpp"
+
+namespace {
+
+#ifndef VSIM_ANALYSIS_PROGRAM
+// The helper beside this program: <bin>/../lib/vsim/vsim-analysis.
+std::filesystem::path analysis_program() {
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return {};
+  return self.parent_path().parent_path() / "lib" / "vsim" / "vsim-analysis";
+}
+
+// Runs the helper for an analysis command; returns only if it cannot be started.
+int run_analysis_program(char** argv) {
+  const auto helper = analysis_program();
+  execv(helper.c_str(), argv);
+  std::fprintf(stderr,
+               "vsim: error: the analysis commands run in %s, which cannot be started (%s); "
+               "it is built with vsim\n",
+               helper.c_str(), std::strerror(errno));
+  return 1;
+}
+#endif
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -12,19 +48,29 @@ int main(int argc, char** argv) {
       "Models are URDF files with vsim elements; scenarios are YAML files. See docs/."};
   app.set_version_flag("--version", std::string("vsim ") + VSIM_VERSION);
   app.require_subcommand(1);
+#ifdef VSIM_ANALYSIS_PROGRAM
+  vsim::app::add_passivity_command(app);
+  vsim::app::add_design_command(app);
+  vsim::app::add_geometry_command(app);
+#else
+  for (int i = 1; i < argc; ++i) {
+    if (argv[i][0] == '-') continue;  // --help, --version: the only options before a command
+    if (vsim::app::is_analysis_command(argv[i])) return run_analysis_program(argv);
+    break;
+  }
   vsim::app::add_info_command(app);
   vsim::app::add_run_command(app);
   vsim::app::add_linearise_command(app);
   vsim::app::add_modes_command(app);
   vsim::app::add_freqresp_command(app);
-  vsim::app::add_passivity_command(app);
   vsim::app::add_equilibrium_command(app);
   vsim::app::add_render_command(app);
   vsim::app::add_plot_command(app);
   vsim::app::add_tyre_command(app);
-  vsim::app::add_design_command(app);
-  vsim::app::add_geometry_command(app);
   vsim::app::add_controllers_command(app);
+  // Listed in --help here; run by the helper.
+  for (const auto& c : vsim::app::analysis_commands()) app.add_subcommand(c.name, c.description);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

@@ -4,7 +4,9 @@ add_library(vsim_core
   src/dae.cpp
   src/dae_feedback.cpp
   src/elements.cpp
+  src/equilibrium.cpp
   src/linearise.cpp
+  src/minimal_state.cpp
   src/model.cpp
   src/outputs.cpp
   src/signal.cpp
@@ -12,6 +14,6 @@ add_library(vsim_core
 add_library(vsim::core ALIAS vsim_core)
 target_include_directories(vsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vsim_core
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen vsim::lti
   PRIVATE SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
           vsim_warnings)

@@ -18,6 +18,7 @@ function(vsim_test_folder folder)
                        DISCOVERY_TIMEOUT 120)
 endfunction()
 
+vsim_test_folder(lti vsim::lti)
 vsim_test_folder(core vsim::core)
 vsim_test_folder(tyres vsim::tyres vsim::scenarios vsim::vehicles vsim::core)
 vsim_test_folder(vehicles vsim::vehicles vsim::core vsim_reference)
@@ -32,9 +33,9 @@ vsim_test_folder(render vsim::render vsim::vehicles vsim::core)
 if(TARGET test_render)
   add_dependencies(test_render vsim)
 endif()
-vsim_test_folder(design vsim::controllers vsim::vehicles vsim::core)
-if(TARGET test_design)
-  add_dependencies(test_design vsim skyhook)  # skyhook.so: a block without a linear model
+vsim_test_folder(analysis vsim::analysis vsim::controllers vsim::vehicles vsim::core)
+if(TARGET test_analysis)
+  add_dependencies(test_analysis vsim skyhook)  # skyhook.so: a block without a linear model
 endif()
 
 # Controller plug-ins: the loader against the example plug-ins and small broken ones.
@@ -55,3 +56,8 @@ if(TARGET test_plugins)
     VSIM_TEST_PLUGIN_DIR="${broken_dir}"
     VSIM_EXAMPLE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/lib/vsim/plugins")
 endif()
+
+# The layering invariants: includes between the floors, and no Fortran in the vsim program.
+add_test(NAME layering.invariants
+         COMMAND ${CMAKE_COMMAND} -DVSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DVSIM_BINARY=$<TARGET_FILE:vsim> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)

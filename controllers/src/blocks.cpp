@@ -3,70 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/LU>
+#include "vsim/lti/algebra.hpp"
 
 namespace vsim::controllers {
 namespace {
-
-Polynomial strip_leading_zeros(Polynomial p) {
-  std::size_t k = 0;
-  while (k + 1 < p.size() && p[k] == 0.0) ++k;
-  p.erase(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(k));
-  return p;
-}
-
-Polynomial poly_from_roots(const std::vector<std::complex<double>>& roots) {
-  std::vector<std::complex<double>> c{1.0};
-  for (const auto& r : roots) {
-    std::vector<std::complex<double>> n(c.size() + 1, 0.0);
-    for (std::size_t i = 0; i < c.size(); ++i) {
-      n[i] += c[i];
-      n[i + 1] -= r * c[i];
-    }
-    c = std::move(n);
-  }
-  Polynomial p;
-  for (const auto& z : c) p.push_back(z.real());
-  return p;
-}
-
-void check_conjugates(const std::vector<std::complex<double>>& roots, const char* what) {
-  std::vector<bool> used(roots.size(), false);
-  for (std::size_t i = 0; i < roots.size(); ++i) {
-    const auto& r = roots[i];
-    const double scale = std::max(1.0, std::abs(r));
-    if (std::fabs(r.imag()) <= 1e-12 * scale || used[i]) continue;
-    bool found = false;
-    for (std::size_t j = 0; j < roots.size() && !found; ++j)
-      if (j != i && !used[j] && std::abs(roots[j] - std::conj(r)) <= 1e-9 * scale) {
-        used[j] = used[i] = true;
-        found = true;
-      }
-    if (!found)
-      throw ControllerError(std::string("the complex ") + what + " " + std::to_string(r.real()) +
-                            (r.imag() >= 0 ? "+" : "") + std::to_string(r.imag()) +
-                            "j has no conjugate partner (a real system needs both)");
-  }
-}
-
-Eigen::MatrixXd blkdiag(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(a.rows() + b.rows(), a.cols() + b.cols());
-  m.topLeftCorner(a.rows(), a.cols()) = a;
-  m.bottomRightCorner(b.rows(), b.cols()) = b;
-  return m;
-}
-
-Eigen::MatrixXd vstack(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  Eigen::MatrixXd m(a.rows() + b.rows(), std::max(a.cols(), b.cols()));
-  m << a, b;
-  return m;
-}
-
-Eigen::MatrixXd hstack(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  Eigen::MatrixXd m(std::max(a.rows(), b.rows()), a.cols() + b.cols());
-  m << a, b;
-  return m;
-}
 
 const char* kind_name(Composition k) {
   switch (k) {
@@ -84,203 +24,14 @@ const char* kind_name(Composition k) {
 
 }  // namespace
 
-TransferFunction zpk_to_tf(const std::vector<std::complex<double>>& zeros,
-                           const std::vector<std::complex<double>>& poles, double gain) {
-  check_conjugates(zeros, "zero");
-  check_conjugates(poles, "pole");
-  TransferFunction tf{poly_from_roots(zeros), poly_from_roots(poles)};
-  for (double& c : tf.num) c *= gain;
-  return tf;
-}
-
-StateSpace realise(const TransferFunction& tf) {
-  Polynomial num = strip_leading_zeros(tf.num), den = strip_leading_zeros(tf.den);
-  if (num.empty()) num = {0.0};
-  if (den.empty() || den[0] == 0.0)
-    throw ControllerError("transfer function with a zero denominator");
-  for (double c : num)
-    if (!std::isfinite(c)) throw ControllerError("transfer function numerator is not finite");
-  for (double c : den)
-    if (!std::isfinite(c)) throw ControllerError("transfer function denominator is not finite");
-  const int n = static_cast<int>(den.size()) - 1;
-  if (static_cast<int>(num.size()) - 1 > n)
-    throw ControllerError("transfer function is improper (numerator degree " +
-                          std::to_string(num.size() - 1) + " > denominator degree " +
-                          std::to_string(n) + "); only proper systems can be realised");
-  const double a0 = den[0];
-  // den = s^n + a1 s^(n-1) + ... + an, num = b0 s^n + ... + bn (padded), both divided by a0.
-  std::vector<double> a(static_cast<std::size_t>(n) + 1), b(static_cast<std::size_t>(n) + 1, 0.0);
-  for (int i = 0; i <= n; ++i)
-    a[static_cast<std::size_t>(i)] = den[static_cast<std::size_t>(i)] / a0;
-  const std::size_t pad = static_cast<std::size_t>(n) + 1 - num.size();
-  for (std::size_t i = 0; i < num.size(); ++i) b[pad + i] = num[i] / a0;
-  StateSpace ss;
-  ss.A = Eigen::MatrixXd::Zero(n, n);
-  ss.B = Eigen::MatrixXd::Zero(n, 1);
-  ss.C = Eigen::MatrixXd::Zero(1, n);
-  ss.D = Eigen::MatrixXd::Constant(1, 1, b[0]);
-  // Controllable canonical form (e.g. Kailath, Linear Systems, 1980, sec. 2.1): the first state
-  // is the highest derivative of the partial state.
-  for (int i = 0; i < n; ++i) {
-    ss.A(0, i) = -a[static_cast<std::size_t>(i) + 1];
-    if (i + 1 < n) ss.A(i + 1, i) = 1.0;
-    ss.C(0, i) = b[static_cast<std::size_t>(i) + 1] - a[static_cast<std::size_t>(i) + 1] * b[0];
-  }
-  if (n > 0) ss.B(0, 0) = 1.0;
-  // Scaling (a diagonal similarity x = T z, T = diag(w^(n-1), ..., w, 1) with w = |an|^(1/n),
-  // the geometric mean of the root magnitudes): the companion form's entries a_i grow like w^i,
-  // its scaled entries stay near w. Same transfer function, far better conditioned (the
-  // closed-loop A of the thesis controllers would otherwise have condition numbers ~1e15).
-  const double an = std::fabs(a[static_cast<std::size_t>(n)]);
-  const double w = n > 0 && an > 0 ? std::pow(an, 1.0 / n) : 1.0;
-  if (n > 1 && std::isfinite(w) && w > 0) {
-    Eigen::VectorXd t(n);
-    for (int i = 0; i < n; ++i) t[i] = std::pow(w, n - 1 - i);
-    ss.A = t.cwiseInverse().asDiagonal() * ss.A * t.asDiagonal();
-    ss.B = t.cwiseInverse().asDiagonal() * ss.B;
-    ss.C = ss.C * t.asDiagonal();
-  }
-  // Then B and C of equal size (x = k z): the gain sits half in each.
-  const double bn = ss.B.norm(), cn = ss.C.norm();
-  if (n > 0 && bn > 0 && cn > 0) {
-    const double k = std::sqrt(cn / bn);
-    ss.B *= k;
-    ss.C /= k;
-  }
-  return ss;
-}
-
-StateSpace realise(const std::vector<std::vector<TransferFunction>>& entries) {
-  const int rows = static_cast<int>(entries.size());
-  if (rows == 0) throw ControllerError("empty transfer-function matrix");
-  const int cols = static_cast<int>(entries[0].size());
-  StateSpace ss;
-  ss.A.resize(0, 0);
-  ss.B.resize(0, cols);
-  ss.C.resize(rows, 0);
-  ss.D = Eigen::MatrixXd::Zero(rows, cols);
-  for (int i = 0; i < rows; ++i) {
-    if (static_cast<int>(entries[static_cast<std::size_t>(i)].size()) != cols)
-      throw ControllerError("transfer-function matrix row " + std::to_string(i + 1) + " has " +
-                            std::to_string(entries[static_cast<std::size_t>(i)].size()) +
-                            " entries, row 1 has " + std::to_string(cols));
-    for (int j = 0; j < cols; ++j) {
-      const StateSpace e =
-          realise(entries[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]);
-      const Eigen::Index n0 = ss.A.rows(), n = e.A.rows();
-      ss.A = blkdiag(ss.A, e.A);
-      Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n0 + n, cols);
-      B.topRows(n0) = ss.B;
-      B.block(n0, j, n, 1) = e.B;
-      ss.B = B;
-      Eigen::MatrixXd C = Eigen::MatrixXd::Zero(rows, n0 + n);
-      C.leftCols(n0) = ss.C;
-      C.block(i, n0, 1, n) = e.C;
-      ss.C = C;
-      ss.D(i, j) = e.D(0, 0);
-    }
-  }
-  return ss;
-}
-
-StateSpace ss_series(const StateSpace& a, const StateSpace& b) {
-  // x = [xa; xb]: xa' = Aa xa + Ba y, xb' = Ab xb + Bb (Ca xa + Da y), u = Cb xb + Db (Ca xa + Da
-  // y)
-  StateSpace s;
-  const Eigen::Index na = a.A.rows(), nb = b.A.rows();
-  s.A = Eigen::MatrixXd::Zero(na + nb, na + nb);
-  s.A.topLeftCorner(na, na) = a.A;
-  s.A.bottomLeftCorner(nb, na) = b.B * a.C;
-  s.A.bottomRightCorner(nb, nb) = b.A;
-  s.B = vstack(a.B, b.B * a.D);
-  s.C = hstack(b.D * a.C, b.C);
-  s.D = b.D * a.D;
-  return s;
-}
-
-StateSpace ss_parallel(const StateSpace& a, const StateSpace& b) {
-  StateSpace s;
-  s.A = blkdiag(a.A, b.A);
-  s.B = vstack(a.B, b.B);
-  s.C = hstack(a.C, b.C);
-  s.D = a.D + b.D;
-  return s;
-}
-
-StateSpace ss_diag(const StateSpace& a, const StateSpace& b) {
-  StateSpace s;
-  s.A = blkdiag(a.A, b.A);
-  s.B = blkdiag(a.B, b.B);
-  s.C = blkdiag(a.C, b.C);
-  s.D = blkdiag(a.D, b.D);
-  return s;
-}
-
-StateSpace ss_stack(const StateSpace& a, const StateSpace& b) {
-  StateSpace s;
-  s.A = blkdiag(a.A, b.A);
-  s.B = vstack(a.B, b.B);
-  s.C = blkdiag(a.C, b.C);
-  s.D = vstack(a.D, b.D);
-  return s;
-}
-
-StateSpace ss_feedback(const StateSpace& g, const StateSpace& h) {
-  // w = y + C2 x2 + D2 v, v = C1 x1 + D1 w  =>  v = E (C1 x1 + D1 C2 x2 + D1 y), E = (I - D1 D2)^-1
-  if (h.num_inputs() != g.num_outputs() || h.num_outputs() != g.num_inputs())
-    throw ControllerError("feedback: the back block must have " + std::to_string(g.num_outputs()) +
-                          " inputs and " + std::to_string(g.num_inputs()) +
-                          " outputs (the forward block's outputs and inputs), it has " +
-                          std::to_string(h.num_inputs()) + " and " +
-                          std::to_string(h.num_outputs()));
-  const Eigen::Index p = g.num_outputs(), n1 = g.A.rows(), n2 = h.A.rows();
-  const Eigen::MatrixXd M = Eigen::MatrixXd::Identity(p, p) - g.D * h.D;
-  Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
-  if (!lu.isInvertible())
-    throw ControllerError(
-        "feedback: the loop is not well posed (I - D_forward D_back is singular)");
-  const Eigen::MatrixXd E = lu.inverse();
-  // v = Cv x + Dv y, w = Cw x + Dw y
-  Eigen::MatrixXd Cv(p, n1 + n2), Dv = E * g.D;
-  Cv << E * g.C, E * g.D * h.C;
-  Eigen::MatrixXd Cw(g.num_inputs(), n1 + n2), Dw;
-  Cw << h.D * Cv.leftCols(n1), h.C + h.D * Cv.rightCols(n2);
-  Dw = Eigen::MatrixXd::Identity(g.num_inputs(), g.num_inputs()) + h.D * Dv;
-  StateSpace s;
-  s.A = Eigen::MatrixXd::Zero(n1 + n2, n1 + n2);
-  s.A.topLeftCorner(n1, n1) = g.A;
-  s.A.bottomRightCorner(n2, n2) = h.A;
-  s.A.topRows(n1) += g.B * Cw;
-  s.A.bottomRows(n2) += h.B * Cv;
-  s.B = Eigen::MatrixXd(n1 + n2, g.num_inputs());
-  s.B << g.B * Dw, h.B * Dv;
-  s.C = Cv;
-  s.D = Dv;
-  return s;
-}
-
-Eigen::MatrixXcd evaluate_tf(const StateSpace& ss, std::complex<double> s) {
-  const Eigen::Index n = ss.A.rows();
-  Eigen::MatrixXcd D = ss.D.cast<std::complex<double>>();
-  if (n == 0) return D;
-  const Eigen::MatrixXcd M =
-      s * Eigen::MatrixXcd::Identity(n, n) - ss.A.cast<std::complex<double>>();
-  return ss.C.cast<std::complex<double>>() *
-             M.partialPivLu().solve(ss.B.cast<std::complex<double>>()) +
-         D;
-}
-
-LtiController::LtiController(StateSpace ss, std::vector<std::string> names)
+LtiController::LtiController(lti::StateSpace ss, std::vector<std::string> names)
     : ss_(std::move(ss)), names_(std::move(names)) {
   const Eigen::Index n = ss_.A.rows();
-  if (ss_.A.cols() != n || ss_.B.rows() != n || ss_.C.cols() != n || ss_.C.rows() != ss_.D.rows() ||
-      ss_.B.cols() != ss_.D.cols())
-    throw ControllerError("state-space sizes do not agree: A " + std::to_string(ss_.A.rows()) +
-                          "x" + std::to_string(ss_.A.cols()) + ", B " +
-                          std::to_string(ss_.B.rows()) + "x" + std::to_string(ss_.B.cols()) +
-                          ", C " + std::to_string(ss_.C.rows()) + "x" +
-                          std::to_string(ss_.C.cols()) + ", D " + std::to_string(ss_.D.rows()) +
-                          "x" + std::to_string(ss_.D.cols()));
+  try {
+    ss_.check();
+  } catch (const lti::Error& e) {
+    throw ControllerError(e.what());
+  }
   if (!ss_.A.allFinite() || !ss_.B.allFinite() || !ss_.C.allFinite() || !ss_.D.allFinite())
     throw ControllerError("state-space matrices have non-finite entries");
   if (ss_.D.size() == 0 && ss_.D.rows() == 0)
@@ -459,21 +210,21 @@ std::shared_ptr<Controller> compose(Composition kind,
   auto generic = std::make_shared<CompositeController>(kind, parts, part_names);
   if (!std::all_of(parts.begin(), parts.end(), [](const auto& p) { return p->linear(); }))
     return generic;
-  StateSpace s = *parts[0]->linear();
+  lti::StateSpace s = *parts[0]->linear();
   for (std::size_t k = 1; k < parts.size(); ++k) {
-    const StateSpace& b = *parts[k]->linear();
+    const lti::StateSpace& b = *parts[k]->linear();
     switch (kind) {
       case Composition::Series:
-        s = ss_series(s, b);
+        s = lti::series(s, b);
         break;
       case Composition::Parallel:
-        s = ss_parallel(s, b);
+        s = lti::parallel(s, b);
         break;
       case Composition::Diag:
-        s = ss_diag(s, b);
+        s = lti::block_diagonal(s, b);
         break;
       case Composition::Stack:
-        s = ss_stack(s, b);
+        s = lti::stack_outputs(s, b);
         break;
     }
   }

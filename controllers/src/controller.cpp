@@ -13,8 +13,8 @@ std::vector<std::string> Controller::state_names() const {
   return n;
 }
 
-void Controller::jacobians(double t, const double* x, const double* y, StateSpace& J) const {
-  if (const StateSpace* lin = linear()) {
+void Controller::jacobians(double t, const double* x, const double* y, lti::StateSpace& J) const {
+  if (const lti::StateSpace* lin = linear()) {
     J = *lin;
     return;
   }
@@ -148,7 +148,7 @@ void LoopController::evaluate(double t, const double* x, const double* m, double
 
 void LoopController::jacobians(double t, const double* x, const double* m, Eigen::MatrixXd& A,
                                Eigen::MatrixXd& B, Eigen::MatrixXd& C, Eigen::MatrixXd& D) const {
-  StateSpace J;
+  lti::StateSpace J;
   controller_->jacobians(t, x, m, J);
   A = std::move(J.A);
   B = std::move(J.B);

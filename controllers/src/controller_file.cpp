@@ -11,7 +11,10 @@
 #include "vsim/controllers/blocks.hpp"
 #include "vsim/controllers/plugin.hpp"
 #include "vsim/core/linearise.hpp"
-#include "vsim/vehicles/expression.hpp"
+#include "vsim/lti/algebra.hpp"
+#include "vsim/lti/realise.hpp"
+#include "vsim/files/expression.hpp"
+#include "vsim/files/yaml_reader.hpp"
 
 namespace vsim::controllers {
 namespace {
@@ -20,49 +23,37 @@ const std::set<std::string> kBlockKinds = {"gain",     "tf",         "zpk",    "
                                            "series",   "parallel",   "diag",   "stack",
                                            "feedback", "linearised", "plugin", "registered"};
 
-class Reader {
+// Places in controller files are described, not only keyed ("block 'K1' (tf) row 2"), so this
+// reader writes the shared format with the description: FILE:LINE: WHERE: expected X, found Y.
+class Reader : public files::YamlReader<ControllerError> {
  public:
   Reader(std::string file, std::filesystem::path base, ParameterLookup model,
          PlantLinearisation plant)
-      : file_(std::move(file)),
+      : YamlReader(std::move(file)),
         base_(std::move(base)),
         model_(std::move(model)),
         plant_(std::move(plant)) {}
 
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& key,
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& where,
                          const std::string& message) const {
-    const int line = n.Mark().line >= 0 ? n.Mark().line + 1 : 1;
-    throw ControllerError(file_ + ":" + std::to_string(line) + ": " +
-                          (key.empty() ? "" : key + ": ") + message);
+    fail_at(n, where, message);
   }
-  static std::string found(const YAML::Node& n) {
-    if (!n.IsDefined() || n.IsNull()) return "nothing";
-    if (n.IsScalar()) return "\"" + n.Scalar() + "\"";
-    if (n.IsSequence()) return "a list";
-    return "a mapping";
-  }
-  [[noreturn]] void expected(const YAML::Node& n, const std::string& key,
+  [[noreturn]] void expected(const YAML::Node& n, const std::string& where,
                              const std::string& what) const {
-    fail(n, key, "expected " + what + ", found " + found(n));
+    expected_at(n, where, what);
   }
-  void mapping(const YAML::Node& n, const std::string& key, const std::set<std::string>& allowed,
+  void mapping(const YAML::Node& n, const std::string& where, const std::set<std::string>& allowed,
                const std::set<std::string>& required = {}) const {
-    if (!n.IsMap()) expected(n, key, "a mapping");
-    std::map<std::string, int> seen;
-    for (const auto& kv : n) {
-      const std::string k = kv.first.Scalar();
-      const std::string full = key.empty() ? "key '" + k + "'" : key + " key '" + k + "'";
-      if (auto it = seen.find(k); it != seen.end())
-        fail(kv.first, full, "given twice (first on line " + std::to_string(it->second) + ")");
-      seen[k] = kv.first.Mark().line + 1;
-      if (!allowed.count(k)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(kv.first, full, "unknown key; expected one of: " + list);
-      }
-    }
+    if (!n.IsMap()) expected(n, where, "a mapping");
+    auto full = [&](const std::string& k) {
+      return where.empty() ? "key '" + k + "'" : where + " key '" + k + "'";
+    };
+    unique_keys_at(n, full);
+    for (const auto& kv : n)
+      if (!allowed.count(kv.first.Scalar()))
+        fail(kv.first, full(kv.first.Scalar()), "unknown key; expected one of: " + join_names(allowed));
     for (const auto& r : required)
-      if (!n[r]) fail(n, key, "missing required key '" + r + "'");
+      if (!n[r]) fail(n, where, "missing required key '" + r + "'");
   }
 
   std::optional<double> lookup(const std::string& name) const {
@@ -73,17 +64,17 @@ class Reader {
   double number(const YAML::Node& n, const std::string& key) const {
     if (!n.IsScalar() || n.Scalar().empty()) expected(n, key, "a number or \"${expression}\"");
     const std::string& s = n.Scalar();
-    if (auto v = vehicles::parse_number(s)) {
+    if (auto v = files::parse_number(s)) {
       if (!std::isfinite(*v)) expected(n, key, "a finite number");
       return *v;
     }
     auto look = [this](const std::string& name) { return lookup(name); };
     try {
-      const std::string text = vehicles::substitute_expressions(s, look);
-      const double v = vehicles::evaluate_expression(text, look);
+      const std::string text = files::substitute_expressions(s, look);
+      const double v = files::evaluate_expression(text, look);
       if (!std::isfinite(v)) fail(n, key, "the expression '" + s + "' is not finite");
       return v;
-    } catch (const vehicles::ExpressionError& e) {
+    } catch (const files::ExpressionError& e) {
       fail(n, key,
            std::string("cannot evaluate '") + s + "': " + e.what() +
                " (names are the controller's parameters and the model's)");
@@ -179,8 +170,8 @@ class Reader {
     const std::string w = where + " (" + kind + ")";
     try {
       if (kind == "gain") return std::make_shared<LtiController>(gain(v, w));
-      if (kind == "tf") return std::make_shared<LtiController>(realise(tf_matrix(v, w)));
-      if (kind == "zpk") return std::make_shared<LtiController>(realise(zpk(v, w)));
+      if (kind == "tf") return std::make_shared<LtiController>(lti::realise(tf_matrix(v, w)));
+      if (kind == "zpk") return std::make_shared<LtiController>(lti::realise(zpk(v, w)));
       if (kind == "ss") return std::make_shared<LtiController>(ss(v, w));
       if (kind == "plugin") return plugin(v, w);
       if (kind == "registered") return registered(v, w);
@@ -190,7 +181,7 @@ class Reader {
         const auto g = block(v["forward"], w + " forward"), h = block(v["back"], w + " back");
         if (!g->linear() || !h->linear())
           fail(v, w, "feedback needs linear (LTI) forward and back blocks");
-        return std::make_shared<LtiController>(ss_feedback(*g->linear(), *h->linear()));
+        return std::make_shared<LtiController>(lti::feedback(*g->linear(), *h->linear()));
       }
       // compositions
       if (!v.IsSequence() || v.size() == 0) expected(v, w, "a non-empty list of blocks");
@@ -207,13 +198,15 @@ class Reader {
       return compose(c, parts, names);
     } catch (const ControllerError& e) {
       const std::string msg = e.what();
-      if (msg.rfind(file_ + ":", 0) == 0) throw;
+      if (msg.rfind(file() + ":", 0) == 0) throw;
       fail(v, w, msg);
+    } catch (const lti::Error& e) {
+      fail(v, w, e.what());
     }
   }
 
-  StateSpace gain(const YAML::Node& v, const std::string& w) const {
-    StateSpace s;
+  lti::StateSpace gain(const YAML::Node& v, const std::string& w) const {
+    lti::StateSpace s;
     s.D = matrix(v, w, false);
     s.A.resize(0, 0);
     s.B.resize(0, s.D.cols());
@@ -221,18 +214,18 @@ class Reader {
     return s;
   }
 
-  TransferFunction tf_entry(const YAML::Node& e, const std::string& w) const {
+  lti::TransferFunction tf_entry(const YAML::Node& e, const std::string& w) const {
     if (e.IsScalar()) return {{number(e, w)}, {1.0}};
     mapping(e, w, {"num", "den"}, {"num", "den"});
-    TransferFunction tf{numbers(e["num"], w + " num"), numbers(e["den"], w + " den")};
+    lti::TransferFunction tf{numbers(e["num"], w + " num"), numbers(e["den"], w + " den")};
     return tf;
   }
-  std::vector<std::vector<TransferFunction>> tf_matrix(const YAML::Node& v,
+  std::vector<std::vector<lti::TransferFunction>> tf_matrix(const YAML::Node& v,
                                                        const std::string& w) const {
     if (v.IsMap()) return {{tf_entry(v, w)}};  // a single SISO {num, den}
     if (!v.IsSequence() || v.size() == 0)
       expected(v, w, "a list of rows of transfer functions, or one {num, den}");
-    std::vector<std::vector<TransferFunction>> m;
+    std::vector<std::vector<lti::TransferFunction>> m;
     for (std::size_t i = 0; i < v.size(); ++i) {
       const std::string rk = w + " row " + std::to_string(i + 1);
       if (!v[i].IsSequence() || v[i].size() == 0)
@@ -241,16 +234,18 @@ class Reader {
         fail(v[i], rk,
              "has " + std::to_string(v[i].size()) + " entries, row 1 has " +
                  std::to_string(v[0].size()));
-      std::vector<TransferFunction> row;
+      std::vector<lti::TransferFunction> row;
       for (std::size_t j = 0; j < v[i].size(); ++j) {
         const std::string ek = rk + " entry " + std::to_string(j + 1);
         try {
           row.push_back(tf_entry(v[i][j], ek));
-          realise(row.back());  // proper and finite?
+          lti::realise(row.back());  // proper and finite?
         } catch (const ControllerError& e) {
           const std::string msg = e.what();
-          if (msg.rfind(file_ + ":", 0) == 0) throw;
+          if (msg.rfind(file() + ":", 0) == 0) throw;
           fail(v[i][j], ek, msg);
+        } catch (const lti::Error& e) {
+          fail(v[i][j], ek, e.what());
         }
       }
       m.push_back(std::move(row));
@@ -273,19 +268,19 @@ class Reader {
     }
     return r;
   }
-  TransferFunction zpk(const YAML::Node& v, const std::string& w) const {
+  lti::TransferFunction zpk(const YAML::Node& v, const std::string& w) const {
     mapping(v, w, {"zeros", "poles", "gain"}, {"gain"});
     const auto z = roots(v["zeros"], w + " zeros"), p = roots(v["poles"], w + " poles");
     try {
-      return zpk_to_tf(z, p, number(v["gain"], w + " gain"));
-    } catch (const ControllerError& e) {
+      return lti::zpk_to_tf(z, p, number(v["gain"], w + " gain"));
+    } catch (const lti::Error& e) {
       fail(v, w, e.what());
     }
   }
 
-  StateSpace ss(const YAML::Node& v, const std::string& w) const {
+  lti::StateSpace ss(const YAML::Node& v, const std::string& w) const {
     mapping(v, w, {"A", "B", "C", "D"}, {"D"});
-    StateSpace s;
+    lti::StateSpace s;
     s.D = matrix(v["D"], w + " D", false);
     const bool dyn = v["A"] || v["B"] || v["C"];
     if (dyn && !(v["A"] && v["B"] && v["C"]))
@@ -321,7 +316,7 @@ class Reader {
   std::shared_ptr<Controller> plugin(const YAML::Node& v, const std::string& w) const {
     mapping(v, w, {"library", "parameters", "rate"}, {"library"});
     const int line = v.Mark().line + 1;
-    const std::string where = file_ + ":" + std::to_string(line) + ": " + w;
+    const std::string where = file() + ":" + std::to_string(line) + ": " + w;
     // A path is relative to the controller file; a bare file name is searched for
     // (VSIM_PLUGIN_PATH, the file's folder, vsim's plug-in folder; plugin.hpp).
     const std::filesystem::path lib =
@@ -355,10 +350,8 @@ class Reader {
     return std::make_shared<LtiController>(plant_(ins, outs));
   }
 
-  const std::string& file() const { return file_; }
 
  private:
-  std::string file_;
   std::filesystem::path base_;
   ParameterLookup model_;
   PlantLinearisation plant_;
@@ -472,8 +465,7 @@ PlantLinearisation nominal_linearisation(const core::Model& model) {
     }
     const auto op = core::nominal_point(
         model, Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.inputs.size())));
-    const core::LinearModel L = core::linearise(model, op, in, out);
-    return StateSpace{L.A, L.B, L.C, L.D};
+    return core::linearise(model, op, in, out);
   };
 }
 

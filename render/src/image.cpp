@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "vsim/files/atomic_file.hpp"
 #include "vsim/render/image.hpp"
 
 namespace vsim::render {
@@ -42,10 +43,10 @@ void Image::blit(const Image& src, int x0, int y0) {
 }
 
 void write_png(const fs::path& file, const Image& image) {
-  const fs::path partial = file.string() + ".partial";
+  files::AtomicFile out(file, false);  // libpng writes out.partial()
   const std::string where = file.string();
   {
-    File f(std::fopen(partial.c_str(), "wb"));
+    File f(std::fopen(out.partial().c_str(), "wb"));
     if (!f) throw RenderError(where + ": cannot open for writing");
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING,
                                               const_cast<std::string*>(&where), png_error_throw,
@@ -70,23 +71,14 @@ void write_png(const fs::path& file, const Image& image) {
       png_write_end(png, info);
     } catch (...) {
       f.reset();
-      std::error_code ec;
-      fs::remove(partial, ec);
       throw;
     }
     if (std::fflush(f.get()) != 0 || std::ferror(f.get())) {
       f.reset();
-      std::error_code ec;
-      fs::remove(partial, ec);
       throw RenderError(where + ": write failed");
     }
   }
-  std::error_code ec;
-  fs::rename(partial, file, ec);
-  if (ec) {
-    fs::remove(partial, ec);
-    throw RenderError(where + ": cannot rename the finished file into place");
-  }
+  out.commit();
 }
 
 Image read_png(const fs::path& file) {

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "process.hpp"
+#include "vsim/files/atomic_file.hpp"
 #include "vsim/render/image.hpp"
 #include "vsim/render/table.hpp"
 
@@ -51,7 +52,8 @@ void write_plot(const std::vector<PlotRun>& runs, const PlotOptions& opt) {
   }
   const int panels = static_cast<int>(opt.signals.size());
   const int height = opt.height > 0 ? opt.height : 300 * panels + (opt.title.empty() ? 0 : 30);
-  const fs::path partial = opt.file.string() + ".partial";
+  files::AtomicFile out(opt.file, false);  // gnuplot writes out.partial()
+  const fs::path& partial = out.partial();
   std::ostringstream gp;
   gp << "set terminal pngcairo size " << opt.width << "," << height
      << " noenhanced font 'DejaVu Sans,10'\n"
@@ -84,14 +86,10 @@ void write_plot(const std::vector<PlotRun>& runs, const PlotOptions& opt) {
     gnuplot.write(script.data(), script.size());
     gnuplot.finish();
   } catch (const RenderError& e) {
-    std::error_code ec;
-    fs::remove(partial, ec);
     throw RenderError(opt.file.string() + ": " + e.what());
   }
-  std::error_code ec;
   if (!fs::exists(partial)) throw RenderError(opt.file.string() + ": gnuplot wrote no image");
-  fs::rename(partial, opt.file, ec);
-  if (ec) throw RenderError(opt.file.string() + ": cannot rename the finished plot into place");
+  out.commit();
 }
 
 }  // namespace vsim::render

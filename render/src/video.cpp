@@ -10,7 +10,7 @@ namespace vsim::render {
 namespace fs = std::filesystem;
 
 VideoWriter::VideoWriter(fs::path file, int width, int height, int fps)
-    : file_(std::move(file)), partial_(file_.string() + ".partial"), width_(width), height_(height) {
+    : file_(std::move(file)), out_(file_, false), width_(width), height_(height) {
   if (width < 16 || height < 16 || width % 2 || height % 2)
     throw RenderError(file_.string() + ": video size " + std::to_string(width) + "x" +
                       std::to_string(height) + ": expected even width and height of at least 16 "
@@ -21,7 +21,7 @@ VideoWriter::VideoWriter(fs::path file, int width, int height, int fps)
       "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", std::to_string(width) + "x" + std::to_string(height),
       "-r", std::to_string(fps), "-i", "pipe:0",
       "-c:v", "libx264", "-preset", "veryfast", "-crf", "20", "-pix_fmt", "yuv420p",
-      "-movflags", "+faststart", "-f", "mp4", partial_.string()};
+      "-movflags", "+faststart", "-f", "mp4", out_.partial().string()};
   ffmpeg_ = std::make_unique<detail::PipedProcess>(argv, "ffmpeg");
 }
 
@@ -31,9 +31,7 @@ VideoWriter::~VideoWriter() {
       ffmpeg_.reset();  // closes the pipe and waits
     } catch (...) {
     }
-    std::error_code ec;
-    fs::remove(partial_, ec);
-  }
+  }  // out_ removes the partial file
 }
 
 void VideoWriter::add(const Image& frame) {
@@ -50,9 +48,7 @@ void VideoWriter::add(const Image& frame) {
 
 void VideoWriter::finish() {
   ffmpeg_->finish();
-  std::error_code ec;
-  fs::rename(partial_, file_, ec);
-  if (ec) throw RenderError(file_.string() + ": cannot rename the finished video into place");
+  out_.commit();
   finished_ = true;
 }
 

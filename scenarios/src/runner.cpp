@@ -11,11 +11,14 @@
 #include "vsim/controllers/controller_file.hpp"
 #include "vsim/core/element.hpp"
 #include "vsim/core/linearise.hpp"
+#include "vsim/files/atomic_file.hpp"
 #include "vsim/core/outputs.hpp"
 #include "vsim/scenarios/scenario.hpp"
 #include "vsim/vehicles/vehicle.hpp"
 
 namespace vsim::scenarios {
+
+using files::AtomicFile;
 namespace {
 
 namespace fs = std::filesystem;
@@ -39,36 +42,6 @@ struct SignalStats {
     sum_sq += v * v;
     ++n;
   }
-};
-
-// A file written under a temporary name and renamed into place only on commit(); removed
-// otherwise, so a failed run leaves nothing half-written.
-class AtomicFile {
- public:
-  explicit AtomicFile(fs::path target)
-      : target_(std::move(target)), temp_(target_.string() + ".partial") {
-    out_.open(temp_, std::ios::binary | std::ios::trunc);
-    if (!out_) throw ScenarioError(target_.string() + ": cannot open for writing");
-  }
-  ~AtomicFile() {
-    if (!committed_) {
-      out_.close();
-      std::error_code ec;
-      fs::remove(temp_, ec);
-    }
-  }
-  std::ofstream& stream() { return out_; }
-  void commit() {
-    out_.close();
-    if (!out_) throw ScenarioError(target_.string() + ": write failed");
-    fs::rename(temp_, target_);
-    committed_ = true;
-  }
-
- private:
-  fs::path target_, temp_;
-  std::ofstream out_;
-  bool committed_ = false;
 };
 
 }  // namespace

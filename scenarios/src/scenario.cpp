@@ -8,87 +8,14 @@
 #include <set>
 #include <sstream>
 
+#include "vsim/files/yaml_reader.hpp"
 #include "vsim/scenarios/scenario.hpp"
 
 namespace vsim::scenarios {
 namespace {
 
 // Reads YAML nodes with errors of the form FILE:LINE: key 'a.b': expected ..., found ...
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& key,
-                         const std::string& message) const {
-    const int line = n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
-    throw ScenarioError(file_ + ":" + std::to_string(line) + ": " +
-                        (key.empty() ? "" : "key '" + key + "': ") + message);
-  }
-  static std::string found(const YAML::Node& n) {
-    if (!n.IsDefined() || n.IsNull()) return "nothing";
-    if (n.IsScalar()) return "\"" + n.Scalar() + "\"";
-    if (n.IsSequence()) return "a list";
-    return "a mapping";
-  }
-  [[noreturn]] void expected(const YAML::Node& n, const std::string& key,
-                             const std::string& what) const {
-    fail(n, key, "expected " + what + ", found " + found(n));
-  }
-
-  double number(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) expected(n, key, "a number");
-    const std::string& s = n.Scalar();
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
-      expected(n, key, "a number");
-    return v;
-  }
-  double positive(const YAML::Node& n, const std::string& key) const {
-    const double v = number(n, key);
-    if (!(v > 0)) expected(n, key, "a positive number");
-    return v;
-  }
-  double nonnegative(const YAML::Node& n, const std::string& key) const {
-    const double v = number(n, key);
-    if (v < 0) expected(n, key, "a non-negative number");
-    return v;
-  }
-  std::string string(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar() || n.Scalar().empty()) expected(n, key, "a string");
-    return n.Scalar();
-  }
-  /// A key given twice would silently keep one of the values.
-  void unique_keys(const YAML::Node& n, const std::string& key) const {
-    std::map<std::string, int> seen;
-    for (const auto& kv : n) {
-      const std::string k = kv.first.Scalar();
-      const int line = kv.first.Mark().line + 1;
-      if (auto it = seen.find(k); it != seen.end())
-        fail(kv.first, key.empty() ? k : key + "." + k,
-             "given twice (first on line " + std::to_string(it->second) + ")");
-      seen[k] = line;
-    }
-  }
-  void mapping(const YAML::Node& n, const std::string& key, const std::set<std::string>& allowed,
-               const std::set<std::string>& required = {}) const {
-    if (!n.IsMap()) expected(n, key, "a mapping");
-    unique_keys(n, key);
-    for (const auto& kv : n) {
-      const std::string k = kv.first.Scalar();
-      if (!allowed.count(k)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(kv.first, key.empty() ? k : key + "." + k, "unknown key; expected one of: " + list);
-      }
-    }
-    for (const auto& r : required)
-      if (!n[r]) fail(n, key, "missing required key '" + r + "'");
-  }
-
- private:
-  std::string file_;
-};
+using Reader = files::YamlReader<ScenarioError>;
 
 core::PiecewiseLinear read_signal(const Reader& r, const YAML::Node& spec, const std::string& key,
                                   double duration, std::string& kind) {

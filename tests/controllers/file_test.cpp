@@ -126,7 +126,7 @@ TEST(ControllerFile, UnknownRegisteredControllerListsRegistry) {
 TEST(ControllerRegistry, CreatesRegisteredControllers) {
   auto& r = controllers::ControllerRegistry::instance();
   r.add("test_gain", [](const controllers::ControllerParameters& p) {
-    controllers::StateSpace s;
+    vsim::lti::StateSpace s;
     s.A.resize(0, 0);
     s.B.resize(0, 1);
     s.C.resize(1, 0);

@@ -13,6 +13,9 @@
 #include "vsim/core/linearise.hpp"
 #include "vsim/core/outputs.hpp"
 #include "vsim/core/simulator.hpp"
+#include "vsim/lti/algebra.hpp"
+#include "vsim/lti/realise.hpp"
+#include "vsim/lti/response.hpp"
 #include "vsim/vehicles/vehicle.hpp"
 
 using namespace vsim;
@@ -116,11 +119,11 @@ double linear_invariance_error(const Loaded& l, const std::vector<std::string>& 
   double worst = 0.0;
   for (double w : {0.0, 0.3, 1.0, 3.0, 8.0, 20.0, 60.0, 150.0}) {
     const Eigen::MatrixXcd Gp =
-        w == 0.0 ? Eigen::MatrixXcd(core::dc_gain(Lp).cast<std::complex<double>>())
-                 : core::frequency_response(Lp, w);
+        w == 0.0 ? Eigen::MatrixXcd(lti::dc_gain(Lp).cast<std::complex<double>>())
+                 : lti::frequency_response(Lp, w);
     const Eigen::MatrixXcd Gc =
-        w == 0.0 ? Eigen::MatrixXcd(core::dc_gain(Lc).cast<std::complex<double>>())
-                 : core::frequency_response(Lc, w);
+        w == 0.0 ? Eigen::MatrixXcd(lti::dc_gain(Lc).cast<std::complex<double>>())
+                 : lti::frequency_response(Lc, w);
     worst = std::max(worst, (Gc - Gp).cwiseAbs().maxCoeff() / Gp.cwiseAbs().maxCoeff());
   }
   return worst;
@@ -208,8 +211,8 @@ TEST(RoadInvariance, FullCarLinearisedBouncePitchRoll) {
   modes << 1, 0, 1, 1, 0, -1, 0, 1, 1, 0, 1, -1;
   double worst = 0.0;
   for (double w : {0.5, 2.0, 8.0, 30.0, 100.0}) {
-    const Eigen::MatrixXcd Gp = core::frequency_response(Lp, w) * modes;
-    const Eigen::MatrixXcd Gc = core::frequency_response(Lc, w) * modes;
+    const Eigen::MatrixXcd Gp = lti::frequency_response(Lp, w) * modes;
+    const Eigen::MatrixXcd Gc = lti::frequency_response(Lc, w) * modes;
     worst = std::max(worst, (Gc - Gp).cwiseAbs().maxCoeff() / Gp.cwiseAbs().maxCoeff());
   }
   EXPECT_LT(worst, 1e-9);
@@ -242,7 +245,7 @@ TEST(LoadResponse, QuarterCarQ1DcGainMatchesFormula) {
     const auto L =
         core::linearise(m, op, {m.find_input("Fs")}, {m.find_output("zs")}, l.loop.get());
     const double expected = (ks + kt - q1 * kt) / (ks * kt);
-    EXPECT_NEAR(core::dc_gain(L)(0, 0), expected, 1e-9 * (1 + ks / kt) / ks) << q1;
+    EXPECT_NEAR(lti::dc_gain(L)(0, 0), expected, 1e-9 * (1 + ks / kt) / ks) << q1;
   }
 }
 
@@ -254,13 +257,13 @@ TEST(LoadResponse, QuarterCarHinfIsStifferAndMatchesItsYoulaParameter) {
   const auto op = core::nominal_point(m, Eigen::VectorXd::Zero(3));
   const auto Lc = core::linearise(m, op, {m.find_input("Fs")}, {m.find_output("zs")}, l.loop.get());
   const auto Lp = core::linearise(m, op, {m.find_input("Fs")}, {m.find_output("zs")});
-  const auto tf = controllers::zpk_to_tf({-25.37, {-72.55, 75.70}, {-72.55, -75.70}},
+  const auto tf = lti::zpk_to_tf({-25.37, {-72.55, 75.70}, {-72.55, -75.70}},
                                          {-8.10, {-92.22, 108.18}, {-92.22, -108.18}}, -23.87);
   const double k10 = tf.num.back() / tf.den.back(), q10 = -k10 / (1 - k10);
   const double ks = 12000, kt = 150000;
-  EXPECT_NEAR(core::dc_gain(Lp)(0, 0), 1 / ks + 1 / kt, 1e-12);
-  EXPECT_NEAR(core::dc_gain(Lc)(0, 0), (ks + kt - q10 * kt) / (ks * kt), 1e-12);
-  EXPECT_LT(core::dc_gain(Lc)(0, 0), 0.11 * core::dc_gain(Lp)(0, 0));
+  EXPECT_NEAR(lti::dc_gain(Lp)(0, 0), 1 / ks + 1 / kt, 1e-12);
+  EXPECT_NEAR(lti::dc_gain(Lc)(0, 0), (ks + kt - q10 * kt) / (ks * kt), 1e-12);
+  EXPECT_LT(lti::dc_gain(Lc)(0, 0), 0.11 * lti::dc_gain(Lp)(0, 0));
 }
 
 TEST(LoadResponse, HalfAndFullCarStifferUnderLoads) {
@@ -269,8 +272,8 @@ TEST(LoadResponse, HalfAndFullCarStifferUnderLoads) {
     const auto& m = *l.vehicle.model;
     const auto op = core::nominal_point(m, Eigen::VectorXd::Zero(6));
     const auto in = indices(m, {"Fs", "Fpsi"}, true), out = indices(m, {"zs", "zpsi"}, false);
-    const Eigen::MatrixXd Gp = core::dc_gain(core::linearise(m, op, in, out));
-    const Eigen::MatrixXd Gc = core::dc_gain(core::linearise(m, op, in, out, l.loop.get()));
+    const Eigen::MatrixXd Gp = lti::dc_gain(core::linearise(m, op, in, out));
+    const Eigen::MatrixXd Gc = lti::dc_gain(core::linearise(m, op, in, out, l.loop.get()));
     EXPECT_LT(std::fabs(Gc(0, 0)), 0.2 * std::fabs(Gp(0, 0)));
     EXPECT_LT(std::fabs(Gc(1, 1)), 0.2 * std::fabs(Gp(1, 1)));
   }
@@ -280,8 +283,8 @@ TEST(LoadResponse, HalfAndFullCarStifferUnderLoads) {
     const auto op = core::nominal_point(m, Eigen::VectorXd::Zero(11));
     const auto in = indices(m, {"Fs", "Ttheta", "Tphi"}, true);
     const auto out = indices(m, {"zs", "ztheta", "zphi"}, false);
-    const Eigen::MatrixXd Gp = core::dc_gain(core::linearise(m, op, in, out));
-    const Eigen::MatrixXd Gc = core::dc_gain(core::linearise(m, op, in, out, l.loop.get()));
+    const Eigen::MatrixXd Gp = lti::dc_gain(core::linearise(m, op, in, out));
+    const Eigen::MatrixXd Gc = lti::dc_gain(core::linearise(m, op, in, out, l.loop.get()));
     for (int i = 0; i < 3; ++i) EXPECT_LT(std::fabs(Gc(i, i)), 0.2 * std::fabs(Gp(i, i))) << i;
   }
 }
@@ -304,8 +307,8 @@ TEST(WarpRelation, FullCarClosedLoopWarpDcGainIsOne) {
   Eigen::Vector4d road;
   road << 1, -1, -1, 1;
   const double road_warp = warp_of.dot(road);
-  const Eigen::MatrixXd Gc = core::dc_gain(core::linearise(m, op, in, out, l.loop.get()));
-  const Eigen::MatrixXd Gp = core::dc_gain(core::linearise(m, op, in, out));
+  const Eigen::MatrixXd Gc = lti::dc_gain(core::linearise(m, op, in, out, l.loop.get()));
+  const Eigen::MatrixXd Gp = lti::dc_gain(core::linearise(m, op, in, out));
   EXPECT_NEAR(warp_of.dot(Gc * road) / road_warp, 1.0, 1e-9);
   const double ks = 20000, kt = 250000;
   EXPECT_NEAR(warp_of.dot(Gp * road) / road_warp, kt / (ks + kt), 1e-9);
@@ -389,9 +392,9 @@ TEST(LoadResponse, ListingControllersStiffenTheirModels) {
     const auto in = indices(m, c.loads, true), out = indices(m, c.outs, false);
     // Near d.c. (the trailing arm rolls freely forward: A has a zero eigenvalue).
     const Eigen::MatrixXd Gp =
-        core::frequency_response(core::linearise(m, op, in, out), 1e-3).cwiseAbs();
+        lti::frequency_response(core::linearise(m, op, in, out), 1e-3).cwiseAbs();
     const Eigen::MatrixXd Gc =
-        core::frequency_response(core::linearise(m, op, in, out, l.loop.get()), 1e-3).cwiseAbs();
+        lti::frequency_response(core::linearise(m, op, in, out, l.loop.get()), 1e-3).cwiseAbs();
     EXPECT_LT(Gc.maxCoeff(), 0.1 * Gp.maxCoeff()) << c.model;
   }
 }
@@ -409,29 +412,29 @@ TEST(RefinedDesign, HalfCarKeepsRoadAndFsPathsAndStiffensPitch) {
   const auto L2 = core::linearise(m, op, in, out, l2.loop.get());
   double worst = 0.0;
   for (double w : {0.3, 1.0, 3.0, 10.0, 30.0, 100.0}) {
-    const Eigen::MatrixXcd G1 = core::frequency_response(L1, w),
-                           G2 = core::frequency_response(L2, w);
+    const Eigen::MatrixXcd G1 = lti::frequency_response(L1, w),
+                           G2 = lti::frequency_response(L2, w);
     for (int j = 0; j < 3; ++j)
       worst = std::max(
           worst, (G2.col(j) - G1.col(j)).cwiseAbs().maxCoeff() / G1.col(j).cwiseAbs().maxCoeff());
   }
   EXPECT_LT(worst, 1e-6);
-  for (const auto& mode : core::modes(L2)) EXPECT_LT(mode.eigenvalue.real(), 0.0);
+  for (const auto& mode : lti::modes(L2)) EXPECT_LT(mode.eigenvalue.real(), 0.0);
   const auto pin = indices(m, {"Fpsi"}, true), pout = indices(m, {"zpsi"}, false);
   const double g1 =
-      core::dc_gain(core::linearise(*l1.vehicle.model, op, pin, pout, l1.loop.get()))(0, 0);
-  const double g2 = core::dc_gain(core::linearise(m, op, pin, pout, l2.loop.get()))(0, 0);
+      lti::dc_gain(core::linearise(*l1.vehicle.model, op, pin, pout, l1.loop.get()))(0, 0);
+  const double g2 = lti::dc_gain(core::linearise(m, op, pin, pout, l2.loop.get()))(0, 0);
   std::printf("Fpsi -> zpsi d.c.: stage 1 %.4g, refined %.4g rad/(N m)\n", g1, g2);
   EXPECT_LT(std::fabs(g2), std::fabs(g1));
 }
 
 TEST(FeedbackBlock, MatchesTheClosedLoopFormula) {
   // (I - G H)^-1 G with G = 2/(s + 1), H = 1/(s + 3): 2 (s + 3)/((s + 1)(s + 3) - 2).
-  const auto G = controllers::realise(controllers::TransferFunction{{2}, {1, 1}});
-  const auto H = controllers::realise(controllers::TransferFunction{{1}, {1, 3}});
-  const auto F = controllers::ss_feedback(G, H);
+  const auto G = lti::realise(lti::TransferFunction{{2}, {1, 1}});
+  const auto H = lti::realise(lti::TransferFunction{{1}, {1, 3}});
+  const auto F = lti::feedback(G, H);
   for (std::complex<double> s : {std::complex<double>(0, 0.5), std::complex<double>(-0.3, 4)}) {
     const std::complex<double> ref = 2.0 * (s + 3.0) / ((s + 1.0) * (s + 3.0) - 2.0);
-    EXPECT_LT(std::abs(controllers::evaluate_tf(F, s)(0, 0) - ref), 1e-12);
+    EXPECT_LT(std::abs(lti::evaluate(F, s)(0, 0) - ref), 1e-12);
   }
 }

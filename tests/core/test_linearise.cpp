@@ -76,7 +76,7 @@ TEST(Linearise, PendulumAwayFromEquilibriumMatchesClosedForm) {
   Pendulum p;
   OperatingPoint op = nominal_point(p.model, Eigen::VectorXd::Zero(2));
   op.y << 0.7, 0.3;  // a moving state, not an equilibrium
-  const LinearModel L = linearise(p.model, op, {0, 1}, {0, 1});
+  const lti::StateSpace L = linearise(p.model, op, {0, 1}, {0, 1});
   // theta'' = (-m g l sin(theta) + M + F l cos(theta)) / Ip
   const double a21 = -p.m * p.g * p.l * std::cos(0.7) / p.Ip();
   EXPECT_NEAR(L.A(0, 0), 0.0, 1e-12);
@@ -98,7 +98,7 @@ TEST(Equilibrium, PendulumUnderSideLoadLeansToAtanOfLoadOverWeight) {
   EXPECT_NEAR(op.y[0], std::atan(8.0 / (p.m * p.g)), 1e-10);
   EXPECT_LT(rate_norm(p.model, op), 1e-9);
   // And the linearisation there has the restoring stiffness of the leaning pendulum.
-  const LinearModel L = linearise(p.model, op, {}, {});
+  const lti::StateSpace L = linearise(p.model, op, {}, {});
   const double th = op.y[0];
   const double k = (p.m * p.g * p.l * std::cos(th) + 8.0 * p.l * std::sin(th)) / p.Ip();
   EXPECT_NEAR(L.A(1, 0), -k, 1e-9 * k);
@@ -124,33 +124,6 @@ TEST(Equilibrium, FreeCoordinateHasNoEquilibrium) {
   Eigen::VectorXd u(1);
   u << 1.0;
   EXPECT_THROW(static_equilibrium(m, nominal_point(m, u)), Error);
-}
-
-TEST(Modes, DampedOscillatorFrequencyAndDampingRatio) {
-  LinearModel L;
-  const double wn = 12.0, zeta = 0.3;
-  L.A.resize(2, 2);
-  L.A << 0, 1, -wn * wn, -2 * zeta * wn;
-  L.states = {"x", "x_dot"};
-  const auto m = modes(L);
-  ASSERT_EQ(m.size(), 1u);
-  EXPECT_NEAR(m[0].natural_frequency, wn, 1e-12);
-  EXPECT_NEAR(m[0].damping_ratio, zeta, 1e-12);
-  EXPECT_EQ(m[0].dominant_state, "x");
-}
-
-TEST(FrequencyResponse, FirstOrderLagAndDcGain) {
-  LinearModel L;
-  L.A = Eigen::MatrixXd::Constant(1, 1, -4.0);
-  L.B = Eigen::MatrixXd::Constant(1, 1, 8.0);
-  L.C = Eigen::MatrixXd::Constant(1, 1, 1.0);
-  L.D = Eigen::MatrixXd::Constant(1, 1, 0.5);
-  const std::complex<double> G = frequency_response(L, 3.0)(0, 0);
-  const std::complex<double> exact = 8.0 / std::complex<double>(4.0, 3.0) + 0.5;
-  EXPECT_NEAR(std::abs(G - exact), 0.0, 1e-14);
-  EXPECT_NEAR(dc_gain(L)(0, 0), 2.5, 1e-14);
-  L.A(0, 0) = 0.0;
-  EXPECT_THROW(dc_gain(L), Error);
 }
 
 }  // namespace

@@ -20,11 +20,11 @@ class SkyhookController final : public Controller {
   std::vector<std::string> state_names() const override;
   void derivatives(double t, const double* x, const double* y, double* xdot) const override;
   void outputs(double t, const double* x, const double* y, double* u) const override;
-  const StateSpace* linear() const override { return &ss_; }
+  const lti::StateSpace* linear() const override { return &ss_; }
   void initial_states(double t0, const double* y0, double* x0) const override;
 
  private:
-  StateSpace ss_;
+  lti::StateSpace ss_;
 };
 
 /// Adds the built-in controllers to `registry` (called once by ControllerRegistry::instance()).

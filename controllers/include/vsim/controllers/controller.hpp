@@ -21,21 +21,15 @@
 
 #include "vsim/core/feedback.hpp"
 #include "vsim/core/model.hpp"
+#include "vsim/files/error.hpp"
+#include "vsim/lti/state_space.hpp"
 
 namespace vsim::controllers {
 
 /// A user-facing controller error (file, block, sizes, what was expected).
-class ControllerError : public std::runtime_error {
+class ControllerError : public files::FileError {
  public:
-  using std::runtime_error::runtime_error;
-};
-
-/// x' = A x + B y, u = C x + D y.
-struct StateSpace {
-  Eigen::MatrixXd A, B, C, D;
-  int num_states() const { return static_cast<int>(A.rows()); }
-  int num_inputs() const { return static_cast<int>(D.cols()); }
-  int num_outputs() const { return static_cast<int>(D.rows()); }
+  using files::FileError::FileError;
 };
 
 class Controller {
@@ -55,12 +49,13 @@ class Controller {
   /// u = g(t, x, y) into u (size num_outputs()).
   virtual void outputs(double t, const double* x, const double* y, double* u) const = 0;
 
-  /// df/dx, df/dy, dg/dx, dg/dy (resized here). Default: central differences of derivatives()
-  /// and outputs(); LTI controllers give their exact matrices.
-  virtual void jacobians(double t, const double* x, const double* y, StateSpace& J) const;
+  /// df/dx, df/dy, dg/dx, dg/dy as J = (A, B, C, D) of x' = A x + B y, u = C x + D y (resized
+  /// here). Default: central differences of derivatives() and outputs(); LTI controllers give
+  /// their exact matrices.
+  virtual void jacobians(double t, const double* x, const double* y, lti::StateSpace& J) const;
 
   /// The exact matrices when the controller is linear and time-invariant; nullptr otherwise.
-  virtual const StateSpace* linear() const { return nullptr; }
+  virtual const lti::StateSpace* linear() const { return nullptr; }
 
   /// Initial states for the first measurements y0 (default zero, the thesis's choice).
   virtual void initial_states(double t0, const double* y0, double* x0) const;

@@ -15,7 +15,7 @@ using ParameterLookup = std::function<std::optional<double>(const std::string&)>
 
 /// The model's linearisation from named inputs to named outputs (a `linearised:` block, e.g. the
 /// plant's P22 for a Youla composition). Throws ControllerError for unknown names.
-using PlantLinearisation = std::function<StateSpace(const std::vector<std::string>& inputs,
+using PlantLinearisation = std::function<lti::StateSpace(const std::vector<std::string>& inputs,
                                                     const std::vector<std::string>& outputs)>;
 
 /// Reads a controller file. Errors (ControllerError) name the file, the line, the key or block

@@ -69,8 +69,8 @@ class ForceElement {
                             const Eigen::VectorXd& u, JacobianView& jac) const = 0;
 
   /// Sets the static preload of elements that have one (preload="auto", preload_to_nominal);
-  /// returns false for elements without a preload. Strut and PointSpring have their own
-  /// set_preload; elements outside core (tyres) override this.
+  /// returns false for elements without a preload. Every element with a preload overrides it
+  /// (core's Strut and PointSpring, the tyres' vertical contacts).
   virtual bool set_static_preload(double /*f*/) { return false; }
 
   /// Stored energy of conservative parts (springs), for energy checks.

@@ -51,6 +51,10 @@ class Strut final : public ForceElement {
   double nominal_length() const { return nominal_length_; }
   /// Changes the preload (used by preload_to_nominal before a model is used).
   void set_preload(double f) { p_.preload = f; }
+  bool set_static_preload(double f) override {
+    set_preload(f);
+    return true;
+  }
   /// e'' of the actuator for command u and states (e, e'), with the limits; the partial
   /// derivatives into d_u, d_e, d_ed when not null.
   double actuator_acceleration(double u, double e, double ed, double* d_u, double* d_e,
@@ -94,6 +98,10 @@ class PointSpring final : public ForceElement {
   double potential_energy(const Model& model, const Data& data, const double* x) const override;
   const Params& params() const { return p_; }
   void set_preload(double f) { p_.preload = f; }
+  bool set_static_preload(double f) override {
+    set_preload(f);
+    return true;
+  }
 
  private:
   Params p_;

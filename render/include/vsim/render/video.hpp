@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "vsim/files/atomic_file.hpp"
 #include "vsim/render/image.hpp"
 
 namespace vsim::render {
@@ -27,7 +28,8 @@ class VideoWriter {
   int frames() const { return frames_; }
 
  private:
-  std::filesystem::path file_, partial_;
+  std::filesystem::path file_;
+  files::AtomicFile out_;  ///< ffmpeg writes out_.partial()
   int width_, height_, frames_ = 0;
   std::unique_ptr<detail::PipedProcess> ffmpeg_;
   bool finished_ = false;

@@ -11,14 +11,15 @@
 #include <vector>
 
 #include "vsim/core/signal.hpp"
+#include "vsim/files/error.hpp"
 #include "vsim/core/simulator.hpp"
 
 namespace vsim::scenarios {
 
 /// A user-facing scenario error; what() names the file, line, key and what was expected.
-class ScenarioError : public std::runtime_error {
+class ScenarioError : public files::FileError {
  public:
-  using std::runtime_error::runtime_error;
+  using files::FileError::FileError;
 };
 
 struct InputSpec {

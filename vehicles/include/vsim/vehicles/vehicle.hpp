@@ -12,13 +12,14 @@
 #include <vector>
 
 #include "vsim/core/model.hpp"
+#include "vsim/files/error.hpp"
 
 namespace vsim::vehicles {
 
 /// A user-facing model-file error; what() names the file, line, element and what was expected.
-class LoadError : public std::runtime_error {
+class LoadError : public files::FileError {
  public:
-  using std::runtime_error::runtime_error;
+  using files::FileError::FileError;
 };
 
 struct Parameter {
