@@ -1,14 +1,32 @@
-# The vsim program links only what every command may need. The renderer's commands (render,
-# plot, and the plots:/render: outputs of run) are a module loaded on demand (module.hpp), so
-# the other commands never load OSMesa, LLVM, assimp or libpng.
+# The vsim program links only what every command may need (docs/performance.md,
+# docs/decisions.md):
+#   vsim                     the simulation commands; no Fortran, no OSMesa/LLVM/assimp;
+#   lib/vsim/vsim-analysis   the analysis and design commands (vsim::analysis, SLICOT/LAPACK/
+#                            gfortran), which vsim runs in its place for `passivity`, `design`
+#                            and `geometry`;
+#   lib/vsim-render.so       the renderer's commands (render, plot, and the plots:/render:
+#                            outputs of run), a module vsim loads on demand (module.hpp).
+add_library(vsim_app_common STATIC linear_common.cpp)
+target_link_libraries(vsim_app_common PUBLIC vsim::analysis_linear vsim::plot vsim::scenarios
+                      vsim::controllers vsim::vehicles vsim::core CLI11::CLI11
+                      PRIVATE vsim_warnings)
+
 add_executable(vsim main.cpp module.cpp run_common.cpp cmd_info.cpp cmd_run.cpp cmd_linearise.cpp
-                    cmd_modes.cpp cmd_freqresp.cpp cmd_passivity.cpp cmd_design.cpp
-                    cmd_geometry.cpp cmd_equilibrium.cpp linear_common.cpp cmd_tyre.cpp
+                    cmd_modes.cpp cmd_freqresp.cpp cmd_equilibrium.cpp cmd_tyre.cpp
                     cmd_controllers.cpp)
 target_compile_definitions(vsim PRIVATE VSIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vsim PRIVATE vsim::plot vsim::tyres vsim::scenarios vsim::controllers vsim::vehicles
-                      vsim::core CLI11::CLI11 yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
-                      vsim_warnings)
+target_link_libraries(vsim PRIVATE vsim_app_common vsim::plot vsim::tyres vsim::scenarios
+                      vsim::controllers vsim::vehicles vsim::core CLI11::CLI11 yaml-cpp
+                      nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} vsim_warnings)
+
+add_executable(vsim_analysis_program main.cpp module.cpp cmd_passivity.cpp cmd_design.cpp
+                                     cmd_geometry.cpp)
+set_target_properties(vsim_analysis_program PROPERTIES OUTPUT_NAME vsim-analysis
+                      RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/vsim)
+target_compile_definitions(vsim_analysis_program PRIVATE VSIM_VERSION="${PROJECT_VERSION}"
+                           VSIM_ANALYSIS_PROGRAM)
+target_link_libraries(vsim_analysis_program PRIVATE vsim_app_common vsim::analysis vsim::plot
+                      CLI11::CLI11 ${CMAKE_DL_LIBS} vsim_warnings)
 
 # lib/vsim-render.so: its own copy of the vsim libraries it uses, only vsim_module_get exported.
 add_library(vsim_render_module MODULE render_module.cpp run_common.cpp cmd_render.cpp
@@ -19,4 +37,6 @@ target_compile_definitions(vsim_render_module PRIVATE VSIM_VERSION="${PROJECT_VE
 target_link_options(vsim_render_module PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
 target_link_libraries(vsim_render_module PRIVATE vsim::render vsim::scenarios vsim::vehicles
                       vsim::core CLI11::CLI11 yaml-cpp nlohmann_json::nlohmann_json vsim_warnings)
-add_dependencies(vsim vsim_render_module)
+
+# `vsim design ...`, `vsim render ...` need the helper and the module: build them with vsim.
+add_dependencies(vsim vsim_analysis_program vsim_render_module)

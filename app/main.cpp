@@ -1,32 +1,81 @@
-// vsim: the command-line program. Thin: parses arguments and calls the libraries. The render
-// and plot commands run in the render module, loaded only when used (module.hpp).
+// vsim: the command-line program. Thin: parses arguments and calls the libraries.
+//
+// A command loads only what it uses (docs/performance.md, docs/decisions.md):
+//  - the analysis and design commands (those that use vsim::analysis and so SLICOT, LAPACK and
+//    gfortran) are built into a helper program, lib/vsim/vsim-analysis, which `vsim` runs in its
+//    place (execv: same arguments, same output, same exit code);
+//  - the renderer's commands (render, plot) run in the render module lib/vsim-render.so,
+//    loaded with dlopen only for them (module.hpp).
+// So `vsim run`, `info`, `linearise`, `modes`, `freqresp` and `tyre` neither link nor load
+// OSMesa, LLVM, assimp or the Fortran design stack.
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <string>
+
+#include <unistd.h>
 
 #include "cli_main.hpp"
 #include "commands.hpp"
 #include "module.hpp"
 
+namespace {
+
+#ifndef VSIM_ANALYSIS_PROGRAM
+// The helper beside this program: <bin>/../lib/vsim/vsim-analysis.
+std::filesystem::path analysis_program() {
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return {};
+  return self.parent_path().parent_path() / "lib" / "vsim" / "vsim-analysis";
+}
+
+// Runs the helper for an analysis command; returns only if it cannot be started.
+int run_analysis_program(char** argv) {
+  const auto helper = analysis_program();
+  execv(helper.c_str(), argv);
+  std::fprintf(stderr,
+               "vsim: error: the analysis commands run in %s, which cannot be started (%s); "
+               "it is built with vsim\n",
+               helper.c_str(), std::strerror(errno));
+  return 1;
+}
+#endif
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  if (argc > 1 && (std::strcmp(argv[1], "render") == 0 || std::strcmp(argv[1], "plot") == 0))
-    return vsim::app::run_module_command("render", argc, argv);
   CLI::App app{vsim::app::program_description()};
   app.set_version_flag("--version", std::string("vsim ") + VSIM_VERSION);
   app.require_subcommand(1);
+#ifdef VSIM_ANALYSIS_PROGRAM
+  vsim::app::add_passivity_command(app);
+  vsim::app::add_design_command(app);
+  vsim::app::add_geometry_command(app);
+#else
+  for (int i = 1; i < argc; ++i) {
+    if (argv[i][0] == '-') continue;  // --help, --version: the only options before a command
+    if (vsim::app::is_analysis_command(argv[i])) return run_analysis_program(argv);
+    if (std::strcmp(argv[i], "render") == 0 || std::strcmp(argv[i], "plot") == 0)
+      return vsim::app::run_module_command("render", argc, argv);
+    break;
+  }
   vsim::app::add_info_command(app);
   vsim::app::add_run_command(app);
   vsim::app::add_linearise_command(app);
   vsim::app::add_modes_command(app);
   vsim::app::add_freqresp_command(app);
-  vsim::app::add_passivity_command(app);
   vsim::app::add_equilibrium_command(app);
   // Listed for --help; `vsim render ...` and `vsim plot ...` never get here (see above).
   app.add_subcommand("render", vsim::app::render_command_description())->allow_extras();
   app.add_subcommand("plot", vsim::app::plot_command_description())->allow_extras();
   vsim::app::add_tyre_command(app);
-  vsim::app::add_design_command(app);
-  vsim::app::add_geometry_command(app);
   vsim::app::add_controllers_command(app);
+  // Listed in --help here; run by the helper.
+  for (const auto& c : vsim::app::analysis_commands()) app.add_subcommand(c.name, c.description);
+#endif
   return vsim::app::run_cli(app, argc, argv);
 }

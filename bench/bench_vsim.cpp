@@ -39,6 +39,7 @@
 #include "handcoded_dw_quarter.hpp"
 #include "handcoded_full_car.hpp"
 #include "mujoco_full_car.hpp"
+#include "vsim/core/equilibrium.hpp"
 #include "vsim/core/linearise.hpp"
 #include "vsim/core/outputs.hpp"
 #include "vsim/core/simulator.hpp"
@@ -976,7 +977,7 @@ int main(int argc, char** argv) {
       const double te = median_time(
           [&] { eq = vsim::core::static_equilibrium(m, vsim::core::nominal_point(m, u0)); }, 0.3,
           201);
-      vsim::core::LinearModel L;
+      vsim::lti::StateSpace L;
       const double tl = median_time([&] { L = vsim::core::linearise(m, eq, ins, outs); }, 0.3, 201);
       e.cost = time_text(te);
       e.check = fmt("|y'| = %.2g", vsim::core::rate_norm(m, eq));

@@ -14,7 +14,7 @@ find_package(assimp REQUIRED)
 add_library(vsim_plot src/plot.cpp src/table.cpp src/process.cpp)
 add_library(vsim::plot ALIAS vsim_plot)
 target_include_directories(vsim_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vsim_plot PRIVATE vsim_warnings)
+target_link_libraries(vsim_plot PRIVATE vsim::files vsim_warnings)
 
 add_library(vsim_render src/image.cpp src/video.cpp src/overlay.cpp src/renderer.cpp
                         src/movie.cpp)
@@ -22,5 +22,5 @@ add_library(vsim::render ALIAS vsim_render)
 target_include_directories(vsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(vsim_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
 # Only libOSMesa: it carries the GL entry points itself, so nothing needs GLX or a display.
-target_link_libraries(vsim_render PUBLIC vsim::plot vsim::core vsim::vehicles vsim::tyres
+target_link_libraries(vsim_render PUBLIC vsim::plot vsim::files vsim::core vsim::vehicles vsim::tyres
                       PRIVATE ${OSMESA_LIBRARY} PNG::PNG assimp::assimp vsim_warnings)
