@@ -69,8 +69,8 @@ void module_scenario_outputs(const std::string& scenario_file,
   std::vector<const char*> ptrs;
   for (const auto& d : dirs) ptrs.push_back(d.c_str());
   std::fflush(stdout);
-  const int status = m->scenario_outputs(scenario_file.c_str(), static_cast<int>(ptrs.size()),
-                                         ptrs.data());
+  const int status =
+      m->scenario_outputs(scenario_file.c_str(), static_cast<int>(ptrs.size()), ptrs.data());
   // The module printed its error; the caller only has to fail.
   if (status != 0) throw ModuleFailed(status);
 }

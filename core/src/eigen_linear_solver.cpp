@@ -2,9 +2,9 @@
 
 #include <new>
 
-#include <Eigen/LU>
 #include <nvector/nvector_serial.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <Eigen/LU>
 
 namespace vsim::core::detail {
 namespace {
@@ -15,10 +15,16 @@ struct Content {
   sunindextype last_flag = 0;
 };
 
-Content* content(SUNLinearSolver S) { return static_cast<Content*>(S->content); }
+Content* content(SUNLinearSolver S) {
+  return static_cast<Content*>(S->content);
+}
 
-SUNLinearSolver_Type get_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
-SUNLinearSolver_ID get_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+SUNLinearSolver_Type get_type(SUNLinearSolver) {
+  return SUNLINEARSOLVER_DIRECT;
+}
+SUNLinearSolver_ID get_id(SUNLinearSolver) {
+  return SUNLINEARSOLVER_CUSTOM;
+}
 int initialize(SUNLinearSolver S) {
   content(S)->last_flag = 0;
   return SUNLS_SUCCESS;
@@ -48,7 +54,9 @@ int solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, realtype) {
   return SUNLS_SUCCESS;
 }
 
-sunindextype last_flag(SUNLinearSolver S) { return content(S)->last_flag; }
+sunindextype last_flag(SUNLinearSolver S) {
+  return content(S)->last_flag;
+}
 
 int space(SUNLinearSolver S, long* lrw, long* liw) {
   const long n = static_cast<long>(content(S)->lu.rows());

@@ -12,8 +12,8 @@
 #include "vsim/controllers/controller_file.hpp"
 #include "vsim/core/element.hpp"
 #include "vsim/core/linearise.hpp"
-#include "vsim/files/atomic_file.hpp"
 #include "vsim/core/outputs.hpp"
+#include "vsim/files/atomic_file.hpp"
 #include "vsim/scenarios/scenario.hpp"
 #include "vsim/vehicles/vehicle.hpp"
 
@@ -347,26 +347,26 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   j["signals"] = sig;
   const auto& s = result.stats;
   const bool eigen_lu = sc.solver.linear_solver == core::LinearSolver::EigenDense;
-  j["solver"] = {{"integrator", "SUNDIALS IDA (BDF), dense direct linear solver"},
-                 {"formulation", !model.constrained() ? "ODE (no constraints)"
-                                 : sim.minimal()     ? "minimal coordinates"
-                                                     : "GGL stabilised index 2"},
-                 {"linear_solver", eigen_lu ? "eigen" : "sundials"},
-                 {"jacobian", sc.solver.analytic_jacobian ? "analytic" : "finite_difference"},
-                 {"newton_matrix", !sc.solver.analytic_jacobian ? "ida_difference_quotients"
-                                   : sc.solver.newton_matrix == core::NewtonMatrix::Difference
-                                       ? "difference"
-                                       : "analytic"},
-                 {"rtol", sc.solver.rtol},
-                 {"newton_convergence", sc.solver.newton_convergence},
-                 {"atol", sc.solver.atol},
-                 {"steps", s.steps},
-                 {"residual_evals", s.residual_evals},
-                 {"jacobian_evals", s.jacobian_evals},
-                 {"nonlinear_iterations", s.nonlinear_iterations},
-                 {"nonlinear_convergence_failures", s.nonlinear_failures},
-                 {"error_test_failures", s.error_test_failures},
-                 {"breakpoint_restarts", s.reinitialisations}};
+  j["solver"] = {
+      {"integrator", "SUNDIALS IDA (BDF), dense direct linear solver"},
+      {"formulation", !model.constrained() ? "ODE (no constraints)"
+                      : sim.minimal()      ? "minimal coordinates"
+                                           : "GGL stabilised index 2"},
+      {"linear_solver", eigen_lu ? "eigen" : "sundials"},
+      {"jacobian", sc.solver.analytic_jacobian ? "analytic" : "finite_difference"},
+      {"newton_matrix", !sc.solver.analytic_jacobian ? "ida_difference_quotients"
+                        : sc.solver.newton_matrix == core::NewtonMatrix::Difference ? "difference"
+                                                                                    : "analytic"},
+      {"rtol", sc.solver.rtol},
+      {"newton_convergence", sc.solver.newton_convergence},
+      {"atol", sc.solver.atol},
+      {"steps", s.steps},
+      {"residual_evals", s.residual_evals},
+      {"jacobian_evals", s.jacobian_evals},
+      {"nonlinear_iterations", s.nonlinear_iterations},
+      {"nonlinear_convergence_failures", s.nonlinear_failures},
+      {"error_test_failures", s.error_test_failures},
+      {"breakpoint_restarts", s.reinitialisations}};
   // Sampled at the output rows (m and m/s); zero for models without constraints.
   j["max_position_constraint_violation"] = max_pos_violation;
   j["max_velocity_constraint_violation"] = max_vel_violation;

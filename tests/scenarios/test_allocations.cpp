@@ -45,7 +45,9 @@ void* realloc(void* p, std::size_t n) {
   count();
   return __libc_realloc(p, n);
 }
-void free(void* p) { __libc_free(p); }
+void free(void* p) {
+  __libc_free(p);
+}
 }
 
 void* operator new(std::size_t n) {
@@ -54,11 +56,21 @@ void* operator new(std::size_t n) {
   if (!p) throw std::bad_alloc();
   return p;
 }
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { __libc_free(p); }
-void operator delete[](void* p) noexcept { __libc_free(p); }
-void operator delete(void* p, std::size_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, std::size_t) noexcept { __libc_free(p); }
+void* operator new[](std::size_t n) {
+  return operator new(n);
+}
+void operator delete(void* p) noexcept {
+  __libc_free(p);
+}
+void operator delete[](void* p) noexcept {
+  __libc_free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  __libc_free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  __libc_free(p);
+}
 
 namespace vsim {
 namespace {
@@ -162,8 +174,7 @@ TEST(HotPathAllocations, FullCarWithController) {
 }
 
 TEST(HotPathAllocations, DoubleWishboneFullCar) {
-  expect_none(
-      count_hot_path("vehicles/models/double_wishbone_full.urdf", "", {{"zr1", 0.01}}));
+  expect_none(count_hot_path("vehicles/models/double_wishbone_full.urdf", "", {{"zr1", 0.01}}));
 }
 
 TEST(HotPathAllocations, DoubleWishboneFullCarWithController) {

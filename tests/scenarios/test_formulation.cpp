@@ -76,17 +76,18 @@ TEST(Formulation, MinimalWithAControllerInTheLoop) {
   const FormRun ggl = run(file, core::Formulation::Ggl, 1e-8, "half_ggl");
   const FormRun minimal = run(file, core::Formulation::Minimal, 1e-8, "half_minimal");
   EXPECT_LT(largest_difference(ggl.result, minimal.result), 1e-4);
-  const FormRun active = run("double_wishbone_full_active_load_step.yaml", core::Formulation::Minimal,
-                         1e-7, "active_minimal");
-  const FormRun active_ggl = run("double_wishbone_full_active_load_step.yaml",
-                             core::Formulation::Ggl, 1e-7, "active_ggl");
+  const FormRun active = run("double_wishbone_full_active_load_step.yaml",
+                             core::Formulation::Minimal, 1e-7, "active_minimal");
+  const FormRun active_ggl =
+      run("double_wishbone_full_active_load_step.yaml", core::Formulation::Ggl, 1e-7, "active_ggl");
   EXPECT_LT(largest_difference(active_ggl.result, active.result), 1e-4);
 }
 
 TEST(Formulation, RollingConstraintsInMinimalCoordinates) {
   // Speed (rolling) constraints: the dependent speeds from A v = 0, positions all integrated.
   const FormRun ggl = run("trailing_arm_ex3_1.yaml", core::Formulation::Ggl, 1e-8, "ta_ggl");
-  const FormRun minimal = run("trailing_arm_ex3_1.yaml", core::Formulation::Minimal, 1e-8, "ta_min");
+  const FormRun minimal =
+      run("trailing_arm_ex3_1.yaml", core::Formulation::Minimal, 1e-8, "ta_min");
   EXPECT_LT(largest_difference(ggl.result, minimal.result), 1e-4);
   EXPECT_LE(minimal.summary["max_velocity_constraint_violation"].get<double>(), 1e-12);
 }

@@ -83,9 +83,9 @@ class DifferenceNewtonMatrix : public ::testing::TestWithParam<Case> {};
 TEST_P(DifferenceNewtonMatrix, MatchesCentralDifferencesOfTheResidual) {
   const Case c = GetParam();
   for (unsigned seed : {1u, 2u, 3u})
-    EXPECT_LT(newton_matrix_error(c.model, c.controller, core::NewtonMatrix::Difference, 0.02,
-                                  seed),
-              1e-6)
+    EXPECT_LT(
+        newton_matrix_error(c.model, c.controller, core::NewtonMatrix::Difference, 0.02, seed),
+        1e-6)
         << c.model << " " << c.controller << " seed " << seed;
 }
 
@@ -95,8 +95,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"full_car.urdf", ""}, Case{"full_car.urdf", "full_car.yaml"},
                       Case{"full_car_nonlinear.urdf", ""}, Case{"trailing_arm.urdf", ""},
                       Case{"trailing_arm_mf.urdf", ""}, Case{"trailing_arm_rigid.urdf", ""},
-                      Case{"double_wishbone_half.urdf", ""},
-                      Case{"double_wishbone_full.urdf", ""},
+                      Case{"double_wishbone_half.urdf", ""}, Case{"double_wishbone_full.urdf", ""},
                       Case{"double_wishbone_full.urdf", "double_wishbone_full.yaml"}),
     [](const ::testing::TestParamInfo<Case>& p) {
       std::string s = std::string(p.param.model) + "_" + p.param.controller;
@@ -113,8 +112,8 @@ TEST(AnalyticNewtonMatrix, DropsTermsAwayFromRestButNotTheLinearOnes) {
   // (docs/decisions.md), visibly so; the difference matrix is not.
   const double analytic =
       newton_matrix_error("double_wishbone_full.urdf", "", core::NewtonMatrix::Analytic, 0.02, 1);
-  const double difference = newton_matrix_error("double_wishbone_full.urdf", "",
-                                                core::NewtonMatrix::Difference, 0.02, 1);
+  const double difference =
+      newton_matrix_error("double_wishbone_full.urdf", "", core::NewtonMatrix::Difference, 0.02, 1);
   EXPECT_GT(analytic, 100 * difference);
 }
 
