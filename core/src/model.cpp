@@ -44,17 +44,19 @@ void Model::finalize() {
   dof_body_.clear();
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     Body& b = bodies[i];
-    if (b.parent >= static_cast<int>(i))
-      throw Error("body '" + b.name + "' is listed before its parent");
+    const int bi = static_cast<int>(i);
+    if (b.parent >= bi)
+      throw Error("body '" + b.name + "' is listed before its parent", Error::Part::Body, bi);
     if (b.joint != JointType::Fixed) {
-      if (b.axis.norm() < 1e-12) throw Error("joint '" + b.joint_name + "' has a zero axis");
+      if (b.axis.norm() < 1e-12)
+        throw Error("joint '" + b.joint_name + "' has a zero axis", Error::Part::Body, bi);
       b.axis.normalize();
       b.dof = nv_++;
       dof_body_.push_back(static_cast<int>(i));
     } else {
       b.dof = -1;
     }
-    if (b.mass < 0) throw Error("body '" + b.name + "' has negative mass");
+    if (b.mass < 0) throw Error("body '" + b.name + "' has negative mass", Error::Part::Body, bi);
     b.I = spatial_inertia(b.mass, b.com, b.inertia);
   }
   support_.assign(bodies.size(), {});
@@ -73,26 +75,40 @@ void Model::finalize() {
     nx_ += e->num_states();
   }
   finalized_ = true;
-  for (auto& e : elements) e->finalize(*this);
+  for (std::size_t k = 0; k < elements.size(); ++k) {
+    try {
+      elements[k]->finalize(*this);
+    } catch (const Error& e) {
+      if (e.part() != Error::Part::None) throw;
+      throw Error(e.what(), Error::Part::Element, static_cast<int>(k));
+    }
+  }
 
   const int nb = static_cast<int>(bodies.size()), np = static_cast<int>(points.size());
   auto check_constraint = [&](const std::string& cname, std::initializer_list<int> pts, int frame,
-                              const Vec3& dir, const std::vector<int>& dep) {
+                              const Vec3& dir, const std::vector<int>& dep, Error::Part part,
+                              int index) {
+    auto fail = [&](const std::string& what) {
+      throw Error("constraint '" + cname + "' " + what, part, index);
+    };
     for (int p : pts)
-      if (p < 0 || p >= np) throw Error("constraint '" + cname + "' refers to a missing point");
-    if (frame >= nb) throw Error("constraint '" + cname + "' refers to a missing body");
-    if (std::abs(dir.norm() - 1.0) > 1e-9)
-      throw Error("constraint '" + cname + "' needs a unit direction");
+      if (p < 0 || p >= np) fail("refers to a missing point");
+    if (frame >= nb) fail("refers to a missing body");
+    if (std::abs(dir.norm() - 1.0) > 1e-9) fail("needs a unit direction");
     for (int d : dep)
-      if (d < 0 || d >= nv_) throw Error("constraint '" + cname + "' names a missing coordinate");
+      if (d < 0 || d >= nv_) fail("names a missing coordinate");
   };
-  for (auto& c : position_constraints) {
+  for (std::size_t k = 0; k < position_constraints.size(); ++k) {
+    auto& c = position_constraints[k];
     check_constraint(c.name, {c.point1, c.point2}, c.frame_body, c.direction,
-                     c.preferred_dependent);
+                     c.preferred_dependent, Error::Part::PositionConstraint, static_cast<int>(k));
     c.nominal = position_constraint_nominal(*this, c);
   }
-  for (const auto& c : speed_constraints)
-    check_constraint(c.name, {c.point}, c.frame_body, c.direction, c.preferred_dependent);
+  for (std::size_t k = 0; k < speed_constraints.size(); ++k) {
+    const auto& c = speed_constraints[k];
+    check_constraint(c.name, {c.point}, c.frame_body, c.direction, c.preferred_dependent,
+                     Error::Part::SpeedConstraint, static_cast<int>(k));
+  }
 
   if (nv_ > 0) {
     Data data(*this);
@@ -105,9 +121,10 @@ void Model::finalize() {
       for (int d = 0; d < nv_; ++d)
         if (!(data.M(d, d) > 0.0))
           throw Error("coordinate '" + dof_name(d) +
-                      "' moves no mass or inertia (a prismatic joint needs mass below it, a "
-                      "revolute joint a moment of inertia about its axis); give a body below it "
-                      "mass or inertia");
+                          "' moves no mass or inertia (a prismatic joint needs mass below it, a "
+                          "revolute joint a moment of inertia about its axis); give a body below "
+                          "it mass or inertia",
+                      Error::Part::Body, dof_body_[static_cast<std::size_t>(d)]);
       Eigen::LLT<Eigen::MatrixXd> llt(data.M);
       if (llt.info() != Eigen::Success)
         throw Error("the mass matrix of model '" + name +

@@ -175,6 +175,18 @@ TEST(LoaderErrors, UnknownVsimElement) {
   EXPECT_THAT(msg, HasSubstr("vsim:spring"));
 }
 
+TEST(LoaderErrors, FileFormatsQuotesTheUnknownElementListAsTheLoaderWritesIt) {
+  const std::string msg = load_error(model_with("  <vsim:damper name=\"d\" point=\"p\"/>\n"));
+  const std::string marker = "unknown vsim element; expected one of ";
+  const auto at_list = msg.find(marker);
+  ASSERT_NE(at_list, std::string::npos) << msg;
+  const std::string list = msg.substr(at_list);
+  std::ifstream doc(std::string(VSIM_SOURCE_DIR) + "/docs/file-formats.md");
+  ASSERT_TRUE(doc) << "docs/file-formats.md";
+  const std::string text((std::istreambuf_iterator<char>(doc)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(list), std::string::npos) << "docs/file-formats.md should quote: " << list;
+}
+
 // --- attributes ----------------------------------------------------------------------------
 
 TEST(LoaderErrors, MissingRequiredAttribute) {

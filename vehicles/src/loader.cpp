@@ -121,49 +121,17 @@ class Builder {
       else if (is_vsim(e, "input")) read_input(e);
     }
     for (auto* e : children(robot)) {
-      if (is_vsim(e, "strut")) read_strut(e);
-      else if (is_vsim(e, "spring")) read_spring(e);
-      else if (is_vsim(e, "line_force")) read_line_force(e);
-      else if (is_vsim(e, "moment")) read_moment(e);
-      else if (is_vsim(e, "loop")) read_loop(e);
-      else if (is_vsim(e, "rolling")) read_rolling(e);
-      else if (is_vsim(e, "speed_constraint")) read_speed_constraint(e);
-      else if (is_vsim(e, "tyre")) read_tyre(e);
-      else if (is_vsim(e, "wheel_torque")) read_wheel_torque(e);
-      else if (is_vsim(e, "gravity")) {
-        Reader r(file_, e);
-        r.allow({"xyz"});
-        m.gravity = r.vec3("xyz");
-      }
-      else if (is_vsim(e, "output")) {
-      } else if (std::string(e->Name()).rfind(kPrefix, 0) == 0 && !is_vsim(e, "parameter") &&
-                 !is_vsim(e, "parameter_set") && !is_vsim(e, "point") && !is_vsim(e, "input") &&
-                 !is_vsim(e, "description"))
-        Reader(file_, e).fail(
-            "unknown vsim element; expected one of vsim:parameter, vsim:parameter_set, "
-            "vsim:point, vsim:input, vsim:strut, vsim:spring, vsim:line_force, vsim:moment, "
-            "vsim:loop, vsim:rolling, vsim:speed_constraint, vsim:tyre, vsim:wheel_torque, "
-            "vsim:gravity, vsim:output, vsim:description");
+      const std::string tag = e->Name();
+      if (tag.rfind(kPrefix, 0) != 0) continue;  // URDF, read by urdfdom
+      const ElementKind* kind = find_kind(tag.substr(std::string(kPrefix).size()));
+      if (!kind)
+        Reader(file_, e).fail("unknown vsim element; expected one of " + element_kind_list());
+      if (kind->read) (this->*kind->read)(e);
     }
     try {
       m.finalize();
     } catch (const core::Error& err) {
-      // Core names the element or coordinate in quotes; point at its line when we can.
-      const std::string msg = err.what();
-      std::string where;
-      for (std::size_t i = 0; i < m.elements.size() && where.empty(); ++i)
-        if (msg.find("'" + m.elements[i]->name() + "'") != std::string::npos)
-          where = ":" + std::to_string(element_line_[i].first) + ": <" + element_line_[i].second +
-                  " name=\"" + m.elements[i]->name() + "\">";
-      for (auto& [name, where_c] : constraint_line_)
-        if (where.empty() && msg.find("'" + name + "'") != std::string::npos)
-          where = ":" + std::to_string(where_c.first) + ": <" + where_c.second + " name=\"" +
-                  name + "\">";
-      for (auto& [name, l] : joint_line_)
-        if (where.empty() && (msg.find("'" + name + "'") != std::string::npos ||
-                              msg.find("'" + name + ".") != std::string::npos))
-          where = ":" + std::to_string(l) + ": <joint name=\"" + name + "\">";
-      throw LoadError(file_ + where + ": " + msg);
+      throw LoadError(file_ + where_of(m, err) + ": " + err.what());
     }
     resolve_dependents();
     if (!auto_preload_.empty()) {
@@ -1009,6 +977,91 @@ class Builder {
     for (std::string w; is >> w;) names_list.push_back(w);
     pending_dependents_.push_back({position, index, names_list, r.line(), r.tag(), r.str("name")});
   }
+  // ":LINE: <tag name=\"...\">" of the part of the model a core error is about, from the part
+  // and index core gives (Model::finalize); "" when the error is about the model as a whole.
+  std::string where_of(const core::Model& m, const core::Error& err) const {
+    const auto i = static_cast<std::size_t>(err.index());
+    auto at = [](int line, const std::string& tag, const std::string& name) {
+      return ":" + std::to_string(line) + ": <" + tag + " name=\"" + name + "\">";
+    };
+    auto constraint = [&](const std::string& name) {
+      const auto it = constraint_line_.find(name);
+      return it == constraint_line_.end() ? std::string()
+                                          : at(it->second.first, it->second.second, name);
+    };
+    switch (err.part()) {
+      case core::Error::Part::Element:
+        if (i < element_line_.size() && i < m.elements.size())
+          return at(element_line_[i].first, element_line_[i].second, m.elements[i]->name());
+        break;
+      case core::Error::Part::PositionConstraint:
+        if (i < m.position_constraints.size()) return constraint(m.position_constraints[i].name);
+        break;
+      case core::Error::Part::SpeedConstraint:
+        if (i < m.speed_constraints.size()) return constraint(m.speed_constraints[i].name);
+        break;
+      case core::Error::Part::Body:
+        if (i < m.bodies.size()) {
+          // A joint with several coordinates names them "<joint>.<axis>".
+          std::string n = m.bodies[i].joint_name;
+          auto it = joint_line_.find(n);
+          if (it == joint_line_.end() && n.find('.') != std::string::npos)
+            it = joint_line_.find(n.substr(0, n.find('.')));
+          if (it != joint_line_.end()) return at(it->second, "joint", it->first);
+        }
+        break;
+      case core::Error::Part::None:
+        break;
+    }
+    return "";
+  }
+
+  // Every vsim element of a model file, in the order the "expected one of" message lists them,
+  // with its reader in the element pass (none for those read in their own pass: parameters and
+  // sets first, points and inputs before the elements that use them, outputs last).
+  struct ElementKind {
+    const char* tag;  // without the "vsim:" prefix
+    void (Builder::*read)(const XMLElement*);
+  };
+  static const std::vector<ElementKind>& element_kinds() {
+    static const std::vector<ElementKind> kinds = {
+        {"parameter", nullptr},
+        {"parameter_set", nullptr},
+        {"point", nullptr},
+        {"input", nullptr},
+        {"strut", &Builder::read_strut},
+        {"spring", &Builder::read_spring},
+        {"line_force", &Builder::read_line_force},
+        {"moment", &Builder::read_moment},
+        {"loop", &Builder::read_loop},
+        {"rolling", &Builder::read_rolling},
+        {"speed_constraint", &Builder::read_speed_constraint},
+        {"tyre", &Builder::read_tyre},
+        {"wheel_torque", &Builder::read_wheel_torque},
+        {"gravity", &Builder::read_gravity},
+        {"output", nullptr},
+        {"description", nullptr}};
+    return kinds;
+  }
+  static const ElementKind* find_kind(const std::string& tag) {
+    for (const auto& k : element_kinds())
+      if (tag == k.tag) return &k;
+    return nullptr;
+  }
+  /// "vsim:parameter, vsim:parameter_set, ...": the list the unknown-element error gives.
+  static std::string element_kind_list() {
+    std::string list;
+    for (const auto& k : element_kinds())
+      list += (list.empty() ? "" : ", ") + std::string(kPrefix) + k.tag;
+    return list;
+  }
+
+  void read_gravity(const XMLElement* e) {
+    Reader r(file_, e);
+    r.allow({"xyz"});
+    vehicle_.model->gravity = r.vec3("xyz");
+  }
+
   void resolve_dependents() {
     core::Model& m = *vehicle_.model;
     for (const auto& pd : pending_dependents_) {

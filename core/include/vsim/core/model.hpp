@@ -17,9 +17,22 @@ namespace vsim::core {
 class ForceElement;
 
 /// Thrown for invalid models, inputs and solver failures; the message is meant for the user.
+/// An error about one part of a model (Model::finalize) says which, so that a loader can point
+/// at the line that declared it without searching the message.
 class Error : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  enum class Part { None, Body, Element, PositionConstraint, SpeedConstraint };
+  explicit Error(const std::string& message) : std::runtime_error(message) {}
+  /// `index` into model.bodies, model.elements, model.position_constraints or
+  /// model.speed_constraints.
+  Error(const std::string& message, Part part, int index)
+      : std::runtime_error(message), part_(part), index_(index) {}
+  Part part() const { return part_; }
+  int index() const { return index_; }
+
+ private:
+  Part part_ = Part::None;
+  int index_ = -1;
 };
 
 enum class JointType { Fixed, Revolute, Prismatic };
