@@ -211,10 +211,7 @@ void MultibodyDae::jacobian(const double* y, const double* yp, const Eigen::Vect
   J.topLeftCorner(n0, n0) = jplant_;
   // Difference mode: the q and v columns of the whole closed loop at once (plant, measurements,
   // commands and controller rows); what follows then adds only the other columns' couplings.
-  if (by_difference) {
-    difference_columns(y, yp, u, cj, Jp);
-    kinematics(y);
-  }
+  if (by_difference) difference_columns(y, yp, u, cj, Jp);  // leaves the kinematics at y
 
   // dm/dy and dm/dy' by central differences of the measurement map, over the columns it can
   // depend on (q, v and the measured elements' states; the multipliers never enter outputs).
