@@ -12,10 +12,18 @@
 
 namespace vsim::core {
 
+namespace {
+
+/// a == b bit for bit (and of the same size): the key of the q-only caches.
+bool same(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() && std::equal(a.data(), a.data() + a.size(), b.data());
+}
+
+}  // namespace
+
 MultibodyDae::~MultibodyDae() = default;
 
-MultibodyDae::MultibodyDae(const Model& model)
-    : model_(model), data_(model), scratch_(model.nv()) {
+MultibodyDae::MultibodyDae(const Model& model) : model_(model), data_(model), scratch_(model.nv()) {
   if (!model.finalized()) throw Error("model '" + model.name + "' is not finalized");
   q_.resize(model.nv());
   v_.resize(model.nv());
@@ -95,6 +103,7 @@ void MultibodyDae::plant_residual_at_kinematics(const double* y, const double* y
 void MultibodyDae::evaluate_constraint_terms(bool with_bias) {
   update_motion_subspaces(model_, data_);
   evaluate_constraints(model_, data_, ct_, with_bias);
+  ct_q_ = q_;
 }
 
 void MultibodyDae::plant_jacobian(const double* y, const Eigen::VectorXd& u, double cj,
@@ -103,7 +112,7 @@ void MultibodyDae::plant_jacobian(const double* y, const Eigen::VectorXd& u, dou
   Eigen::Map<Eigen::MatrixXd> J(Jp, n, n);
   J.setZero();
   evaluate(y, u);
-  crba(model_, data_);
+  mass_matrix();
   update_motion_subspaces(model_, data_);
   for (int i = 0; i < nv; ++i) {
     J(i, i) = cj;
@@ -132,8 +141,8 @@ void MultibodyDae::plant_jacobian(const double* y, const Eigen::VectorXd& u, dou
   J.block(ao, nv, na, nv) = ct_.A;
 }
 
-void MultibodyDae::difference_columns(const double* y, const double* yp,
-                                      const Eigen::VectorXd& u, double cj, double* Jp) {
+void MultibodyDae::difference_columns(const double* y, const double* yp, const Eigen::VectorXd& u,
+                                      double cj, double* Jp) {
   const int n = size(), nv = model_.nv();
   Eigen::Map<Eigen::MatrixXd> J(Jp, n, n);
   if (fd_y_.size() != n) {
@@ -161,13 +170,20 @@ void MultibodyDae::difference_columns(const double* y, const double* yp,
   residual(fd_y_.data(), yp, u, fd_r1_.data());
 }
 
-void MultibodyDae::plant_consistent_rates(const double* y, const Eigen::VectorXd& u,
-                                          double* yp) {
+void MultibodyDae::mass_matrix() {
+  // M depends on q only: kept while q is bit for bit the same (linearisation perturbs the
+  // speeds, states and inputs about one configuration many times).
+  if (same(m_q_, q_)) return;
+  crba(model_, data_);
+  m_q_ = q_;
+}
+
+void MultibodyDae::plant_consistent_rates(const double* y, const Eigen::VectorXd& u, double* yp) {
   const int nv = model_.nv(), nx = model_.nx();
   evaluate(y, u);
   a_.setZero();
   rnea(model_, data_, a_);  // tau = C - Q
-  crba(model_, data_);
+  mass_matrix();
   if (model_.constrained()) {
     solve_kkt(u);
     const int ng = model_.num_position_constraints();
@@ -179,9 +195,14 @@ void MultibodyDae::plant_consistent_rates(const double* y, const Eigen::VectorXd
     for (int i = model_.lambda_offset(); i < model_.ny(); ++i) yp[i] = 0.0;
     return;
   }
-  llt_.compute(data_.M);
-  if (llt_.info() != Eigen::Success)
-    throw Error("the mass matrix of model '" + model_.name + "' is not positive definite here");
+  if (!(kkt_valid_ && same(kkt_q_, q_))) {  // without constraints llt_ holds M's factor
+    kkt_valid_ = false;
+    llt_.compute(data_.M);
+    if (llt_.info() != Eigen::Success)
+      throw Error("the mass matrix of model '" + model_.name + "' is not positive definite here");
+    kkt_q_ = q_;
+    kkt_valid_ = true;
+  }
   a_ = llt_.solve(-data_.tau);
   for (int i = 0; i < nv; ++i) {
     yp[i] = y[nv + i];
@@ -198,13 +219,21 @@ void MultibodyDae::solve_kkt(const Eigen::VectorXd& /*u*/) {
   const int nv = model_.nv(), ng = model_.num_position_constraints(),
             na = model_.num_speed_constraints(), nc = ng + na;
   evaluate_constraint_terms(true);
+  kkt_rhs_.resize(nv + nc);
+  kkt_rhs_ << -data_.tau, -ct_.Gdot_v, -ct_.Adot_v;
+  kkt_sol_.resize(nv + nc);
+  if (solve_kkt_range_space()) {
+    a_ = kkt_sol_.head(nv);
+    return;
+  }
+  // A mass matrix that is singular by itself (a massless body held by the constraints) or
+  // nearly redundant constraints: the whole KKT matrix by full-pivoting LU, which also tells a
+  // singular system apart.
   kkt_.setZero(nv + nc, nv + nc);
   kkt_.topLeftCorner(nv, nv) = data_.M;
   kkt_.block(nv, 0, ng, nv) = ct_.G;
   kkt_.block(nv + ng, 0, na, nv) = ct_.A;
   kkt_.block(0, nv, nv, nc) = kkt_.block(nv, 0, nc, nv).transpose();
-  kkt_rhs_.resize(nv + nc);
-  kkt_rhs_ << -data_.tau, -ct_.Gdot_v, -ct_.Adot_v;
   Eigen::FullPivLU<Eigen::MatrixXd> lu(kkt_);
   if (!lu.isInvertible())
     throw Error("the constrained equations of motion of model '" + model_.name +
@@ -212,6 +241,69 @@ void MultibodyDae::solve_kkt(const Eigen::VectorXd& /*u*/) {
                 "no mass");
   kkt_sol_ = lu.solve(kkt_rhs_);
   a_ = kkt_sol_.head(nv);
+}
+
+namespace {
+
+/// True when the Cholesky factor's diagonal is positive and spread by less than 1e6 (the
+/// factored matrix's condition number below about 1e12).
+bool well_conditioned(const Eigen::LLT<Eigen::MatrixXd>& llt) {
+  if (llt.info() != Eigen::Success) return false;
+  const auto d = llt.matrixLLT().diagonal();
+  if (d.size() == 0) return true;
+  const double lo = d.minCoeff(), hi = d.maxCoeff();
+  return lo > 0.0 && lo >= 1e-6 * hi;
+}
+
+}  // namespace
+
+bool MultibodyDae::solve_kkt_range_space() {
+  // The range-space (Schur complement) method (Nocedal & Wright, Numerical Optimization, 2nd
+  // ed., sec. 16.2) on the augmented system: with C = [G; A], C v' = b2 gives
+  //   (M + rho C^T C) v' + C^T lambda = b1 + rho C^T b2,
+  // the same solution for any rho, and Mr = M + rho C^T C is positive definite even where M is
+  // singular (massless links closing a loop) as long as M is positive definite on the null
+  // space of C, which is what makes the KKT matrix regular. Then with Mr = L L^T,
+  //   S = C Mr^-1 C^T = Y^T Y, Y = L^-1 C^T;  S lambda = C Mr^-1 b1r - b2;  v' = Mr^-1 (b1r - C^T
+  //   lambda).
+  // It factors an nv and an nc matrix instead of the (nv + nc) KKT matrix. Taken only when both
+  // factors are well conditioned, so its accuracy is that of the full solve.
+  const int nv = model_.nv(), ng = model_.num_position_constraints(),
+            na = model_.num_speed_constraints(), nc = ng + na;
+  // The factors depend on q only (M, G, A): kept while q is bit for bit the same.
+  if (!(kkt_valid_ && same(kkt_q_, q_))) {
+    kkt_valid_ = false;
+    kkt_ct_.resize(nv, nc);
+    kkt_ct_.leftCols(ng) = ct_.G.transpose();
+    kkt_ct_.rightCols(na) = ct_.A.transpose();
+    const double cmax = kkt_ct_.colwise().squaredNorm().maxCoeff();
+    if (!(cmax > 0.0)) return false;
+    kkt_rho_ = data_.M.diagonal().cwiseAbs().maxCoeff() / cmax;
+    kkt_s_ = data_.M;  // Mr, then the Schur complement
+    kkt_s_.selfadjointView<Eigen::Lower>().rankUpdate(kkt_ct_, kkt_rho_);
+    llt_.compute(kkt_s_);
+    if (!well_conditioned(llt_)) return false;
+    kkt_y_ = kkt_ct_;
+    llt_.matrixL().solveInPlace(kkt_y_);  // Y = L^-1 C^T
+    kkt_s_.resize(nc, nc);
+    kkt_s_.setZero();
+    kkt_s_.selfadjointView<Eigen::Lower>().rankUpdate(kkt_y_.transpose());
+    schur_llt_.compute(kkt_s_);
+    if (!well_conditioned(schur_llt_)) return false;
+    kkt_q_ = q_;
+    kkt_valid_ = true;
+  }
+  kkt_w_ = kkt_rhs_.head(nv);
+  kkt_w_.noalias() += kkt_rho_ * (kkt_ct_ * kkt_rhs_.tail(nc));  // b1r = b1 + rho C^T b2
+  llt_.matrixL().solveInPlace(kkt_w_);                           // L^-1 b1r
+  auto lambda = kkt_sol_.tail(nc);
+  lambda.noalias() = kkt_y_.transpose() * kkt_w_;
+  lambda -= kkt_rhs_.tail(nc);
+  schur_llt_.solveInPlace(lambda);
+  kkt_w_.noalias() -= kkt_y_ * lambda;  // L^-1 (b1r - C^T lambda)
+  llt_.matrixU().solveInPlace(kkt_w_);
+  kkt_sol_.head(nv) = kkt_w_;
+  return true;
 }
 
 std::vector<int> MultibodyDae::dependent_coordinates(const Eigen::MatrixXd& C,
@@ -253,12 +345,13 @@ std::vector<int> MultibodyDae::preferred_dependents(bool with_speed) const {
   return preferred;
 }
 
-void MultibodyDae::close_positions(double* y, const Eigen::VectorXd& u,
-                                   const std::vector<int>& dep) {
+void MultibodyDae::close_positions(double* y, const std::vector<int>& dep) {
   // Newton on g(q) = 0 in the dependent coordinates.
   const int ng = model_.num_position_constraints();
   if (ng == 0) return;
-  evaluate(y, u);
+  // The constraints depend on the kinematics only: no force stage.
+  kinematics(y);
+  if (same(closed_q_, q_) && same(ct_q_, q_)) return;  // closed already
   evaluate_constraint_terms(false);
   const double tol = 1e-13;
   double err = ct_.g.cwiseAbs().maxCoeff();
@@ -269,10 +362,11 @@ void MultibodyDae::close_positions(double* y, const Eigen::VectorXd& u,
     if (!lu.isInvertible()) break;
     const Eigen::VectorXd dq = lu.solve(-ct_.g);
     for (int k = 0; k < ng; ++k) y[dep[static_cast<std::size_t>(k)]] += dq[k];
-    evaluate(y, u);
+    kinematics(y);
     evaluate_constraint_terms(false);
     err = ct_.g.cwiseAbs().maxCoeff();
   }
+  if (err <= 1e-10) closed_q_ = q_;
   if (!(err <= 1e-10)) {
     std::ostringstream os;
     os << "cannot close the position constraints of model '" << model_.name
@@ -282,18 +376,21 @@ void MultibodyDae::close_positions(double* y, const Eigen::VectorXd& u,
   }
 }
 
-void MultibodyDae::project_velocities(double* y, const Eigen::VectorXd& u,
-                                      const std::vector<int>& dep) {
-  // Solve [G; A] v = 0 for the dependent components of v.
-  const int nv = model_.nv(), nc = model_.num_position_constraints() + model_.num_speed_constraints();
-  evaluate(y, u);
-  evaluate_constraint_terms(false);
+void MultibodyDae::project_velocities(double* y, const std::vector<int>& dep,
+                                      bool constraints_current) {
+  // Solve [G; A] v = 0 for the dependent components of v. G and A depend on q only.
+  const int nv = model_.nv(),
+            nc = model_.num_position_constraints() + model_.num_speed_constraints();
+  if (!constraints_current) {
+    kinematics(y);
+    evaluate_constraint_terms(false);
+  }
   Eigen::MatrixXd C(nc, nv);
   C << ct_.G, ct_.A;
   Eigen::Map<Eigen::VectorXd> v(y + nv, nv);
   Eigen::MatrixXd Cd(nc, nc);
   for (int k = 0; k < nc; ++k) Cd.col(k) = C.col(dep[static_cast<std::size_t>(k)]);
-  Eigen::FullPivLU<Eigen::MatrixXd> lu(Cd);
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu(Cd);  // Cd is the QR-chosen, invertible block
   const Eigen::VectorXd dv = lu.solve(-(C * v));
   for (int k = 0; k < nc; ++k) v[dep[static_cast<std::size_t>(k)]] += dv[k];
 }
@@ -312,7 +409,8 @@ CoordinatePartition MultibodyDae::partition(const double* y, const Eigen::Vector
                                             const std::vector<bool>& keep_q,
                                             const std::vector<bool>& keep_v) {
   CoordinatePartition p;
-  evaluate(y, u);
+  (void)u;  // the constraints depend on the kinematics only
+  kinematics(y);
   evaluate_constraint_terms(false);
   if (model_.num_position_constraints() > 0)
     p.dependent_q = dependent_coordinates(ct_.G, preferred_dependents(false), keep_q, "position");
@@ -320,8 +418,8 @@ CoordinatePartition MultibodyDae::partition(const double* y, const Eigen::Vector
     Eigen::MatrixXd C(model_.num_position_constraints() + model_.num_speed_constraints(),
                       model_.nv());
     C << ct_.G, ct_.A;
-    p.dependent_v = dependent_coordinates(C, preferred_dependents(true), keep_v,
-                                          "position and speed");
+    p.dependent_v =
+        dependent_coordinates(C, preferred_dependents(true), keep_v, "position and speed");
   }
   return p;
 }
@@ -334,8 +432,9 @@ void MultibodyDae::make_consistent(double* y, const Eigen::VectorXd& u, double* 
     return;
   }
   // The velocity partition is chosen after the positions are closed, at the new configuration.
-  close_positions(y, u, partition(y, u, keep_q, keep_v).dependent_q);
-  project_velocities(y, u, partition(y, u, keep_q, keep_v).dependent_v);
+  close_positions(y, partition(y, u, keep_q, keep_v).dependent_q);
+  // partition() leaves the constraint terms at the closed positions.
+  project_velocities(y, partition(y, u, keep_q, keep_v).dependent_v, true);
   finish_consistent(y, u, yp);
 }
 
@@ -345,8 +444,9 @@ void MultibodyDae::complete(double* y, const Eigen::VectorXd& u, double* yp,
     consistent_rates(y, u, yp);
     return;
   }
-  close_positions(y, u, p.dependent_q);
-  project_velocities(y, u, p.dependent_v);
+  close_positions(y, p.dependent_q);
+  // close_positions() leaves the constraint terms at the closed positions when there are any.
+  project_velocities(y, p.dependent_v, model_.num_position_constraints() > 0);
   finish_consistent(y, u, yp);
 }
 

@@ -104,8 +104,7 @@ class MultibodyDae {
 
   /// As jacobian(y, u, cj, J), with the rates y' at which IDA forms the Newton matrix (the
   /// feedback coupling through acceleration measurements depends on them).
-  void jacobian(const double* y, const double* yp, const Eigen::VectorXd& u, double cj,
-                double* J);
+  void jacobian(const double* y, const double* yp, const Eigen::VectorXd& u, double cj, double* J);
 
   /// J = dF/dy + cj dF/dy' (column-major n x n, overwritten). The mass matrix and the element
   /// stiffness/damping terms are exact; dropped are dM/dq v', the derivatives of the
@@ -173,8 +172,14 @@ class MultibodyDae {
   Eigen::LLT<Eigen::MatrixXd> llt_;
   ConstraintTerms ct_;
   JacobianScratch scratch_;
-  Eigen::MatrixXd kkt_;
-  Eigen::VectorXd kkt_rhs_, kkt_sol_;
+  Eigen::MatrixXd kkt_, kkt_y_, kkt_s_, kkt_ct_;
+  Eigen::LLT<Eigen::MatrixXd> schur_llt_;
+  Eigen::VectorXd kkt_rhs_, kkt_sol_, kkt_w_;
+  double kkt_rho_ = 0.0;
+  bool kkt_valid_ = false;
+  // The configurations (bit for bit) at which cached q-only quantities hold: the range-space
+  // factors of solve_kkt, data_.M, the constraint terms ct_, and the last closed positions.
+  Eigen::VectorXd kkt_q_, m_q_, ct_q_, closed_q_;
 
   Feedback* fb_ = nullptr;
   int nc_ = 0;
@@ -214,14 +219,20 @@ class MultibodyDae {
                                     double* res);
   void plant_jacobian(const double* y, const Eigen::VectorXd& u, double cj, double* J);
   void plant_consistent_rates(const double* y, const Eigen::VectorXd& u, double* yp);
+  /// data_.M at the current q (crba unless it is already for this q).
+  void mass_matrix();
   /// Measurements at (y, y') with data_ evaluated at y; into m_.
   void measure(const double* y, const double* yp);
   void evaluate_constraint_terms(bool with_bias);
   /// Solves the KKT system at the current data_ (evaluated) into a_ and the multipliers.
   void solve_kkt(const Eigen::VectorXd& u);
+  /// solve_kkt() by the Schur complement of M; false (nothing solved) when M or the Schur
+  /// complement is not clearly positive definite.
+  bool solve_kkt_range_space();
   std::vector<int> preferred_dependents(bool with_speed) const;
-  void close_positions(double* y, const Eigen::VectorXd& u, const std::vector<int>& dep);
-  void project_velocities(double* y, const Eigen::VectorXd& u, const std::vector<int>& dep);
+  void close_positions(double* y, const std::vector<int>& dep);
+  /// constraints_current: the constraint terms are those of y's positions already.
+  void project_velocities(double* y, const std::vector<int>& dep, bool constraints_current);
   void finish_consistent(double* y, const Eigen::VectorXd& u, double* yp);
   std::vector<int> dependent_coordinates(const Eigen::MatrixXd& C,
                                          const std::vector<int>& preferred,
