@@ -182,9 +182,20 @@ void Simulator::initialize(double t0, const Eigen::VectorXd& y0, const std::vect
   if (ida_->A) SUNMatDestroy(ida_->A);
   ida_->A = SUNDenseMatrix(n, n, ida_->ctx);
   if (ida_->LS) SUNLinSolFree(ida_->LS);
-  ida_->LS = options_.linear_solver == LinearSolver::SundialsDense
-                 ? SUNLinSol_Dense(ida_->y, ida_->A, ida_->ctx)
-                 : detail::make_eigen_dense_solver(static_cast<long>(n), ida_->ctx);
+  if (options_.linear_solver == LinearSolver::SundialsDense) {
+    ida_->LS = SUNLinSol_Dense(ida_->y, ida_->A, ida_->ctx);
+  } else if (options_.linear_solver == LinearSolver::Structured && !minimal_) {
+    const Model& m = dae_.model();
+    detail::BlockLayout layout;
+    layout.nv = m.nv();
+    layout.nx = m.nx();
+    layout.ng = m.num_position_constraints();
+    layout.na = m.num_speed_constraints();
+    layout.nc = dae_.size() - m.ny();
+    ida_->LS = detail::make_eigen_block_solver(layout, ida_->ctx);
+  } else {
+    ida_->LS = detail::make_eigen_dense_solver(static_cast<long>(n), ida_->ctx);
+  }
   if (!ida_->A || !ida_->LS) throw Error("IDA: out of memory for the dense linear solver");
   check(IDASetLinearSolver(mem, ida_->LS, ida_->A), "IDASetLinearSolver");
   // Minimal coordinates: IDA's difference-quotient Newton matrix (nz columns).

@@ -346,13 +346,16 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   }
   j["signals"] = sig;
   const auto& s = result.stats;
-  const bool eigen_lu = sc.solver.linear_solver == core::LinearSolver::EigenDense;
+  const char* linear_solver =
+      sc.solver.linear_solver == core::LinearSolver::Structured   ? "structured"
+      : sc.solver.linear_solver == core::LinearSolver::EigenDense ? "eigen"
+                                                                  : "sundials";
   j["solver"] = {
-      {"integrator", "SUNDIALS IDA (BDF), dense direct linear solver"},
+      {"integrator", "SUNDIALS IDA (BDF), direct linear solver"},
       {"formulation", !model.constrained() ? "ODE (no constraints)"
                       : sim.minimal()      ? "minimal coordinates"
                                            : "GGL stabilised index 2"},
-      {"linear_solver", eigen_lu ? "eigen" : "sundials"},
+      {"linear_solver", linear_solver},
       {"jacobian", sc.solver.analytic_jacobian ? "analytic" : "finite_difference"},
       {"newton_matrix", !sc.solver.analytic_jacobian ? "ida_difference_quotients"
                         : sc.solver.newton_matrix == core::NewtonMatrix::Difference ? "difference"

@@ -276,10 +276,11 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
     }
     if (so["linear_solver"]) {
       const std::string j = r.string(so["linear_solver"], "solver.linear_solver");
-      if (j != "eigen" && j != "sundials")
-        r.expected(so["linear_solver"], "solver.linear_solver", "eigen or sundials");
-      s.solver.linear_solver =
-          j == "eigen" ? core::LinearSolver::EigenDense : core::LinearSolver::SundialsDense;
+      if (j != "structured" && j != "eigen" && j != "sundials")
+        r.expected(so["linear_solver"], "solver.linear_solver", "structured, eigen or sundials");
+      s.solver.linear_solver = j == "structured" ? core::LinearSolver::Structured
+                               : j == "eigen"    ? core::LinearSolver::EigenDense
+                                                 : core::LinearSolver::SundialsDense;
     }
   }
   if (auto init = root["initial"]) {

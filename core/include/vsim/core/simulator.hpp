@@ -17,9 +17,13 @@
 
 namespace vsim::core {
 
-/// How the Newton systems are solved: Eigen's blocked partial-pivoting LU on the dense matrix
-/// (the default), or SUNDIALS' own dense LU (SUNLinSol_Dense), kept for comparison.
-enum class LinearSolver { EigenDense, SundialsDense };
+/// How the Newton systems are solved (docs/performance.md):
+///  - Structured: block elimination of the GGL Newton matrix's coordinate, constraint and
+///    state rows down to a system in (v, lambda, lambda_A), checked at every setup, with the
+///    dense LU as fallback (for the difference Newton matrix or the minimal formulation);
+///  - EigenDense: Eigen's blocked partial-pivoting LU on the dense matrix;
+///  - SundialsDense: SUNDIALS' own dense LU (SUNLinSol_Dense), kept for comparison.
+enum class LinearSolver { Structured, EigenDense, SundialsDense };
 
 /// How constrained models are integrated (docs/performance.md):
 ///  - Ggl: y = [q, v, x, lambda, mu, lambda_A] in the stabilised index-2 form (dae.hpp);
@@ -35,10 +39,11 @@ struct SolverOptions {
   double max_step = 0.0;      ///< 0: no limit
   double initial_step = 0.0;  ///< 0: IDA's choice
   int max_order = 5;
-  long max_steps = 1000000;   ///< per call of advance_to
+  long max_steps = 1000000;       ///< per call of advance_to
   bool analytic_jacobian = true;  ///< false: IDA's difference-quotient Jacobian
-  LinearSolver linear_solver = LinearSolver::EigenDense;
-  NewtonMatrix newton_matrix = NewtonMatrix::Analytic;  ///< with analytic_jacobian (measured: docs/performance.md)
+  LinearSolver linear_solver = LinearSolver::Structured;
+  NewtonMatrix newton_matrix =
+      NewtonMatrix::Analytic;  ///< with analytic_jacobian (measured: docs/performance.md)
   Formulation formulation = Formulation::Ggl;
   /// IDA's nonlinear convergence coefficient (IDASetNonlinConvCoef; IDA's default 0.33).
   double newton_convergence = 0.33;
@@ -62,8 +67,9 @@ class Simulator {
 
   /// Starts at t0 from y0 = [q, v, x] (and multipliers, ignored; and, with a feedback, its
   /// states: when y0 has only model().ny() entries they come from Feedback::initial_states);
-  /// the rates are computed, not guessed. With constraints y0 is first made consistent (MultibodyDae::make_consistent),
-  /// changing preferably coordinates not marked in keep_q / keep_v (size nv or empty).
+  /// the rates are computed, not guessed. With constraints y0 is first made consistent
+  /// (MultibodyDae::make_consistent), changing preferably coordinates not marked in keep_q / keep_v
+  /// (size nv or empty).
   void initialize(double t0, const Eigen::VectorXd& y0, const std::vector<bool>& keep_q = {},
                   const std::vector<bool>& keep_v = {});
   /// Integrates to t_out >= time(), through any breakpoints in between.
@@ -126,7 +132,7 @@ class Simulator {
   int minimal_residual(const double* z, const double* zp, double* res);
   void write_minimal_state();
   const Eigen::VectorXd& min_work_y() const;
-  const Eigen::VectorXd& min_work_yp() const;  ///< y_, yp_ to IDA's z, z' 
+  const Eigen::VectorXd& min_work_yp() const;  ///< y_, yp_ to IDA's z, z'
   long reinits_ = 0;
   SolverStats totals_;
   std::string last_error_;
