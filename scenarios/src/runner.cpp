@@ -300,7 +300,13 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
       write_row();
     }
   } catch (const core::Error& e) {
-    throw ScenarioError(context + ": " + e.what());
+    // Errors of the model during the run (e.g. a tyre's pressure input going negative) say
+    // when; the solver's own failures already do.
+    const std::string what = e.what();
+    if (what.find("at t = ") != std::string::npos) throw ScenarioError(context + ": " + what);
+    char when[48];
+    std::snprintf(when, sizeof when, "at t = %.9g s: ", sim.time());
+    throw ScenarioError(context + ": " + when + what);
   }
   if (!os) throw ScenarioError(result.timeseries.string() + ": write failed");
   if (!ss) throw ScenarioError(result.states.string() + ": write failed");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 #include "vsim/core/algorithms.hpp"
 #include "vsim/core/data.hpp"
@@ -131,7 +132,8 @@ SlipRelaxationTyre::SlipRelaxationTyre(std::string name, Params p)
     : ForceElement(std::move(name)), p_(std::move(p)) {}
 
 std::vector<std::string> SlipRelaxationTyre::quantity_names() const {
-  return {"Fx", "Fz", "slip", "slip_speed", "vx", "spin", "deflection", "Fy", "slip_angle"};
+  return {"Fx", "Fz",         "slip",     "slip_speed", "vx", "spin", "deflection",
+          "Fy", "slip_angle", "pressure", "Mx",         "My", "Mz"};
 }
 
 std::vector<std::string> SlipRelaxationTyre::state_names() const {
@@ -146,6 +148,11 @@ void SlipRelaxationTyre::finalize(const Model& model) {
   if (!(p_.low_speed > 0)) throw Error("tyre '" + name() + "': low_speed must be positive");
   if (!(p_.relaxation_length >= 0) || !(p_.relaxation_length_y >= 0))
     throw Error("tyre '" + name() + "': the relaxation length must not be negative");
+  if (p_.pressure_input >= static_cast<int>(model.inputs.size()))
+    throw Error("tyre '" + name() + "' refers to a missing pressure input");
+  if (p_.pressure_input >= 0 && !(p_.model->inflation_pressure() > 0))
+    throw Error("tyre '" + name() + "': its characteristic (" + p_.model->source() +
+                ") has no inflation pressure dependence (a .tir file with NOMPRES has)");
   nominal_ = core::nominal_point_position(model, p_.contact.centre_point);
   const int b = model.points[p_.contact.centre_point].body;
   // Nominal heading: the rolling axis must not be vertical.
@@ -185,21 +192,36 @@ SlipRelaxationTyre::Kinematics SlipRelaxationTyre::kinematics(const Model& model
   return k;
 }
 
-double SlipRelaxationTyre::sigma(double fz) const {
+double SlipRelaxationTyre::sigma(double fz, double pressure) const {
   if (p_.relaxation_length > 0) return p_.relaxation_length;
   // The model's relaxation length at the current load, with the load floored so that an
   // unloaded (lifted) tyre keeps a finite, positive relaxation length.
-  return std::max(p_.model->relaxation_length_x(std::max(fz, 500.0)), 1e-3);
+  return std::max(p_.model->relaxation_length_x(std::max(fz, 500.0), pressure), 1e-3);
 }
 
-double SlipRelaxationTyre::sigma_y(double fz) const {
+double SlipRelaxationTyre::sigma_y(double fz, double pressure) const {
   if (p_.relaxation_length_y > 0) return p_.relaxation_length_y;
-  return std::max(p_.model->relaxation_length_y(std::max(fz, 500.0)), 1e-3);
+  return std::max(p_.model->relaxation_length_y(std::max(fz, 500.0), pressure), 1e-3);
 }
 
 double SlipRelaxationTyre::low_speed_weight(double vx) const {
   const double a = std::fabs(vx) / p_.low_speed;
   return a < 1.0 ? 0.5 * (1.0 + std::cos(std::numbers::pi * a)) : 0.0;
+}
+
+double SlipRelaxationTyre::pressure(const Model& model, const Eigen::VectorXd& u) const {
+  if (p_.pressure_input < 0) return 0.0;  // the characteristic's own
+  const double base = p_.model->inflation_pressure();
+  const double dp = u[p_.pressure_input];
+  const double p = base + dp;
+  if (!(p > 0) || !std::isfinite(p)) {
+    std::ostringstream os;
+    os << "tyre '" << name() << "': inflation pressure " << p << " Pa (" << base << " Pa + input '"
+       << model.inputs[static_cast<std::size_t>(p_.pressure_input)].name << "' = " << dp
+       << " Pa): expected a positive, finite pressure";
+    throw Error(os.str());
+  }
+  return p;
 }
 
 void SlipRelaxationTyre::evaluate(const Model& model, Data& data, const double* x,
@@ -209,21 +231,27 @@ void SlipRelaxationTyre::evaluate(const Model& model, Data& data, const double* 
   const double road = c.road_input >= 0 ? u[c.road_input] : 0.0;
   const double d = road - k.s;
   const double Fz = p_.law.force(d, -k.s_rate);
+  const double p = pressure(model, u);
   const double kappa = x[0];
-  xdot[0] = (k.slip_speed - std::fabs(k.vx) * kappa) / sigma(Fz);
+  xdot[0] = (k.slip_speed - std::fabs(k.vx) * kappa) / sigma(Fz, p);
   const double wl = low_speed_weight(k.vx);
   const double kappa_eff = kappa + wl * k.slip_speed / p_.low_speed;
   double alpha = 0.0, alpha_eff = 0.0;
   if (p_.lateral) {
     alpha = x[1];
-    xdot[1] = (k.lateral_speed - std::fabs(k.vx) * alpha) / sigma_y(Fz);
+    xdot[1] = (k.lateral_speed - std::fabs(k.vx) * alpha) / sigma_y(Fz, p);
     alpha_eff = alpha + wl * k.lateral_speed / p_.low_speed;
   }
   TyreForces f;
-  if (Fz > 0) f = p_.model->forces({Fz, kappa_eff, alpha_eff, 0.0, k.vx});
+  if (Fz > 0) f = p_.model->forces({Fz, kappa_eff, alpha_eff, 0.0, k.vx, p});
   const double Fx = f.fx, Fy = p_.lateral ? f.fy : 0.0;
   const int b = model.points[c.centre_point].body;
   add_to_body(data, b, point_force(k.contact, Fx * k.heading + Fy * k.lateral + Fz * c.up));
+  if (p_.moments) {  // a couple: the same about any point
+    Vec6 m = Vec6::Zero();
+    m.head<3>() = f.mx * k.heading + f.my * k.lateral + f.mz * c.up;
+    add_to_body(data, b, m);
+  }
   values[0] = Fx;
   values[1] = Fz;
   values[2] = kappa;
@@ -233,13 +261,19 @@ void SlipRelaxationTyre::evaluate(const Model& model, Data& data, const double* 
   values[6] = d;
   values[7] = Fy;
   values[8] = alpha;
+  values[9] = p > 0 ? p : p_.model->inflation_pressure();
+  values[10] = f.mx;
+  values[11] = f.my;
+  values[12] = f.mz;
 }
 
 void SlipRelaxationTyre::add_jacobian(const Model& model, const Data& data, const double* x,
                                       const Eigen::VectorXd& u, core::JacobianView& jac) const {
   // Rows: a = h^T J_contact (slip speed -a v), b = h^T J_centre (vx = b v), g = up^T J_centre.
   // Q = a^T Fx + g^T Fz. Kept: dFx/dkappa_eff (C1), dFx/dFz (C2), the vertical law's slopes and
-  // the relaxation equation's dependence on v and kappa; dropped: lever-arm and heading terms.
+  // the relaxation equation's dependence on v and kappa; dropped: lever-arm and heading terms
+  // and the moments' slopes (with `moments`; the rolling-resistance and overturning moments
+  // are about a per cent of r Fz).
   const auto& c = p_.contact;
   const int nv = jac.nv, xo = jac.x_offset;
   const Kinematics k = kinematics(model, data);
@@ -248,6 +282,7 @@ void SlipRelaxationTyre::add_jacobian(const Model& model, const Data& data, cons
   const double d = road - k.s;
   const double Fz = p_.law.force(d, -k.s_rate);
   const auto [kz, cz] = p_.law.slopes(d, -k.s_rate);
+  const double p = pressure(model, u);
   auto& Jc = jac.scratch.J1;
   auto& Jr = jac.scratch.J2;
   auto& a = jac.scratch.r1;
@@ -265,7 +300,9 @@ void SlipRelaxationTyre::add_jacobian(const Model& model, const Data& data, cons
   double C1 = 0.0, C2 = 0.0;
   if (Fz > 0) {
     const double e = 1e-6;
-    auto fx = [&](double fz, double kap) { return p_.model->forces({fz, kap, 0.0, 0.0, k.vx}).fx; };
+    auto fx = [&](double fz, double kap) {
+      return p_.model->forces({fz, kap, 0.0, 0.0, k.vx, p}).fx;
+    };
     C1 = (fx(Fz, kappa_eff + e) - fx(Fz, kappa_eff - e)) / (2 * e);
     const double dz = 1e-4 * std::max(Fz, 1.0);
     C2 = (fx(Fz + dz, kappa_eff) - fx(std::max(Fz - dz, 0.0), kappa_eff)) /
@@ -281,7 +318,7 @@ void SlipRelaxationTyre::add_jacobian(const Model& model, const Data& data, cons
   Jqq.noalias() += kz * g.transpose() * g;
   jac.J.block(nv, xo, nv, 1) -= C1 * a.transpose();
   // State row: kappa' = (-a v - |vx| kappa) / sigma.
-  const double sg = sigma(Fz);
+  const double sg = sigma(Fz, p);
   const double sgn = k.vx > 0 ? 1.0 : (k.vx < 0 ? -1.0 : 0.0);
   jac.J.block(xo, nv, 1, nv) += (a + sgn * kappa * bx) / sg;  // (lazy: no temporary)
   jac.J(xo, xo) += std::fabs(k.vx) / sg;
@@ -294,12 +331,12 @@ void SlipRelaxationTyre::add_jacobian(const Model& model, const Data& data, cons
   double Cy = 0.0;
   if (Fz > 0) {
     const double e = 1e-6;
-    auto fy = [&](double al) { return p_.model->forces({Fz, kappa_eff, al, 0.0, k.vx}).fy; };
+    auto fy = [&](double al) { return p_.model->forces({Fz, kappa_eff, al, 0.0, k.vx, p}).fy; };
     Cy = (fy(alpha_eff + e) - fy(alpha_eff - e)) / (2 * e);
   }
   Jqv.noalias() -= (Cy * w / p_.low_speed) * ay.transpose() * ay;
   jac.J.block(nv, xo + 1, nv, 1) -= Cy * ay.transpose();
-  const double sy = sigma_y(Fz);
+  const double sy = sigma_y(Fz, p);
   jac.J.block(xo + 1, nv, 1, nv) -= (ay - sgn * alpha * bx) / sy;
   jac.J(xo + 1, xo + 1) += std::fabs(k.vx) / sy;
 }

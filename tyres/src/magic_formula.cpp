@@ -736,7 +736,7 @@ MagicFormulaTyre::Limited MagicFormulaTyre::limit(const SlipInput& in) const {
                 : in.alpha;
   l.gamma = in.gamma;
   l.vx = in.vx;
-  double p = pressure_;
+  double p = in.pressure > 0.0 && given_[NOMPRES] ? in.pressure : pressure_;
   if (limits_ != Limits::off) {
     const auto range = [&](Key lo, Key hi, double& v) {
       if (given_[lo]) v = std::max(v, c(lo));
@@ -784,8 +784,30 @@ std::vector<std::string> MagicFormulaTyre::clipped(const SlipInput& in) const {
   out("slip", in.kappa, KPUMIN, KPUMAX);
   out("slip_angle", in.alpha, ALPMIN, ALPMAX);
   out("camber", in.gamma, CAMMIN, CAMMAX);
-  if (pressure_ > 0.0) out("pressure", pressure_, PRESMIN, PRESMAX);
+  const double p = in.pressure > 0.0 && given_[NOMPRES] ? in.pressure : pressure_;
+  if (p > 0.0) out("pressure", p, PRESMIN, PRESMAX);
   return r;
+}
+
+double MagicFormulaTyre::inflation_pressure() const {
+  if (!given_[NOMPRES]) return 0.0;
+  return pressure_ > 0.0 ? pressure_ : c(NOMPRES);
+}
+
+double MagicFormulaTyre::pressure_used(double pressure) const {
+  if (!(pressure > 0.0) || !given_[NOMPRES]) return pressure_;
+  double p = pressure;
+  if (limits_ != Limits::off) {
+    if (given_[PRESMIN]) p = std::max(p, c(PRESMIN));
+    if (given_[PRESMAX]) p = std::min(p, c(PRESMAX));
+  }
+  return p;
+}
+
+double MagicFormulaTyre::dpi_at(double pressure) const {
+  if (!(pressure > 0.0) || !given_[NOMPRES]) return dpi_;  // the characteristic's own
+  const double p = pressure_used(pressure);
+  return (p - c(NOMPRES)) / c(NOMPRES);
 }
 
 TyreForces MagicFormulaTyre::forces(const SlipInput& in) const {
@@ -1082,13 +1104,14 @@ void MagicFormulaTyre::moments_x_y(const Limited& in, TyreForces& f) const {
   f.my = my;
 }
 
-double MagicFormulaTyre::relaxation_length_x(double fz) const {
+double MagicFormulaTyre::relaxation_length_x(double fz, double pressure) const {
+  const double dpi = dpi_at(pressure);
   const double fz0 = c(FNOMIN) * c(LFZO);
   const double f = std::clamp(fz, 0.0, kMaxLoadFactor * fz0);
   const double dfz = (f - fz0) / fz0;
   double sigma = c(UNLOADED_RADIUS);
   if (carcass_relaxation_) {
-    sigma = f * kx_per_fz(dfz, dpi_) / c(LONGITUDINAL_STIFFNESS);
+    sigma = f * kx_per_fz(dfz, dpi) / c(LONGITUDINAL_STIFFNESS);
   } else if (ptx_) {  // MF 5.2: sigma_kappa = Fz (PTX1 + PTX2 dfz) exp(-PTX3 dfz) R0 / Fz0'
     sigma = f * (c(PTX1) + c(PTX2) * dfz) * std::exp(-c(PTX3) * dfz) * c(UNLOADED_RADIUS) / fz0 *
             c(LSGKP);
@@ -1096,13 +1119,14 @@ double MagicFormulaTyre::relaxation_length_x(double fz) const {
   return std::max(kMinRelaxationLength, sigma);
 }
 
-double MagicFormulaTyre::relaxation_length_y(double fz) const {
+double MagicFormulaTyre::relaxation_length_y(double fz, double pressure) const {
+  const double dpi = dpi_at(pressure);
   const double fz0 = c(FNOMIN) * c(LFZO);
   const double f = std::clamp(fz, 0.0, kMaxLoadFactor * fz0);
   const double dfz = (f - fz0) / fz0;
   double sigma = c(UNLOADED_RADIUS);
   if (carcass_relaxation_) {
-    sigma = std::abs(f * kya_per_fz(f, dfz, dpi_, 0.0)) / c(LATERAL_STIFFNESS);
+    sigma = std::abs(f * kya_per_fz(f, dfz, dpi, 0.0)) / c(LATERAL_STIFFNESS);
   } else if (pty_ && c(PTY2) != 0.0) {  // sigma_alpha = PTY1 sin(2 atan(Fz/(PTY2 Fz0'))) R0
     sigma = c(PTY1) * std::sin(2.0 * std::atan(f / (c(PTY2) * fz0))) * c(UNLOADED_RADIUS) *
             c(LFZO) * c(LSGAL);
@@ -1110,18 +1134,18 @@ double MagicFormulaTyre::relaxation_length_y(double fz) const {
   return std::max(kMinRelaxationLength, sigma);
 }
 
-double MagicFormulaTyre::longitudinal_slip_stiffness(double load) const {
+double MagicFormulaTyre::longitudinal_slip_stiffness(double load, double pressure) const {
   if (!(load > 0.0)) return 0.0;
   const double fz0 = c(FNOMIN) * c(LFZO);
   const double fz = std::min(load, kMaxLoadFactor * fz0);
-  return fz * kx_per_fz((fz - fz0) / fz0, dpi_);
+  return fz * kx_per_fz((fz - fz0) / fz0, dpi_at(pressure));
 }
 
-double MagicFormulaTyre::cornering_stiffness(double load) const {
+double MagicFormulaTyre::cornering_stiffness(double load, double pressure) const {
   if (!(load > 0.0)) return 0.0;
   const double fz0 = c(FNOMIN) * c(LFZO);
   const double fz = std::min(load, kMaxLoadFactor * fz0);
-  return fz * kya_per_fz(fz, (fz - fz0) / fz0, dpi_, 0.0);
+  return fz * kya_per_fz(fz, (fz - fz0) / fz0, dpi_at(pressure), 0.0);
 }
 
 std::string MagicFormulaTyre::check_report() const {

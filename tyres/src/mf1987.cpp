@@ -51,18 +51,18 @@ TyreForces MagicFormula1987::forces(const SlipInput& in) const {
   return {mf1987_fx(k_, in.fz, in.kappa), 0.0, 0.0};
 }
 
-double MagicFormula1987::relaxation_length_x(double) const {
+double MagicFormula1987::relaxation_length_x(double, double) const {
   return sigma_;
 }
-double MagicFormula1987::relaxation_length_y(double) const {
+double MagicFormula1987::relaxation_length_y(double, double) const {
   return sigma_;
 }
 
-double MagicFormula1987::longitudinal_slip_stiffness(double fz) const {
+double MagicFormula1987::longitudinal_slip_stiffness(double fz, double) const {
   return mf1987_slip_stiffness(k_, fz);
 }
 
-double MagicFormula1987::cornering_stiffness(double) const {
+double MagicFormula1987::cornering_stiffness(double, double) const {
   return 0.0;
 }
 

@@ -784,8 +784,8 @@ class Builder {
     else if (type == "magic_formula")
       r.allow({"name", "wheel", "centre", "type", "model", "radius", "kt", "ct", "road", "preload",
                "up", "forward", "relaxation_length", "low_speed", "lift_off", "lateral",
-               "relaxation_length_y", "pressure", "limits", "equations", "alpha_star",
-               "turn_slip"});
+               "relaxation_length_y", "pressure", "pressure_change", "moments", "limits",
+               "equations", "alpha_star", "turn_slip"});
     else
       r.fail_attr("type",
                   "rolling (rigid disc rolling without slip on a compliant virtual "
@@ -900,6 +900,15 @@ class Builder {
         r.fail("'relaxation_length_y' needs lateral=\"true\"");
       p.relaxation_length_y =
           r.has("relaxation_length_y") ? r.positive("relaxation_length_y") : 0.0;
+      p.pressure_input = input_ref(r, "pressure_change");
+      if (p.pressure_input >= 0 && !(characteristic->inflation_pressure() > 0))
+        r.fail_attr("pressure_change",
+                    "a tyre characteristic with an inflation pressure dependence (a .tir file "
+                    "with [OPERATING_CONDITIONS] NOMPRES; '" +
+                        r.str("model") + "' has none)");
+      p.moments = r.boolean("moments", false);
+      if (p.moments && characteristic->type() == "mf1987")
+        r.fail_attr("moments", "false with model=\"mf1987\" (it has no moments; a .tir file has)");
       add_element(r, std::make_unique<tyres::SlipRelaxationTyre>(name, p));
     }
   }

@@ -110,13 +110,23 @@ class SlipRelaxationTyre final : public core::ForceElement {
     /// low-speed term, and Fy = model.fy(Fz, k_eff, a_eff) along up x h.
     bool lateral = false;
     double relaxation_length_y = 0.0;  ///< sigma_y (m); 0: the model's at the current load
+    /// Input index of the change of inflation pressure dp (Pa), -1: none. The model is then
+    /// evaluated at p = model.inflation_pressure() + u[pressure_input], which must stay
+    /// positive and finite (an error naming the tyre otherwise); the model must have a
+    /// pressure dependence (inflation_pressure() > 0).
+    int pressure_input = -1;
+    /// Also apply the model's moments at the contact point, in the W-axes: Mx about the
+    /// heading h, My (rolling resistance) about the lateral axis up x h (the spin axis when
+    /// the wheel is upright) and Mz about up, as a couple on the wheel, reaction on ground.
+    bool moments = false;
   };
   SlipRelaxationTyre(std::string name, Params p);
   std::string_view type() const override { return "magic_formula_tyre"; }
   int num_states() const override { return p_.lateral ? 2 : 1; }
   std::vector<std::string> state_names() const override;
   /// Fx, Fz, slip (state k), slip_speed (-V_sx = r omega - vx), vx, spin, deflection, Fy,
-  /// slip_angle (state a; 0 without lateral).
+  /// slip_angle (state a; 0 without lateral), pressure (Pa, as evaluated; 0 for a model without
+  /// pressure dependence), Mx, My, Mz (the model's moments; applied only with `moments`).
   std::vector<std::string> quantity_names() const override;
   void finalize(const core::Model& model) override;
   void evaluate(const core::Model& model, core::Data& data, const double* x,
@@ -143,9 +153,11 @@ class SlipRelaxationTyre final : public core::ForceElement {
  private:
   Params p_;
   Vec3 nominal_ = Vec3::Zero();
-  double sigma(double fz) const;
-  double sigma_y(double fz) const;
+  double sigma(double fz, double pressure) const;
+  double sigma_y(double fz, double pressure) const;
   double low_speed_weight(double vx) const;
+  // Pa, 0 without a pressure input; throws for a non-positive or non-finite one.
+  double pressure(const core::Model& model, const Eigen::VectorXd& u) const;
 };
 
 /// Drive and brake torque on a wheel about its rolling axis a, with the reaction on another

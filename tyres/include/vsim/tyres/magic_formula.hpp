@@ -29,10 +29,11 @@ class MagicFormulaTyre final : public TyreModel {
   const std::string& source() const override { return source_; }
   TyreForces forces(const SlipInput& in) const override;
   double unloaded_radius() const override;
-  double relaxation_length_x(double fz) const override;
-  double relaxation_length_y(double fz) const override;
-  double longitudinal_slip_stiffness(double fz) const override;
-  double cornering_stiffness(double fz) const override;
+  double inflation_pressure() const override;
+  double relaxation_length_x(double fz, double pressure = 0.0) const override;
+  double relaxation_length_y(double fz, double pressure = 0.0) const override;
+  double longitudinal_slip_stiffness(double fz, double pressure = 0.0) const override;
+  double cornering_stiffness(double fz, double pressure = 0.0) const override;
   std::vector<std::string> warnings() const override { return warnings_; }
 
   /// What `vsim tyre --check` prints: the version, the options, the keys used, accepted
@@ -64,6 +65,8 @@ class MagicFormulaTyre final : public TyreModel {
   double kx_per_fz(double dfz, double dpi) const;
   double kya_per_fz(double fz, double dfz, double dpi, double gamma) const;
   Limited limit(const SlipInput& in) const;
+  double pressure_used(double pressure) const;  // the given or own pressure, within the range
+  double dpi_at(double pressure) const;         // (p - NOMPRES) / NOMPRES for that pressure
   TyreForces forces_book(const Limited& in) const;
   TyreForces forces_mftyre(const Limited& in) const;
   void moments_x_y(const Limited& in, TyreForces& f) const;

@@ -39,10 +39,11 @@ class MagicFormula1987 final : public TyreModel {
   std::string_view type() const override { return "mf1987"; }
   const std::string& source() const override { return source_; }
   TyreForces forces(const SlipInput& in) const override;
-  double relaxation_length_x(double fz) const override;
-  double relaxation_length_y(double fz) const override;
-  double longitudinal_slip_stiffness(double fz) const override;
-  double cornering_stiffness(double fz) const override;
+  // No pressure dependence: `pressure` is not used.
+  double relaxation_length_x(double fz, double pressure = 0.0) const override;
+  double relaxation_length_y(double fz, double pressure = 0.0) const override;
+  double longitudinal_slip_stiffness(double fz, double pressure = 0.0) const override;
+  double cornering_stiffness(double fz, double pressure = 0.0) const override;
 
   const Mf1987Coefficients& coefficients() const { return k_; }
 

@@ -8,6 +8,7 @@
 //          contact point moves to the left; a positive alpha gives a negative (rightward) fy
 //   gamma  inclination (camber) angle (rad), positive when the top of the wheel leans right
 //   vx     forward speed of the wheel centre (m/s), used only by speed-dependent terms
+//   pressure  inflation pressure (Pa); 0: the characteristic's own (option or INFLPRES)
 // Forces: fx forward (N), fy left (N), mz aligning moment about +z (N m); mx overturning moment
 // about +x and my rolling-resistance moment about +y (N m; Magic Formula .tir tyres only).
 //
@@ -28,6 +29,7 @@ struct SlipInput {
   double alpha = 0.0;
   double gamma = 0.0;
   double vx = 0.0;
+  double pressure = 0.0;
 };
 
 struct TyreForces {
@@ -72,14 +74,21 @@ class TyreModel {
   /// Unloaded radius (m) if the characteristic defines one (.tir UNLOADED_RADIUS), else 0.
   virtual double unloaded_radius() const { return 0.0; }
 
-  /// Longitudinal and lateral relaxation lengths (m) at load fz, for slip-relaxation elements.
-  /// Models that do not define them return the defaults documented in docs/tyres.md.
-  virtual double relaxation_length_x(double fz) const = 0;
-  virtual double relaxation_length_y(double fz) const = 0;
+  /// The inflation pressure (Pa) evaluated when SlipInput::pressure is 0: the option, else the
+  /// file's INFLPRES, else NOMPRES. 0 when the characteristic has no pressure dependence
+  /// (mf1987, a .tir file without NOMPRES): then SlipInput::pressure is not used.
+  virtual double inflation_pressure() const { return 0.0; }
 
-  /// Slopes at zero slip: dfx/dkappa (N) and dfy/dalpha (N/rad) at load fz.
-  virtual double longitudinal_slip_stiffness(double fz) const = 0;
-  virtual double cornering_stiffness(double fz) const = 0;
+  /// Longitudinal and lateral relaxation lengths (m) at load fz, for slip-relaxation elements,
+  /// at the inflation pressure `pressure` (Pa; 0: the characteristic's own).
+  /// Models that do not define them return the defaults documented in docs/tyres.md.
+  virtual double relaxation_length_x(double fz, double pressure = 0.0) const = 0;
+  virtual double relaxation_length_y(double fz, double pressure = 0.0) const = 0;
+
+  /// Slopes at zero slip: dfx/dkappa (N) and dfy/dalpha (N/rad) at load fz and inflation
+  /// pressure `pressure` (Pa; 0: the characteristic's own).
+  virtual double longitudinal_slip_stiffness(double fz, double pressure = 0.0) const = 0;
+  virtual double cornering_stiffness(double fz, double pressure = 0.0) const = 0;
 
   /// What loading the characteristic found worth telling (e.g. the .tir keys it accepted but
   /// does not model), one message per entry, "FILE: warning: ..."; printed once by the caller.
