@@ -125,8 +125,9 @@ class SlipRelaxationTyre final : public core::ForceElement {
   int num_states() const override { return p_.lateral ? 2 : 1; }
   std::vector<std::string> state_names() const override;
   /// Fx, Fz, slip (state k), slip_speed (-V_sx = r omega - vx), vx, spin, deflection, Fy,
-  /// slip_angle (state a; 0 without lateral), pressure (Pa, as evaluated; 0 for a model without
-  /// pressure dependence), Mx, My, Mz (the model's moments; applied only with `moments`).
+  /// slip_angle (state a; 0 without lateral), pressure (Pa, as given to the model, before its
+  /// PRESMIN..PRESMAX clip; 0 for a model without pressure dependence), Mx, My, Mz (the model's
+  /// moments; applied only with `moments`).
   std::vector<std::string> quantity_names() const override;
   void finalize(const core::Model& model) override;
   void evaluate(const core::Model& model, core::Data& data, const double* x,
