@@ -104,6 +104,43 @@ void compare(const std::string& name) {
   for (std::size_t i = 0; i < 5; ++i)
     std::printf("%s %s: worst error %.3g of the peak %.6g\n", name.c_str(), names[i], worst[i],
                 peak[i]);
+  // The pressure as an input of each evaluation (SlipInput::pressure, what the tyre element's
+  // pressure_change uses) gives what the pressure option gives, also for the slip stiffnesses
+  // and relaxation lengths.
+  std::map<std::string, std::unique_ptr<MagicFormulaTyre>> own;
+  int n_input = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const Row& r = rows[k];
+    if (!(r.pressure > 0.0)) continue;
+    auto& t = own[r.limits + r.alpha_star];
+    if (!t) {
+      TyreOptions o;
+      o.limits = r.limits;
+      o.alpha_star = r.alpha_star;
+      t = std::make_unique<MagicFormulaTyre>(file, o);
+    }
+    SlipInput in;
+    in.fz = r.fz;
+    in.kappa = r.kappa;
+    in.alpha = r.alpha;
+    in.gamma = r.gamma;
+    in.vx = r.vx;
+    in.pressure = r.pressure;
+    const TyreForces f = t->forces(in);
+    EXPECT_EQ(f.fx, got[k][0]);
+    EXPECT_EQ(f.fy, got[k][1]);
+    EXPECT_EQ(f.mx, got[k][2]);
+    EXPECT_EQ(f.my, got[k][3]);
+    EXPECT_EQ(f.mz, got[k][4]);
+    const auto& fixed = *tyres[r.limits + r.alpha_star + std::to_string(r.pressure)];
+    EXPECT_DOUBLE_EQ(t->cornering_stiffness(r.fz, r.pressure), fixed.cornering_stiffness(r.fz));
+    EXPECT_DOUBLE_EQ(t->longitudinal_slip_stiffness(r.fz, r.pressure),
+                     fixed.longitudinal_slip_stiffness(r.fz));
+    EXPECT_DOUBLE_EQ(t->relaxation_length_x(r.fz, r.pressure), fixed.relaxation_length_x(r.fz));
+    EXPECT_DOUBLE_EQ(t->relaxation_length_y(r.fz, r.pressure), fixed.relaxation_length_y(r.fz));
+    ++n_input;
+  }
+  if (!own.empty()) EXPECT_GT(n_input, 100);  // MF 6.x tables (MF 5.2 files have no pressure)
   // limits = warn clips as clip does (and says so on standard error).
   std::map<double, std::unique_ptr<MagicFormulaTyre>> warn;
   for (std::size_t k = 0; k < rows.size(); ++k) {

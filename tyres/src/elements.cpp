@@ -272,8 +272,8 @@ void SlipRelaxationTyre::add_jacobian(const Model& model, const Data& data, cons
   // Rows: a = h^T J_contact (slip speed -a v), b = h^T J_centre (vx = b v), g = up^T J_centre.
   // Q = a^T Fx + g^T Fz. Kept: dFx/dkappa_eff (C1), dFx/dFz (C2), the vertical law's slopes and
   // the relaxation equation's dependence on v and kappa; dropped: lever-arm and heading terms
-  // and the moments' slopes (with `moments`; the rolling-resistance and overturning moments
-  // are about a per cent of r Fz).
+  // and the moments' slopes (with `moments`; My is about 1 % of r Fz, Mx and Mz a few to ten
+  // per cent of r Fy: an approximate Newton matrix only costs iterations).
   const auto& c = p_.contact;
   const int nv = jac.nv, xo = jac.x_offset;
   const Kinematics k = kinematics(model, data);
