@@ -140,7 +140,9 @@ void compare(const std::string& name) {
     EXPECT_DOUBLE_EQ(t->relaxation_length_y(r.fz, r.pressure), fixed.relaxation_length_y(r.fz));
     ++n_input;
   }
-  if (!own.empty()) EXPECT_GT(n_input, 100);  // MF 6.x tables (MF 5.2 files have no pressure)
+  if (!own.empty()) {
+    EXPECT_GT(n_input, 100);  // MF 6.x tables (MF 5.2 files have no pressure)
+  }
   // limits = warn clips as clip does (and says so on standard error).
   std::map<double, std::unique_ptr<MagicFormulaTyre>> warn;
   for (std::size_t k = 0; k < rows.size(); ++k) {
