@@ -27,6 +27,41 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+# SUNDIALS and yaml-cpp from Debian's static archives where they are installed: each shared
+# library a process loads costs start-up time (mapping, relocations), and these two are linked
+# into every command (docs/performance.md, "Start-up"). Both archives are position-independent.
+option(VSIM_STATIC_DEPS "Link SUNDIALS and yaml-cpp statically when their archives exist" ON)
+add_library(vsim_sundials INTERFACE)
+set(_vsim_sundials_static SUNDIALS::ida_static SUNDIALS::nvecserial_static
+    SUNDIALS::sunmatrixdense_static SUNDIALS::sunlinsoldense_static
+    SUNDIALS::sunnonlinsolnewton_static)
+set(_vsim_have_static ${VSIM_STATIC_DEPS})
+foreach(t IN LISTS _vsim_sundials_static)
+  if(NOT TARGET ${t})
+    set(_vsim_have_static OFF)
+  endif()
+endforeach()
+if(_vsim_have_static)
+  target_link_libraries(vsim_sundials INTERFACE ${_vsim_sundials_static})
+else()
+  target_link_libraries(vsim_sundials INTERFACE SUNDIALS::ida SUNDIALS::nvecserial
+                        SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+endif()
+add_library(vsim_yaml INTERFACE)
+find_library(VSIM_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a)
+# Debian's libyaml-cpp.a cannot go into a shared object (not built with -fPIC): shared
+# libraries and modules (the render module) take the shared library, executables the archive.
+set(_vsim_in_shared "$<IN_LIST:$<TARGET_PROPERTY:TYPE>,SHARED_LIBRARY;MODULE_LIBRARY>")
+if(VSIM_STATIC_DEPS AND VSIM_YAML_CPP_ARCHIVE)
+  target_link_libraries(vsim_yaml INTERFACE "$<${_vsim_in_shared}:yaml-cpp>"
+                        "$<$<NOT:${_vsim_in_shared}>:${VSIM_YAML_CPP_ARCHIVE}>")
+  target_include_directories(vsim_yaml SYSTEM INTERFACE
+                             $<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>)
+else()
+  target_link_libraries(vsim_yaml INTERFACE yaml-cpp)
+endif()
+message(STATUS "vsim: SUNDIALS static: ${_vsim_have_static}, yaml-cpp: ${VSIM_YAML_CPP_ARCHIVE}")
+
 # Warnings on for our own targets only.
 add_library(vsim_warnings INTERFACE)
 target_compile_options(vsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

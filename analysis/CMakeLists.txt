@@ -16,7 +16,7 @@ target_include_directories(vsim_analysis_linear PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_compile_definitions(vsim_analysis_linear PRIVATE VSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vsim_analysis_linear
   PUBLIC vsim::controllers vsim::vehicles vsim::core vsim::lti
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json vsim_warnings)
+  PRIVATE vsim_yaml nlohmann_json::nlohmann_json vsim_warnings)
 
 add_library(vsim_analysis src/design.cpp src/design_file.cpp src/passivity.cpp src/anti_squat.cpp
                           src/structure_check.cpp)
@@ -24,4 +24,4 @@ add_library(vsim::analysis ALIAS vsim_analysis)
 target_include_directories(vsim_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vsim_analysis
   PUBLIC vsim::analysis_linear vsim::controllers vsim::scenarios vsim::vehicles vsim::core vsim::lti
-  PRIVATE yaml-cpp ${SLICOT_LIBRARY} LAPACK::LAPACK gfortran vsim_warnings)
+  PRIVATE vsim_yaml ${SLICOT_LIBRARY} LAPACK::LAPACK gfortran vsim_warnings)

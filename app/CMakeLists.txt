@@ -16,7 +16,7 @@ add_executable(vsim main.cpp module.cpp run_common.cpp cmd_info.cpp cmd_run.cpp 
                     cmd_controllers.cpp)
 target_compile_definitions(vsim PRIVATE VSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vsim PRIVATE vsim_app_common vsim::plot vsim::tyres vsim::scenarios
-                      vsim::controllers vsim::vehicles vsim::core CLI11::CLI11 yaml-cpp
+                      vsim::controllers vsim::vehicles vsim::core CLI11::CLI11 vsim_yaml
                       nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} vsim_warnings)
 
 add_executable(vsim_analysis_program main.cpp module.cpp cmd_passivity.cpp cmd_design.cpp
@@ -36,7 +36,7 @@ set_target_properties(vsim_render_module PROPERTIES PREFIX "" OUTPUT_NAME vsim-r
 target_compile_definitions(vsim_render_module PRIVATE VSIM_VERSION="${PROJECT_VERSION}")
 target_link_options(vsim_render_module PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
 target_link_libraries(vsim_render_module PRIVATE vsim::render vsim::scenarios vsim::vehicles
-                      vsim::core CLI11::CLI11 yaml-cpp nlohmann_json::nlohmann_json vsim_warnings)
+                      vsim::core CLI11::CLI11 vsim_yaml nlohmann_json::nlohmann_json vsim_warnings)
 
 # `vsim design ...`, `vsim render ...` need the helper and the module: build them with vsim.
 add_dependencies(vsim vsim_analysis_program vsim_render_module)

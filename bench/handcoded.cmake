@@ -2,8 +2,14 @@
 # bench/CMakeLists.txt; needs SUNDIALS (ida nvecserial sunmatrixdense sunlinsoldense) found.
 add_library(vsim_handcoded STATIC ${CMAKE_CURRENT_LIST_DIR}/handcoded_full_car.cpp)
 target_include_directories(vsim_handcoded PUBLIC ${CMAKE_CURRENT_LIST_DIR})
-target_link_libraries(vsim_handcoded PUBLIC SUNDIALS::ida SUNDIALS::nvecserial
-                                            SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+# The same SUNDIALS linkage as vsim (static where available), so that the whole-process
+# comparison of bench_vsim counts the same start-up costs on both sides.
+if(TARGET vsim_sundials)
+  target_link_libraries(vsim_handcoded PUBLIC vsim_sundials)
+else()
+  target_link_libraries(vsim_handcoded PUBLIC SUNDIALS::ida SUNDIALS::nvecserial
+                                              SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+endif()
 target_compile_features(vsim_handcoded PUBLIC cxx_std_20)
 if(TARGET vsim_warnings)
   target_link_libraries(vsim_handcoded PRIVATE vsim_warnings)

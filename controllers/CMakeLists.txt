@@ -7,4 +7,4 @@ add_library(vsim_controllers src/controller.cpp src/blocks.cpp src/controller_fi
 add_library(vsim::controllers ALIAS vsim_controllers)
 target_include_directories(vsim_controllers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vsim_controllers PUBLIC vsim::core vsim::lti vsim::files
-                      PRIVATE yaml-cpp vsim_warnings ${CMAKE_DL_LIBS})
+                      PRIVATE vsim_yaml vsim_warnings ${CMAKE_DL_LIBS})

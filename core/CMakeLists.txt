@@ -16,5 +16,5 @@ add_library(vsim::core ALIAS vsim_core)
 target_include_directories(vsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vsim_core
   PUBLIC Eigen3::Eigen vsim::lti
-  PRIVATE SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+  PRIVATE vsim_sundials
           vsim_warnings)

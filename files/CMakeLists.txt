@@ -5,4 +5,4 @@
 add_library(vsim_files src/expression.cpp src/atomic_file.cpp)
 add_library(vsim::files ALIAS vsim_files)
 target_include_directories(vsim_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vsim_files PUBLIC yaml-cpp PRIVATE vsim_warnings)
+target_link_libraries(vsim_files PUBLIC vsim_yaml PRIVATE vsim_warnings)

@@ -4,4 +4,4 @@ target_include_directories(vsim_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_compile_definitions(vsim_scenarios PRIVATE VSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vsim_scenarios
   PUBLIC vsim::core vsim::files
-  PRIVATE vsim::controllers vsim::vehicles yaml-cpp nlohmann_json::nlohmann_json vsim_warnings)
+  PRIVATE vsim::controllers vsim::vehicles vsim_yaml nlohmann_json::nlohmann_json vsim_warnings)

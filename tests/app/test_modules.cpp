@@ -48,7 +48,8 @@ TEST(Modules, SimulationCommandsLoadNoRendererOrFortran) {
   ASSERT_EQ(o.status, 0);
   for (const char* lib : {"OSMesa", "assimp", "libpng", "LLVM", "slicot", "lapack", "gfortran"})
     EXPECT_EQ(o.out.find(lib), std::string::npos) << lib << " is loaded:\n" << o.out;
-  EXPECT_NE(o.out.find("libsundials_ida"), std::string::npos) << o.out;  // the trace works
+  // The trace works (SUNDIALS and yaml-cpp may be linked statically; urdfdom never is).
+  EXPECT_NE(o.out.find("liburdfdom_model"), std::string::npos) << o.out;
 }
 
 TEST(Modules, MissingRenderModuleIsOneErrorLine) {
