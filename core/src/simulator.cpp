@@ -72,6 +72,10 @@ Simulator::Simulator(const Model& model, InputSchedule inputs, SolverOptions opt
   ida_->yp = N_VNew_Serial(n, ida_->ctx);
   ida_->mem = IDACreate(ida_->ctx);
   if (!ida_->y || !ida_->yp || !ida_->mem) throw Error("IDA: out of memory");
+  // SUNDIALS' fused vector operations (one pass for IDA's multi-vector predictor and updates;
+  // off by default for serial vectors): the same results bit for bit, fewer passes over y.
+  N_VEnableFusedOps_Serial(ida_->y, SUNTRUE);
+  N_VEnableFusedOps_Serial(ida_->yp, SUNTRUE);
   y_ = Eigen::VectorXd::Zero(n);
   yp_ = Eigen::VectorXd::Zero(n);
   rates_ = Eigen::VectorXd::Zero(n);
@@ -372,6 +376,8 @@ void Simulator::setup_minimal() {
   ida_->y = N_VNew_Serial(w.nz, ida_->ctx);
   ida_->yp = N_VNew_Serial(w.nz, ida_->ctx);
   if (!ida_->y || !ida_->yp) throw Error("IDA: out of memory");
+  N_VEnableFusedOps_Serial(ida_->y, SUNTRUE);
+  N_VEnableFusedOps_Serial(ida_->yp, SUNTRUE);
 }
 
 void Simulator::write_minimal_state() {
