@@ -38,9 +38,14 @@ void MultibodyDae::evaluate(const double* y, const Eigen::VectorXd& u) {
 
 void MultibodyDae::kinematics(const double* y) {
   const int nv = model_.nv();
+  // The kinematics depend on (q, v) only: kept while both are bit for bit the same (an output
+  // row after a step, linearisation columns of element states and inputs).
+  if (kin_valid_ && std::equal(y, y + nv, q_.data()) && std::equal(y + nv, y + 2 * nv, v_.data()))
+    return;
   q_ = Eigen::Map<const Eigen::VectorXd>(y, nv);
   v_ = Eigen::Map<const Eigen::VectorXd>(y + nv, nv);
   forward_kinematics(model_, data_, q_, v_);
+  kin_valid_ = true;
 }
 
 void MultibodyDae::forces(const double* y, const Eigen::VectorXd& u) {
@@ -101,9 +106,13 @@ void MultibodyDae::plant_residual_at_kinematics(const double* y, const double* y
 }
 
 void MultibodyDae::evaluate_constraint_terms(bool with_bias) {
+  // g, G, A depend on q; the bias terms Gdot v, Adot v on (q, v) as well.
+  if (same(ct_q_, q_) && (!with_bias || (ct_bias_ && same(ct_v_, v_)))) return;
   update_motion_subspaces(model_, data_);
   evaluate_constraints(model_, data_, ct_, with_bias);
   ct_q_ = q_;
+  ct_v_ = v_;
+  ct_bias_ = with_bias;
 }
 
 void MultibodyDae::plant_jacobian(const double* y, const Eigen::VectorXd& u, double cj,
@@ -131,7 +140,7 @@ void MultibodyDae::plant_jacobian(const double* y, const Eigen::VectorXd& u, dou
   // d(G^T mu)/dq, d(G^T lambda + A^T lambda_A)/dq and d(G v)/dq, d(A v)/dq, which vanish with
   // the multipliers and G v, A v on the solution (the Newton matrix need not be exact).
   const int ng = model_.num_position_constraints(), na = model_.num_speed_constraints();
-  evaluate_constraints(model_, data_, ct_, false);  // motion subspaces are current
+  evaluate_constraint_terms(false);
   const int lo = model_.lambda_offset(), mo = model_.mu_offset(), ao = model_.lambda_a_offset();
   J.block(0, mo, nv, ng) = ct_.G.transpose();
   J.block(nv, lo, nv, ng) = ct_.G.transpose();

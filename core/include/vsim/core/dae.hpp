@@ -179,7 +179,9 @@ class MultibodyDae {
   bool kkt_valid_ = false;
   // The configurations (bit for bit) at which cached q-only quantities hold: the range-space
   // factors of solve_kkt, data_.M, the constraint terms ct_, and the last closed positions.
-  Eigen::VectorXd kkt_q_, m_q_, ct_q_, closed_q_;
+  Eigen::VectorXd kkt_q_, m_q_, ct_q_, ct_v_, closed_q_;
+  bool ct_bias_ = false;    ///< ct_ holds the bias terms of (ct_q_, ct_v_)
+  bool kin_valid_ = false;  ///< data_'s kinematics are those of (q_, v_)
 
   Feedback* fb_ = nullptr;
   int nc_ = 0;
