@@ -152,9 +152,22 @@ Vec6 body_acceleration(const Model& model, const Data& data, const double* qdd, 
 Vec3 body_point_acceleration(const Model& model, const Data& data, const double* qdd, int body,
                              const Vec3& local) {
   if (body < 0) return Vec3::Zero();
+  return body_point_acceleration(data, body_acceleration(model, data, qdd, body), body, local);
+}
+
+void body_accelerations(const Model& model, const Data& data, const double* qdd, int count,
+                        Vec6* a) {
+  for (int i = 0; i < count; ++i) {
+    const Body& b = model.bodies[static_cast<std::size_t>(i)];
+    a[i] = b.parent < 0 ? Vec6::Zero().eval() : data.X_up[i].motion_to_child(a[b.parent]);
+    if (b.dof >= 0) a[i] += motion_subspace(b) * qdd[b.dof] + cross_motion(data.v[i], data.vJ[i]);
+  }
+}
+
+Vec3 body_point_acceleration(const Data& data, const Vec6& a, int body, const Vec3& local) {
+  if (body < 0) return Vec3::Zero();
   // The classical acceleration of a body-fixed point: a_p = a_O + w x v_O + wd x c + w x (w x c)
   // (RBDA 2.11).
-  const Vec6 a = body_acceleration(model, data, qdd, body);
   const Vec3 w = data.v[body].head<3>(), vO = data.v[body].tail<3>();
   const Vec3 wd = a.head<3>(), aO = a.tail<3>();
   const Vec3 acc = aO + w.cross(vO) + wd.cross(local) + w.cross(w.cross(local));

@@ -1,5 +1,7 @@
 #include "vsim/core/outputs.hpp"
 
+#include <algorithm>
+
 #include "vsim/core/algorithms.hpp"
 #include "vsim/core/dae.hpp"
 
@@ -12,19 +14,37 @@ OutputEvaluator::OutputEvaluator(const Model& model, std::vector<int> selection)
       throw Error("output index " + std::to_string(s) + " out of range");
   for (std::size_t p = 0; p < model.points.size(); ++p)
     nominal_points_.push_back(nominal_point_position(model, static_cast<int>(p)));
+  for (int s : selection_) {
+    const Output& o = model.outputs[static_cast<std::size_t>(s)];
+    if (o.kind == OutputKind::PointAcceleration)
+      acceleration_bodies_ =
+          std::max(acceleration_bodies_, model.points[static_cast<std::size_t>(o.index)].body + 1);
+  }
 }
 
 void OutputEvaluator::evaluate(const Data& data, const double* y, const double* yp,
                                double* values) const {
   const int nv = model_.nv();
   const double* qdd = yp + nv;
+  // The bodies' accelerations in one pass when several point accelerations are wanted (on the
+  // stack: evaluate() is const, allocation-free and may run on several threads).
+  constexpr int kStackBodies = 64;
+  Vec6 acc[kStackBodies];
+  const bool one_pass = acceleration_bodies_ > 0 && acceleration_bodies_ <= kStackBodies;
+  if (one_pass) body_accelerations(model_, data, qdd, acceleration_bodies_, acc);
   for (std::size_t k = 0; k < selection_.size(); ++k) {
     const Output& o = model_.outputs[selection_[k]];
     double v = 0.0;
     switch (o.kind) {
-      case OutputKind::JointPosition: v = y[o.index]; break;
-      case OutputKind::JointVelocity: v = y[nv + o.index]; break;
-      case OutputKind::JointAcceleration: v = qdd[o.index]; break;
+      case OutputKind::JointPosition:
+        v = y[o.index];
+        break;
+      case OutputKind::JointVelocity:
+        v = y[nv + o.index];
+        break;
+      case OutputKind::JointAcceleration:
+        v = qdd[o.index];
+        break;
       case OutputKind::JointSum:
         for (int d : o.indices) v += y[d];
         break;
@@ -38,11 +58,17 @@ void OutputEvaluator::evaluate(const Data& data, const double* y, const double* 
       }
       case OutputKind::PointAcceleration: {
         const Point& p = model_.points[o.index];
-        v = o.direction.dot(body_point_acceleration(model_, data, qdd, p.body, p.position));
+        v = o.direction.dot(one_pass && p.body >= 0
+                                ? body_point_acceleration(data, acc[p.body], p.body, p.position)
+                                : body_point_acceleration(model_, data, qdd, p.body, p.position));
         break;
       }
-      case OutputKind::ElementQuantity: v = data.element_values[o.index][o.quantity]; break;
-      case OutputKind::InputValue: v = data.u[o.index]; break;
+      case OutputKind::ElementQuantity:
+        v = data.element_values[o.index][o.quantity];
+        break;
+      case OutputKind::InputValue:
+        v = data.u[o.index];
+        break;
     }
     values[k] = o.gain * v;
   }

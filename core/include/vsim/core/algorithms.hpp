@@ -45,6 +45,12 @@ Vec3 body_point_acceleration(const Model& model, const Data& data, const Eigen::
 /// As above with qdd given as nv contiguous values (no copy; allocation-free).
 Vec3 body_point_acceleration(const Model& model, const Data& data, const double* qdd, int body,
                              const Vec3& local);
+/// The spatial accelerations (body coordinates, no gravity offset) of bodies 0 .. count-1 in one
+/// pass from the root, into a[0 .. count). Needs forward_kinematics().
+void body_accelerations(const Model& model, const Data& data, const double* qdd, int count,
+                        Vec6* a);
+/// body_point_acceleration() with the body's spatial acceleration a_body given.
+Vec3 body_point_acceleration(const Data& data, const Vec6& a_body, int body, const Vec3& local);
 
 /// Kinetic energy 1/2 v^T M v, summed over bodies. Needs forward_kinematics().
 double kinetic_energy(const Model& model, const Data& data);

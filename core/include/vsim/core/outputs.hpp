@@ -35,6 +35,7 @@ class OutputEvaluator {
   const Model& model_;
   std::vector<int> selection_;
   std::vector<Vec3> nominal_points_;
+  int acceleration_bodies_ = 0;  ///< 1 + the largest body index of a selected point acceleration
 };
 
 }  // namespace vsim::core
