@@ -1,6 +1,7 @@
 add_library(vsim_core
   src/algorithms.cpp
   src/constraints.cpp
+  src/contact_law.cpp
   src/dae.cpp
   src/dae_feedback.cpp
   src/eigen_linear_solver.cpp

@@ -1,9 +1,7 @@
 #include "vsim/controllers/controller.hpp"
 
 #include "vsim/controllers/builtin_controllers.hpp"
-
-#include <algorithm>
-#include <cmath>
+#include "vsim/lti/difference.hpp"
 
 namespace vsim::controllers {
 
@@ -18,28 +16,12 @@ void Controller::jacobians(double t, const double* x, const double* y, lti::Stat
     J = *lin;
     return;
   }
-  const int nx = num_states(), ny = num_inputs(), nu = num_outputs();
-  J.A.resize(nx, nx);
-  J.B.resize(nx, ny);
-  J.C.resize(nu, nx);
-  J.D.resize(nu, ny);
-  Eigen::VectorXd xv = Eigen::Map<const Eigen::VectorXd>(x, nx);
-  Eigen::VectorXd yv = Eigen::Map<const Eigen::VectorXd>(y, ny);
-  Eigen::VectorXd fp(nx), fm(nx), gp(nu), gm(nu);
-  auto column = [&](Eigen::VectorXd& z, int j, Eigen::MatrixXd& F, Eigen::MatrixXd& G) {
-    const double z0 = z[j], h = 1e-6 * std::max(1.0, std::fabs(z0));
-    z[j] = z0 + h;
-    derivatives(t, xv.data(), yv.data(), fp.data());
-    outputs(t, xv.data(), yv.data(), gp.data());
-    z[j] = z0 - h;
-    derivatives(t, xv.data(), yv.data(), fm.data());
-    outputs(t, xv.data(), yv.data(), gm.data());
-    z[j] = z0;
-    F.col(j) = (fp - fm) / (2 * h);
-    G.col(j) = (gp - gm) / (2 * h);
-  };
-  for (int j = 0; j < nx; ++j) column(xv, j, J.A, J.C);
-  for (int j = 0; j < ny; ++j) column(yv, j, J.B, J.D);
+  lti::difference_jacobians(
+      [&](const double* xs, const double* ys, double* xdot, double* u) {
+        derivatives(t, xs, ys, xdot);
+        outputs(t, xs, ys, u);
+      },
+      num_states(), num_inputs(), num_outputs(), x, y, J.A, J.B, J.C, J.D);
 }
 
 void Controller::initial_states(double, const double*, double* x0) const {

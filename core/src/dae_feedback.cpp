@@ -8,33 +8,18 @@
 
 #include "vsim/core/dae.hpp"
 #include "vsim/core/outputs.hpp"
+#include "vsim/lti/difference.hpp"
 
 namespace vsim::core {
 
 void Feedback::jacobians(double t, const double* x, const double* m, Eigen::MatrixXd& A,
                          Eigen::MatrixXd& B, Eigen::MatrixXd& C, Eigen::MatrixXd& D) const {
-  const int nx = num_states(), nm = static_cast<int>(measured_outputs().size()),
-            nu = static_cast<int>(commanded_inputs().size());
-  A.resize(nx, nx);
-  B.resize(nx, nm);
-  C.resize(nu, nx);
-  D.resize(nu, nm);
-  Eigen::VectorXd xv = Eigen::Map<const Eigen::VectorXd>(x, nx);
-  Eigen::VectorXd mv = Eigen::Map<const Eigen::VectorXd>(m, nm);
-  Eigen::VectorXd fp(nx), fm(nx), gp(nu), gm(nu);
-  auto column = [&](Eigen::VectorXd& z, int j, Eigen::MatrixXd& F, Eigen::MatrixXd& G) {
-    const double h = 1e-6 * std::max(1.0, std::fabs(z[j]));
-    const double z0 = z[j];
-    z[j] = z0 + h;
-    evaluate(t, xv.data(), mv.data(), fp.data(), gp.data());
-    z[j] = z0 - h;
-    evaluate(t, xv.data(), mv.data(), fm.data(), gm.data());
-    z[j] = z0;
-    F.col(j) = (fp - fm) / (2 * h);
-    G.col(j) = (gp - gm) / (2 * h);
-  };
-  for (int j = 0; j < nx; ++j) column(xv, j, A, C);
-  for (int j = 0; j < nm; ++j) column(mv, j, B, D);
+  lti::difference_jacobians(
+      [&](const double* xs, const double* ms, double* xdot, double* u) {
+        evaluate(t, xs, ms, xdot, u);
+      },
+      num_states(), static_cast<int>(measured_outputs().size()),
+      static_cast<int>(commanded_inputs().size()), x, m, A, B, C, D);
 }
 
 void Feedback::initial_states(double, const double*, double* x0) const {

@@ -173,7 +173,7 @@ std::vector<std::string> PointSpring::quantity_names() const {
 void PointSpring::finalize(const Model& model) {
   check_point(model, p_.point, name());
   check_input(model, p_.road_input, name());
-  if (p_.stiffness < 0 || p_.damping < 0)
+  if (!(p_.law.stiffness >= 0) || !(p_.law.damping >= 0))
     throw Error("spring '" + name() + "' has negative stiffness or damping");
   nominal_ = nominal_point_position(model, p_.point);
 }
@@ -185,8 +185,7 @@ void PointSpring::evaluate(const Model& model, Data& data, const double*, const 
   const double s = p_.direction.dot(r - nominal_);
   const double sd = p_.direction.dot(body_point_velocity(data, P.body, P.position));
   const double road = p_.road_input >= 0 ? u[p_.road_input] : 0.0;
-  double F = p_.preload + p_.stiffness * (road - s) - p_.damping * sd;
-  if (p_.lift_off && F < 0.0) F = 0.0;
+  const double F = p_.law.force(road - s, -sd);
   add_to_body(data, P.body, point_force(r, F * p_.direction));
   values[0] = F;
   values[1] = road - s;
@@ -198,28 +197,26 @@ void PointSpring::add_jacobian(const Model& model, const Data& data, const doubl
   const int nv = jac.nv;
   const Point& P = model.points[p_.point];
   const Vec3 r = body_point_position(data, P.body, P.position);
-  if (p_.lift_off) {
-    const double road = p_.road_input >= 0 ? u[p_.road_input] : 0.0;
-    if (p_.preload + p_.stiffness * (road - p_.direction.dot(r - nominal_)) <= 0.0) return;
-  }
+  const double road = p_.road_input >= 0 ? u[p_.road_input] : 0.0;
+  // The rate matters only where lift-off can clamp the force.
+  const double sd =
+      p_.law.lift_off ? p_.direction.dot(body_point_velocity(data, P.body, P.position)) : 0.0;
+  const auto [k, c] = p_.law.slopes(road - p_.direction.dot(r - nominal_), -sd);
+  if (k == 0.0 && c == 0.0) return;
   auto& Jp = jac.scratch.J1;
   auto& g = jac.scratch.r1;
   point_jacobian(model, data, P.body, r, Jp);
   g.noalias() = p_.direction.transpose() * Jp;
-  jac.J.block(nv, 0, nv, nv).noalias() += p_.stiffness * g.transpose() * g;
-  jac.J.block(nv, nv, nv, nv).noalias() += p_.damping * g.transpose() * g;
+  jac.J.block(nv, 0, nv, nv).noalias() += k * g.transpose() * g;
+  jac.J.block(nv, nv, nv, nv).noalias() += c * g.transpose() * g;
 }
 
 double PointSpring::potential_energy(const Model& model, const Data& data, const double*) const {
-  // U with F = -dU/ds: 1/2 k (c + preload/k)^2 for compression c = road - s, and with lift-off
-  // only while the force is positive. Defined up to a constant; the road counts as frozen.
+  // The law's energy of the deflection road - s (the road counts as frozen).
   const double s = p_.direction.dot(point_position(model, data, p_.point) - nominal_);
   const double road =
       p_.road_input >= 0 && p_.road_input < data.u.size() ? data.u[p_.road_input] : 0.0;
-  const double F = p_.preload + p_.stiffness * (road - s);
-  if (p_.stiffness <= 0) return -p_.preload * s;
-  if (p_.lift_off && F < 0) return 0.0;
-  return 0.5 * F * F / p_.stiffness;
+  return p_.law.potential_energy(road - s);
 }
 
 // ---------------------------------------------------------------------------------------------

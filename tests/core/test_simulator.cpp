@@ -29,8 +29,8 @@ void slider(Model& m, double mass, double k, double c) {
   if (k > 0 || c > 0) {
     PointSpring::Params ps;
     ps.point = 0;
-    ps.stiffness = k;
-    ps.damping = c;
+    ps.law.stiffness = k;
+    ps.law.damping = c;
     m.elements.push_back(std::make_unique<PointSpring>("spring", ps));
   }
   m.finalize();
@@ -164,8 +164,8 @@ void spring_pendulum(Model& m, double damping) {
   PointSpring::Params ps;
   ps.point = 2;
   ps.direction = Vec3(1, 0, 0);
-  ps.stiffness = 80.0;
-  ps.damping = damping;
+  ps.law.stiffness = 80.0;
+  ps.law.damping = damping;
   m.elements.push_back(std::make_unique<PointSpring>("spring", ps));
   m.finalize();
 }
@@ -246,8 +246,8 @@ TEST(Dae, AnalyticJacobianMatchesDifferencesForTranslationalModel) {
   m.elements.push_back(std::make_unique<Strut>("strut", sp));
   PointSpring::Params ps;
   ps.point = 2;
-  ps.stiffness = 1e4;
-  ps.damping = 10;
+  ps.law.stiffness = 1e4;
+  ps.law.damping = 10;
   ps.road_input = 1;
   m.elements.push_back(std::make_unique<PointSpring>("tyre", ps));
   m.finalize();

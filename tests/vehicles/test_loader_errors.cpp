@@ -669,11 +669,11 @@ TEST(LoaderErrors, ParameterNamedLikeAConstantIsNotSilentlyShadowed) {
     const auto* s = dynamic_cast<const vsim::core::PointSpring*>(
         v.model->elements.at(v.model->find_element("s")).get());
     ASSERT_NE(s, nullptr);
-    if (s->params().stiffness != 3.0)
+    if (s->params().law.stiffness != 3.0)
       GTEST_SKIP() << "library bug: parameter 'pi' (= 3) is shadowed by the constant pi in "
                       "expressions (vehicles/src/expression.cpp, Parser::primary): stiffness = "
-                   << s->params().stiffness;
-    EXPECT_EQ(s->params().stiffness, 3.0);
+                   << s->params().law.stiffness;
+    EXPECT_EQ(s->params().law.stiffness, 3.0);
   } catch (const LoadError& e) {
     EXPECT_THAT(e.what(), StartsWith(at(xml, "<vsim:parameter name=\"pi\"")));
     EXPECT_THAT(e.what(), HasSubstr("pi"));
@@ -942,8 +942,8 @@ TEST(LoaderParameters, ExpressionsUseEarlierParametersAndReachElements) {
   ASSERT_GE(e, 0);
   const auto* s = dynamic_cast<const vsim::core::PointSpring*>(v.model->elements[e].get());
   ASSERT_NE(s, nullptr);
-  EXPECT_EQ(s->params().stiffness, 5000.0);
-  EXPECT_EQ(s->params().damping, 2.0);
+  EXPECT_EQ(s->params().law.stiffness, 5000.0);
+  EXPECT_EQ(s->params().law.damping, 2.0);
 }
 
 TEST(LoaderParameters, ParameterMetadataIsKept) {

@@ -31,9 +31,19 @@ void check_contact(const Model& m, const ContactGeometry& c, const std::string& 
     throw Error("tyre '" + elem + "': up must be a unit vector");
 }
 
-void check_law(const VerticalLaw& l, const std::string& elem) {
+void check_law(const ContactLaw& l, const std::string& elem) {
   if (!(l.stiffness >= 0) || !(l.damping >= 0))
     throw Error("tyre '" + elem + "' has negative vertical stiffness or damping");
+}
+
+// The deflection road - s of the contact at the current configuration, the road frozen at the
+// inputs the data holds (for the potential energy).
+double static_deflection(const Model& model, const Data& data, const ContactGeometry& c,
+                         const Vec3& nominal) {
+  const double s = c.up.dot(core::point_position(model, data, c.centre_point) - nominal);
+  const double road =
+      c.road_input >= 0 && c.road_input < data.u.size() ? data.u[c.road_input] : 0.0;
+  return road - s;
 }
 
 Vec3 body_angular_velocity(const Data& data, int body) {
@@ -49,21 +59,6 @@ void add_angular_row(const Model& model, const Data& data, int body, const Vec3&
 }
 
 }  // namespace
-
-// ---------------------------------------------------------------------------------------------
-double VerticalLaw::force(double d, double d_rate) const {
-  const double spring = preload + stiffness * d;
-  if (!lift_off) return spring + damping * d_rate;
-  if (spring <= 0.0) return 0.0;  // the tyre is off the road: no force, also not from the damper
-  return std::max(0.0, spring + damping * d_rate);
-}
-
-std::pair<double, double> VerticalLaw::slopes(double d, double d_rate) const {
-  const double spring = preload + stiffness * d;
-  if (!lift_off) return {stiffness, damping};
-  if (spring <= 0.0 || spring + damping * d_rate <= 0.0) return {0.0, 0.0};
-  return {stiffness, damping};
-}
 
 // ---------------------------------------------------------------------------------------------
 VerticalContact::VerticalContact(std::string name, Params p)
@@ -117,13 +112,7 @@ void VerticalContact::add_jacobian(const Model& model, const Data& data, const d
 
 double VerticalContact::potential_energy(const Model& model, const Data& data,
                                          const double*) const {
-  const auto& c = p_.contact;
-  const double s = c.up.dot(core::point_position(model, data, c.centre_point) - nominal_);
-  const double road =
-      c.road_input >= 0 && c.road_input < data.u.size() ? data.u[c.road_input] : 0.0;
-  const double spring = p_.law.preload + p_.law.stiffness * (road - s);
-  if (p_.law.stiffness <= 0) return -p_.law.preload * s;
-  return spring > 0 ? 0.5 * spring * spring / p_.law.stiffness : 0.0;
+  return p_.law.potential_energy(static_deflection(model, data, p_.contact, nominal_));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -306,13 +295,7 @@ void SlipRelaxationTyre::add_jacobian(const Model& model, const Data& data, cons
 
 double SlipRelaxationTyre::potential_energy(const Model& model, const Data& data,
                                             const double*) const {
-  const auto& c = p_.contact;
-  const double s = c.up.dot(core::point_position(model, data, c.centre_point) - nominal_);
-  const double road =
-      c.road_input >= 0 && c.road_input < data.u.size() ? data.u[c.road_input] : 0.0;
-  const double spring = p_.law.preload + p_.law.stiffness * (road - s);
-  if (p_.law.stiffness <= 0) return -p_.law.preload * s;
-  return spring > 0 ? 0.5 * spring * spring / p_.law.stiffness : 0.0;
+  return p_.law.potential_energy(static_deflection(model, data, p_.contact, nominal_));
 }
 
 // ---------------------------------------------------------------------------------------------

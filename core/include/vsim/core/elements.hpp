@@ -3,6 +3,7 @@
 
 #include <limits>
 
+#include "vsim/core/contact_law.hpp"
 #include "vsim/core/element.hpp"
 
 namespace vsim::core {
@@ -50,7 +51,7 @@ class Strut final : public ForceElement {
   const Params& params() const { return p_; }
   double nominal_length() const { return nominal_length_; }
   /// Changes the preload (used by preload_to_nominal before a model is used).
-  void set_preload(double f) { p_.preload = f; }
+  void set_preload(double f) { p_.law.preload = f; }
   bool set_static_preload(double f) override {
     set_preload(f);
     return true;
@@ -74,18 +75,18 @@ class Strut final : public ForceElement {
 };
 
 /// Linear spring-damper between a body point and a ground point that moves along a world
-/// direction d (a road or a base input): with s = d.(p - p_nominal) and road input r,
-///   F = preload + k (r - s) - c ds/dt, applied at the point along d.
-/// The linear thesis tyres are this element (they can pull); with lift_off the force is
-/// clamped at zero instead.
+/// direction d (a road or a base input): with s = d.(p - p_nominal), road input r and the
+/// deflection r - s, the force along d at the point is the ContactLaw's (contact_law.hpp):
+///   F = preload + k (r - s) - c ds/dt,
+/// and with lift_off no force at all while preload + k (r - s) <= 0 (the tyres' law). The
+/// linear thesis tyres are this element without lift-off (they can pull).
 class PointSpring final : public ForceElement {
  public:
   struct Params {
     int point = -1;
     Vec3 direction = Vec3::UnitZ();
-    double stiffness = 0.0, damping = 0.0, preload = 0.0;
+    ContactLaw law;  ///< stiffness, damping, preload, lift_off (default: no lift-off)
     int road_input = -1;
-    bool lift_off = false;
   };
   PointSpring(std::string name, Params p);
   std::string_view type() const override { return "point_spring"; }
@@ -97,7 +98,7 @@ class PointSpring final : public ForceElement {
                     const Eigen::VectorXd& u, JacobianView& jac) const override;
   double potential_energy(const Model& model, const Data& data, const double* x) const override;
   const Params& params() const { return p_; }
-  void set_preload(double f) { p_.preload = f; }
+  void set_preload(double f) { p_.law.preload = f; }
   bool set_static_preload(double f) override {
     set_preload(f);
     return true;

@@ -1,5 +1,5 @@
 // Tyre and wheel force elements that plug into core (docs/tyres.md, "Tyre elements"):
-//   VerticalContact   - wheel radius, road height, linear (damped) vertical stiffness, lift-off;
+//   VerticalContact   - wheel radius, road height, and core's ContactLaw (linear, damped, lift-off);
 //   SlipRelaxationTyre - VerticalContact plus the longitudinal force of a TyreModel at the
 //                       contact patch, with first-order slip relaxation (one state);
 //   WheelTorque       - drive and brake torque between a wheel and a reaction body, gated by
@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "vsim/core/contact_law.hpp"
 #include "vsim/core/element.hpp"
 #include "vsim/core/signal.hpp"
 #include "vsim/tyres/tyre.hpp"
@@ -31,30 +32,18 @@ struct ContactGeometry {
   int road_input = -1;      ///< input index of the road height (m, along up), -1: flat
 };
 
-/// Linear vertical tyre spring with lift-off (tyres.md T1/T3/T5 with lift-off added). With
-/// centre displacement s = up.(p - p_nominal), road height r and deflection d = r - s,
-///   Fz = max(0, preload + kt d - ct ds/dt)  while preload + kt d > 0,   Fz = 0 otherwise,
+/// The vertical law of every compliant tyre is core's one contact law (core/contact_law.hpp),
 /// applied along up at the contact point (equivalently at the centre: the lever arm is along
-/// up). Never a pull, also not through the damper. The preload is the load at the nominal
-/// configuration (preload="auto" chooses it for static equilibrium).
-struct VerticalLaw {
-  double stiffness = 0.0;  ///< kt (N/m), >= 0
-  double damping = 0.0;    ///< ct (N s/m), >= 0
-  double preload = 0.0;    ///< Fz at zero deflection (N), >= 0 for a physical tyre
-  /// false: the linear spring of the thesis's gravity-free models (T1, T3), which may pull.
-  bool lift_off = true;
-
-  /// Fz for deflection d and its rate (both along up).
-  double force(double d, double d_rate) const;
-  /// dFz/dd and dFz/d(d_rate) at (d, d_rate) (zero when lifted off).
-  std::pair<double, double> slopes(double d, double d_rate) const;
-};
+/// up) with the deflection d = r - s of the centre displacement s = up.(p - p_nominal) below
+/// the road height r. Tyres lift off by default (lift_off="true"); never a pull, also not
+/// through the damper.
+using core::ContactLaw;
 
 class VerticalContact final : public core::ForceElement {
  public:
   struct Params {
     ContactGeometry contact;
-    VerticalLaw law;
+    ContactLaw law{0.0, 0.0, 0.0, true};
   };
   VerticalContact(std::string name, Params p);
   std::string_view type() const override { return "vertical_contact"; }
@@ -97,7 +86,7 @@ class SlipRelaxationTyre final : public core::ForceElement {
  public:
   struct Params {
     ContactGeometry contact;
-    VerticalLaw law;
+    ContactLaw law{0.0, 0.0, 0.0, true};
     std::shared_ptr<const TyreModel> model;
     Vec3 axis = Vec3::UnitY();  ///< rolling axis in the wheel body's frame, unit
     /// World forward direction at the nominal configuration: finalize() flips `axis` so that

@@ -14,6 +14,10 @@
 #include "vsim/core/model.hpp"
 #include "vsim/files/error.hpp"
 
+namespace tinyxml2 {
+class XMLElement;
+}
+
 namespace vsim::vehicles {
 
 /// A user-facing model-file error; what() names the file, line, element and what was expected.
@@ -40,11 +44,33 @@ struct Override {
   std::string origin{};
 };
 
+class BuildContext;  // vsim/vehicles/build_context.hpp
+
+/// Reads one vsim element of a model file into the model being built.
+using ElementReader = void (*)(BuildContext&, const tinyxml2::XMLElement*);
+
+/// A row of the element table: a vsim element (tag without the "vsim:" prefix), the pass that
+/// reads it and its reader. The table also writes the "unknown vsim element; expected one of"
+/// message (vehicles/src/element_table.cpp).
+struct ElementKind {
+  enum class Pass {
+    Parameters,    ///< read as a whole by the loader before anything else (no reader)
+    Declarations,  ///< points, inputs: before the elements that use them
+    Elements,      ///< force elements, constraints, gravity: in file order
+    Outputs,       ///< after Model::finalize (outputs name coordinates and quantities)
+  };
+  std::string tag;
+  ElementReader read = nullptr;
+  Pass pass = Pass::Elements;
+};
+
 struct LoadOptions {
   std::string parameter_set;  ///< empty: defaults only
   /// name=value overrides applied after the parameter set, in order (a later one wins);
   /// values may be expressions of parameters declared before the one they set.
   std::vector<Override> overrides;
+  /// A program's own elements, after the built-in ones (docs/extending.md); a tag must be new.
+  std::vector<ElementKind> elements{};
 };
 
 /// A URDF <visual> of a link: what the renderer draws for it (not used by the dynamics).
