@@ -1,8 +1,6 @@
 // vsim design structure | loopshape | compose: the thesis's controller design chain
 // (Ch. 4, 8.1, 11): U2 from the linearised model, H-infinity loop shaping of W1 U2 P22, and
 // K = K1 U2 checked against the linearised plant (positive feedback, u = K y).
-#include <Eigen/Eigenvalues>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +13,7 @@
 #include "vsim/analysis/design.hpp"
 #include "vsim/analysis/design_file.hpp"
 #include "vsim/analysis/structure_check.hpp"
+#include "vsim/files/list.hpp"
 #include "vsim/lti/algebra.hpp"
 #include "vsim/lti/polynomial.hpp"
 #include "vsim/lti/response.hpp"
@@ -23,7 +22,7 @@ namespace vsim::app {
 namespace {
 
 namespace fs = std::filesystem;
-using analysis::split_list;
+using files::split_list;
 
 std::string join(const std::vector<std::string>& v) {
   std::string s;
@@ -82,15 +81,8 @@ std::string poly_text(const std::vector<double>& p) {
 }
 
 std::string roots_text(const std::vector<double>& p) {
-  // Roots by the companion matrix (leading zeros dropped).
-  std::size_t k = 0;
-  while (k < p.size() && std::abs(p[k]) < 1e-300) ++k;
-  const int n = static_cast<int>(p.size() - k) - 1;
-  if (n <= 0) return "none";
-  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(n, n);
-  for (int j = 0; j < n; ++j) C(0, j) = -p[k + 1 + static_cast<std::size_t>(j)] / p[k];
-  for (int i = 1; i < n; ++i) C(i, i - 1) = 1;
-  const Eigen::VectorXcd r = Eigen::EigenSolver<Eigen::MatrixXd>(C, false).eigenvalues();
+  const Eigen::VectorXcd r = lti::poly_roots(p);
+  if (r.size() == 0) return "none";
   std::string s;
   for (auto z : r) {
     if (z.imag() < -1e-12 * std::abs(z)) continue;
@@ -171,25 +163,8 @@ void add_structure(CLI::App* design) {
                ctrl = split_list(o->control);
     std::string point;
     const lti::StateSpace L = linear_model(*o, {road, ctrl}, {meas}, &point);
-    std::vector<int> pivot;
-    if (o->pivot.empty()) {
-      for (std::size_t i = 0; i < meas.size() && pivot.size() < road.size(); ++i)
-        if (meas[i].size() > 5 && meas[i].compare(meas[i].size() - 5, 5, "_ddot") == 0)
-          pivot.push_back(static_cast<int>(i));
-      if (pivot.size() != road.size())
-        throw std::runtime_error(
-            "--pivot: " + std::to_string(road.size()) +
-            " road inputs need as many acceleration measurements (*_ddot) for M; found " +
-            std::to_string(pivot.size()) + " in --measure " + o->measure +
-            "; name them with --pivot");
-    } else {
-      for (const auto& n : split_list(o->pivot)) {
-        const auto it = std::find(meas.begin(), meas.end(), n);
-        if (it == meas.end())
-          throw std::runtime_error("--pivot " + n + ": not one of the measurements " + join(meas));
-        pivot.push_back(static_cast<int>(it - meas.begin()));
-      }
-    }
+    const std::vector<int> pivot =
+        analysis::structure_pivot(meas, road.size(), split_list(o->pivot));
     const lti::StateSpace T31 = lti::channels(L, meas, road),
                     P22 = lti::channels(L, meas, ctrl);
     const analysis::Structure s = analysis::controller_structure(T31, pivot, o->order);
@@ -369,56 +344,32 @@ void add_compose(CLI::App* design) {
       for (const auto& out : v.model->outputs) resp.push_back(out.name);
     }
     const lti::StateSpace L = linear_model(*o, {road, loads, K1.outputs}, {resp, U.inputs});
-    const lti::StateSpace& P = L;
     const int ny = static_cast<int>(U.inputs.size()), nu = static_cast<int>(K1.outputs.size());
-    const lti::StateSpace cl = lti::lower_lft(P, K, ny, nu);
-    const Eigen::VectorXcd ev = lti::poles(cl);
-    double maxre = -1e300;
-    for (auto z : ev) maxre = std::max(maxre, z.real());
-    const int nr = static_cast<int>(road.size()), nl = static_cast<int>(loads.size()),
-              nz = static_cast<int>(resp.size());
-    std::vector<int> zrows, rcols, lcols;
-    for (int i = 0; i < nz; ++i) zrows.push_back(i);
-    for (int j = 0; j < nr; ++j) rcols.push_back(j);
-    for (int j = 0; j < nl; ++j) lcols.push_back(nr + j);
-    const lti::StateSpace open_road = lti::subsystem(P, zrows, rcols),
-                    closed_road = lti::subsystem(cl, zrows, rcols);
-    double worst = 0, at = 0;
-    for (double w : design_grid()) {
-      const Eigen::MatrixXcd a = lti::frequency_response(open_road, w),
-                             b = lti::frequency_response(closed_road, w);
-      const double r = (b - a).norm() / std::max(a.norm(), 1e-300);
-      if (r > worst) worst = r, at = w;
-    }
+    const int nl = static_cast<int>(loads.size()), nz = static_cast<int>(resp.size());
+    const analysis::CompositionCheck c =
+        analysis::check_composition(L, K, static_cast<int>(road.size()), nl, nz, design_grid());
+    const double maxre = c.max_real_part, worst = c.invariance, at = c.invariance_at;
     std::printf("K = K1 U2 for %s: %d states, %d measurements -> %d actuators\n",
                 model_name(o->model).c_str(), K.num_states(), ny, nu);
     std::printf(
         "  closed loop (positive feedback u = K y): %d eigenvalues, largest real part %.6g -> %s\n",
-        static_cast<int>(ev.size()), maxre, maxre < 0 ? "stable" : "UNSTABLE");
+        static_cast<int>(c.poles.size()), maxre, maxre < 0 ? "stable" : "UNSTABLE");
     std::printf(
         "  road-response invariance (%s -> %s): max relative difference %.3g at %.4g rad/s "
         "(1e-2..1e4 rad/s)\n",
         join(road).c_str(), join(resp).c_str(), worst, at);
     if (nl > 0) {
       std::printf("  d.c. gains of the load paths (passive -> active):\n");
-      auto dc = [](const lti::StateSpace& g) -> Eigen::MatrixXd {
-        try {
-          return lti::dc_gain(g);
-        } catch (const lti::Error&) {
-          return Eigen::MatrixXd();  // a free integrator
-        }
-      };
-      const Eigen::MatrixXd a = dc(lti::subsystem(P, zrows, lcols)),
-                            b = dc(lti::subsystem(cl, zrows, lcols));
       for (int i = 0; i < nz; ++i)
         for (int j = 0; j < nl; ++j) {
-          if (a.size() == 0 || b.size() == 0) {
+          if (!c.passive_dc || !c.active_dc) {
             std::printf("    %s <- %s: n/a (free integrator)\n",
                         resp[static_cast<std::size_t>(i)].c_str(),
                         loads[static_cast<std::size_t>(j)].c_str());
             continue;
           }
-          const double pa = a(i, j), pb = b(i, j);
+          const Eigen::MatrixXd& a = *c.passive_dc;
+          const double pa = a(i, j), pb = (*c.active_dc)(i, j);
           std::printf("    %-12s <- %-8s %12.5g -> %12.5g",
                       resp[static_cast<std::size_t>(i)].c_str(),
                       loads[static_cast<std::size_t>(j)].c_str(), pa, pb);

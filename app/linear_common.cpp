@@ -4,9 +4,10 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "vsim/files/atomic_file.hpp"
 #include "vsim/analysis/linear_export.hpp"
 #include "vsim/analysis/linear_problem.hpp"
+#include "vsim/files/atomic_file.hpp"
+#include "vsim/files/list.hpp"
 
 namespace vsim::app {
 
@@ -52,8 +53,8 @@ analysis::LinearProblemSpec linear_spec(const LinearOptions& o) {
   s.sets = parse_sets(o.sets);
   s.at = o.at;
   s.operating_inputs = o.operating_inputs;
-  s.inputs = analysis::split_list(o.inputs);
-  s.outputs = analysis::split_list(o.outputs);
+  s.inputs = files::split_list(o.inputs);
+  s.outputs = files::split_list(o.outputs);
   s.controller = o.controller;
   return s;
 }

@@ -89,19 +89,6 @@ LoadedRun load_run(const fs::path& dir) {
   return run;
 }
 
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::size_t a = 0;
-  while (a <= s.size()) {
-    const auto b = s.find(',', a);
-    const std::string item = s.substr(a, b == std::string::npos ? std::string::npos : b - a);
-    if (!item.empty()) out.push_back(item);
-    if (b == std::string::npos) break;
-    a = b + 1;
-  }
-  return out;
-}
-
 void parse_size(const std::string& s, const std::string& what, int& width, int& height) {
   int w = 0, h = 0;
   char x = 0, extra = 0;

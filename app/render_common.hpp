@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "run_common.hpp"
+#include "vsim/files/list.hpp"
 #include "vsim/render/movie.hpp"
 #include "vsim/render/plot.hpp"
 #include "vsim/scenarios/scenario.hpp"
@@ -34,8 +35,7 @@ LoadedRun load_run(const std::filesystem::path& dir);
 /// Only summary.json's units and label and the timeseries.csv path (for plots).
 render::PlotRun plot_run(const std::filesystem::path& dir, std::map<std::string, std::string>* units);
 
-/// "a,b,c" -> {a, b, c} (empty items dropped).
-std::vector<std::string> split_list(const std::string& s);
+using files::split_list;  // "a,b,c" -> {a, b, c}
 /// "WxH" with even numbers from 16 to 8192; `what` names the option in the error.
 void parse_size(const std::string& s, const std::string& what, int& width, int& height);
 

@@ -13,3 +13,11 @@ endfunction()
 
 vsim_example_plugin(skyhook plugins/skyhook/skyhook.c)
 vsim_example_plugin(sampled_pi plugins/sampled_pi/sampled_pi.c)
+
+# The worked example of docs/extending.md: a force element of one's own (a bump stop), its
+# reader registered through LoadOptions::elements, and a program that drops a puck onto it.
+# tests/examples runs it and keeps the doc's quotes equal to these files.
+add_executable(extending_drop extending/drop.cpp)
+target_link_libraries(extending_drop PRIVATE vsim::vehicles vsim::core vsim_warnings)
+target_compile_definitions(extending_drop PRIVATE
+  VSIM_EXTENDING_DIR="${CMAKE_CURRENT_SOURCE_DIR}/extending")

@@ -2,13 +2,16 @@ include(GoogleTest)
 
 add_subdirectory(reference)
 
-# One executable per library folder; every .cpp in the folder is part of it.
+# The tests mirror the source tree: tests/<folder>/ tests <folder>/ (tests/controllers/plugins/
+# the plug-in loader, controllers/src/plugin.cpp, with its own fixtures; tests/examples/ the
+# examples), one file test_<what>.cpp per source file or feature. One executable per folder,
+# test_<folder> ('/' as '_'); every .cpp in the folder is part of it.
 function(vsim_test_folder folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(NOT sources)
     return()
   endif()
-  set(target test_${folder})
+  string(REPLACE "/" "_" target "test_${folder}")
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE GTest::gtest_main GTest::gmock ${ARGN} vsim_warnings)
   target_compile_definitions(${target} PRIVATE
@@ -39,21 +42,31 @@ if(TARGET test_analysis)
   add_dependencies(test_analysis vsim skyhook)  # skyhook.so: a block without a linear model
 endif()
 
+# The worked example of docs/extending.md (examples/extending/): its element, its reader and
+# its program.
+vsim_test_folder(examples vsim::vehicles vsim::core)
+if(TARGET test_examples)
+  target_include_directories(test_examples PRIVATE ${PROJECT_SOURCE_DIR}/examples/extending)
+  target_compile_definitions(test_examples PRIVATE
+    VSIM_EXTENDING_BINARY="$<TARGET_FILE:extending_drop>")
+  add_dependencies(test_examples extending_drop)
+endif()
+
 # Controller plug-ins: the loader against the example plug-ins and small broken ones.
-vsim_test_folder(plugins vsim::controllers vsim::scenarios vsim::vehicles vsim::core
+vsim_test_folder(controllers/plugins vsim::controllers vsim::scenarios vsim::vehicles vsim::core
                  vsim_reference nlohmann_json::nlohmann_json)
-if(TARGET test_plugins)
-  set(broken_dir ${CMAKE_CURRENT_BINARY_DIR}/plugins/lib)
+if(TARGET test_controllers_plugins)
+  set(broken_dir ${CMAKE_CURRENT_BINARY_DIR}/controllers/plugins/lib)
   foreach(name no_create wrong_abi nan_output failing_step)
-    add_library(test_plugin_${name} MODULE plugins/broken/${name}.c)
+    add_library(test_plugin_${name} MODULE controllers/plugins/broken/${name}.c)
     target_include_directories(test_plugin_${name} PRIVATE ${PROJECT_SOURCE_DIR}/controllers/include)
     set_target_properties(test_plugin_${name} PROPERTIES PREFIX "" OUTPUT_NAME ${name}
                           C_STANDARD 99 LIBRARY_OUTPUT_DIRECTORY ${broken_dir})
     target_link_libraries(test_plugin_${name} PRIVATE m)
-    add_dependencies(test_plugins test_plugin_${name})
+    add_dependencies(test_controllers_plugins test_plugin_${name})
   endforeach()
-  add_dependencies(test_plugins vsim skyhook sampled_pi)
-  target_compile_definitions(test_plugins PRIVATE
+  add_dependencies(test_controllers_plugins vsim skyhook sampled_pi)
+  target_compile_definitions(test_controllers_plugins PRIVATE
     VSIM_TEST_PLUGIN_DIR="${broken_dir}"
     VSIM_EXAMPLE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/lib/vsim/plugins")
 endif()

@@ -25,15 +25,6 @@ std::string names(const Seq& seq) {
 
 }  // namespace
 
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 void read_operating_point(const std::string& file, const core::Model& m, core::OperatingPoint& op) {
   const files::YamlReader<> r(file);
   const YAML::Node root = r.load_file(file, "operating-point file");

@@ -378,13 +378,7 @@ ControllerSpec load_controller_from_string(const std::string& text, const std::s
                                            const std::filesystem::path& base_dir,
                                            const ParameterLookup& model_parameters,
                                            const PlantLinearisation& plant) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ControllerError(display_name + ":" + std::to_string(e.mark.line + 1) +
-                          ": malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = files::YamlReader<ControllerError>::load_text(text, display_name);
   Reader r(display_name, base_dir, model_parameters, plant);
   if (!root.IsMap())
     throw ControllerError(display_name + ":1: expected a mapping of controller keys");
@@ -428,13 +422,7 @@ std::shared_ptr<Controller> load_block_from_string(const std::string& text,
                                                    const std::string& display_name,
                                                    const std::filesystem::path& base_dir,
                                                    const ParameterLookup& model_parameters) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ControllerError(display_name + ":" + std::to_string(e.mark.line + 1) +
-                          ": malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = files::YamlReader<ControllerError>::load_text(text, display_name);
   Reader r(display_name, base_dir, model_parameters, {});
   return r.block(root, "block");
 }

@@ -14,12 +14,10 @@ namespace vsim::core {
 
 void Feedback::jacobians(double t, const double* x, const double* m, Eigen::MatrixXd& A,
                          Eigen::MatrixXd& B, Eigen::MatrixXd& C, Eigen::MatrixXd& D) const {
-  lti::difference_jacobians(
-      [&](const double* xs, const double* ms, double* xdot, double* u) {
-        evaluate(t, xs, ms, xdot, u);
-      },
-      num_states(), static_cast<int>(measured_outputs().size()),
-      static_cast<int>(commanded_inputs().size()), x, m, A, B, C, D);
+  lti::difference_jacobians([&](const double* xs, const double* ms, double* xdot,
+                                double* u) { evaluate(t, xs, ms, xdot, u); },
+                            num_states(), static_cast<int>(measured_outputs().size()),
+                            static_cast<int>(commanded_inputs().size()), x, m, A, B, C, D);
 }
 
 void Feedback::initial_states(double, const double*, double* x0) const {

@@ -1,5 +1,9 @@
 #include "vsim/lti/polynomial.hpp"
 
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
 #include "vsim/lti/response.hpp"
 
 namespace vsim::lti {
@@ -10,6 +14,17 @@ Polynomial poly_multiply(const Polynomial& a, const Polynomial& b) {
   for (std::size_t i = 0; i < a.size(); ++i)
     for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
   return r;
+}
+
+Eigen::VectorXcd poly_roots(const Polynomial& p) {
+  std::size_t k = 0;
+  while (k < p.size() && std::abs(p[k]) < 1e-300) ++k;
+  const int n = static_cast<int>(p.size() - k) - 1;
+  if (n <= 0) return {};
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(n, n);
+  for (int j = 0; j < n; ++j) C(0, j) = -p[k + 1 + static_cast<std::size_t>(j)] / p[k];
+  for (int i = 1; i < n; ++i) C(i, i - 1) = 1;
+  return Eigen::EigenSolver<Eigen::MatrixXd>(C, false).eigenvalues();
 }
 
 Polynomial poly_from_roots(const std::vector<std::complex<double>>& roots) {

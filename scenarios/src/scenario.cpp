@@ -132,13 +132,7 @@ void read_render(const Reader& r, const YAML::Node& n, RenderSpec& spec) {
 Scenario load_scenario_from_string(const std::string& text, const std::string& display_name,
                                    const std::filesystem::path& base_dir) {
   Reader r(display_name);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError(display_name + ":" + std::to_string(e.mark.line + 1) +
-                        ": malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = files::YamlReader<ScenarioError>::load_text(text, display_name);
   if (!root.IsMap())
     throw ScenarioError(display_name + ":1: expected a mapping of scenario keys");
   r.mapping(root, "",

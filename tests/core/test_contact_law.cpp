@@ -37,7 +37,7 @@ TEST(ContactLaw, SlopesAreTheCentralDifferencesOfTheForce) {
   const double h = 1e-7;
   for (const ContactLaw& law : {kLinear, kLiftOff})
     for (double d : {-0.03, -0.015, -0.005, 0.0, 0.02})
-      for (double rate : {-1.0, 0.0, 0.7}) {
+      for (double rate : {-0.9, 0.0, 0.7}) {  // no kink of the clamp at these (d, rate)
         const auto [k, c] = law.slopes(d, rate);
         const double dk = (law.force(d + h, rate) - law.force(d - h, rate)) / (2 * h);
         const double dc = (law.force(d, rate + h) - law.force(d, rate - h)) / (2 * h);

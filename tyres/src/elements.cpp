@@ -19,33 +19,6 @@ using Mat3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
 using core::add_to_body;
 using core::point_force;
 
-void check_contact(const Model& m, const ContactGeometry& c, const std::string& elem) {
-  if (c.centre_point < 0 || c.centre_point >= static_cast<int>(m.points.size()))
-    throw Error("tyre '" + elem + "' refers to a missing wheel-centre point");
-  if (m.points[c.centre_point].body < 0)
-    throw Error("tyre '" + elem + "': the wheel centre must be on a moving link");
-  if (c.road_input >= static_cast<int>(m.inputs.size()))
-    throw Error("tyre '" + elem + "' refers to a missing road input");
-  if (!(c.radius > 0)) throw Error("tyre '" + elem + "': the radius must be positive");
-  if (std::fabs(c.up.norm() - 1.0) > 1e-9)
-    throw Error("tyre '" + elem + "': up must be a unit vector");
-}
-
-void check_law(const ContactLaw& l, const std::string& elem) {
-  if (!(l.stiffness >= 0) || !(l.damping >= 0))
-    throw Error("tyre '" + elem + "' has negative vertical stiffness or damping");
-}
-
-// The deflection road - s of the contact at the current configuration, the road frozen at the
-// inputs the data holds (for the potential energy).
-double static_deflection(const Model& model, const Data& data, const ContactGeometry& c,
-                         const Vec3& nominal) {
-  const double s = c.up.dot(core::point_position(model, data, c.centre_point) - nominal);
-  const double road =
-      c.road_input >= 0 && c.road_input < data.u.size() ? data.u[c.road_input] : 0.0;
-  return road - s;
-}
-
 Vec3 body_angular_velocity(const Data& data, int body) {
   if (body < 0) return Vec3::Zero();
   return data.pose[body].R * data.v[body].head<3>();
@@ -61,17 +34,41 @@ void add_angular_row(const Model& model, const Data& data, int body, const Vec3&
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
-VerticalContact::VerticalContact(std::string name, Params p)
-    : ForceElement(std::move(name)), p_(p) {}
+void check_road_contact(const Model& m, const ContactGeometry& c, const ContactLaw& l,
+                        const std::string& elem) {
+  if (c.centre_point < 0 || c.centre_point >= static_cast<int>(m.points.size()))
+    throw Error("tyre '" + elem + "' refers to a missing wheel-centre point");
+  if (m.points[c.centre_point].body < 0)
+    throw Error("tyre '" + elem + "': the wheel centre must be on a moving link");
+  if (c.road_input >= static_cast<int>(m.inputs.size()))
+    throw Error("tyre '" + elem + "' refers to a missing road input");
+  if (!(c.radius > 0)) throw Error("tyre '" + elem + "': the radius must be positive");
+  if (std::fabs(c.up.norm() - 1.0) > 1e-9)
+    throw Error("tyre '" + elem + "': up must be a unit vector");
+  if (!(l.stiffness >= 0) || !(l.damping >= 0))
+    throw Error("tyre '" + elem + "' has negative vertical stiffness or damping");
+}
+
+double road_deflection(const Model& model, const Data& data, const ContactGeometry& c,
+                       const Vec3& nominal) {
+  const double s = c.up.dot(core::point_position(model, data, c.centre_point) - nominal);
+  const double road =
+      c.road_input >= 0 && c.road_input < data.u.size() ? data.u[c.road_input] : 0.0;
+  return road - s;
+}
+
+Vec3 nominal_centre(const Model& model, const ContactGeometry& c) {
+  return core::nominal_point_position(model, c.centre_point);
+}
+
+// ---------------------------------------------------------------------------------------------
 
 std::vector<std::string> VerticalContact::quantity_names() const {
   return {"Fz", "deflection", "road", "centre_height"};
 }
 
 void VerticalContact::finalize(const Model& model) {
-  check_contact(model, p_.contact, name());
-  check_law(p_.law, name());
-  nominal_ = core::nominal_point_position(model, p_.contact.centre_point);
+  finalize_contact(model);
 }
 
 void VerticalContact::evaluate(const Model& model, Data& data, const double*,
@@ -110,15 +107,7 @@ void VerticalContact::add_jacobian(const Model& model, const Data& data, const d
   jac.J.block(nv, nv, nv, nv).noalias() += cz * g.transpose() * g;
 }
 
-double VerticalContact::potential_energy(const Model& model, const Data& data,
-                                         const double*) const {
-  return p_.law.potential_energy(static_deflection(model, data, p_.contact, nominal_));
-}
-
 // ---------------------------------------------------------------------------------------------
-SlipRelaxationTyre::SlipRelaxationTyre(std::string name, Params p)
-    : ForceElement(std::move(name)), p_(std::move(p)) {}
-
 std::vector<std::string> SlipRelaxationTyre::quantity_names() const {
   return {"Fx", "Fz", "slip", "slip_speed", "vx", "spin", "deflection", "Fy", "slip_angle"};
 }
@@ -129,13 +118,11 @@ std::vector<std::string> SlipRelaxationTyre::state_names() const {
 }
 
 void SlipRelaxationTyre::finalize(const Model& model) {
-  check_contact(model, p_.contact, name());
-  check_law(p_.law, name());
+  finalize_contact(model);
   if (!p_.model) throw Error("tyre '" + name() + "' has no tyre characteristic");
   if (!(p_.low_speed > 0)) throw Error("tyre '" + name() + "': low_speed must be positive");
   if (!(p_.relaxation_length >= 0) || !(p_.relaxation_length_y >= 0))
     throw Error("tyre '" + name() + "': the relaxation length must not be negative");
-  nominal_ = core::nominal_point_position(model, p_.contact.centre_point);
   const int b = model.points[p_.contact.centre_point].body;
   // Nominal heading: the rolling axis must not be vertical.
   Data d(model);
@@ -291,11 +278,6 @@ void SlipRelaxationTyre::add_jacobian(const Model& model, const Data& data, cons
   const double sy = sigma_y(Fz);
   jac.J.block(xo + 1, nv, 1, nv) -= (ay - sgn * alpha * bx) / sy;
   jac.J(xo + 1, xo + 1) += std::fabs(k.vx) / sy;
-}
-
-double SlipRelaxationTyre::potential_energy(const Model& model, const Data& data,
-                                            const double*) const {
-  return p_.law.potential_energy(static_deflection(model, data, p_.contact, nominal_));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -51,8 +51,7 @@ std::string BuildContext::element_name(const Reader& r) {
 }
 
 void BuildContext::claim_name(const Reader& r, const std::string& name) {
-  if (!element_names_.insert(name).second)
-    r.fail("an element named '" + name + "' already exists");
+  if (!element_names_.insert(name).second) r.fail("an element named '" + name + "' already exists");
 }
 
 std::string BuildContext::constraint_name(const Reader& r) {
@@ -145,9 +144,9 @@ void BuildContext::resolve_dependents() {
       }
       dofs.push_back(d);
     }
-    auto& dependent = pd.position
-                          ? m.position_constraints[static_cast<std::size_t>(pd.index)].preferred_dependent
-                          : m.speed_constraints[static_cast<std::size_t>(pd.index)].preferred_dependent;
+    auto& dependent =
+        pd.position ? m.position_constraints[static_cast<std::size_t>(pd.index)].preferred_dependent
+                    : m.speed_constraints[static_cast<std::size_t>(pd.index)].preferred_dependent;
     dependent = dofs;
   }
 }

@@ -18,16 +18,30 @@ int direction_frame(const BuildContext& ctx, const Reader& r) {
     const std::string ln = f.substr(5);
     auto it = ctx.body_of.find(ln);
     if (it == ctx.body_of.end())
-      r.fail_attr("frame", "world or \"link NAME\" with NAME a declared link (links: " +
-                               [&] {
-                                 std::string l;
-                                 for (auto& n : ctx.link_names()) l += (l.empty() ? "" : ", ") + n;
-                                 return l;
-                               }() +
-                               ")");
+      r.fail_attr(
+          "frame", "world or \"link NAME\" with NAME a declared link (links: " + [&] {
+            std::string l;
+            for (auto& n : ctx.link_names()) l += (l.empty() ? "" : ", ") + n;
+            return l;
+          }() + ")");
     return it->second;
   }
   r.fail_attr("frame", "world or \"link NAME\"");
+}
+
+// direction="x y z" in frame="world" or "link NAME".
+template <class Constraint>
+void read_direction(const BuildContext& ctx, const Reader& r, Constraint& c) {
+  c.direction = r.unit_vector("direction");
+  c.frame_body = direction_frame(ctx, r);
+}
+
+// Appends c with the coordinates its dependent="..." prefers (position or speed constraint).
+template <class Constraint>
+void add_constraint(BuildContext& ctx, const Reader& r, std::vector<Constraint>& list,
+                    const Constraint& c, bool position) {
+  ctx.read_dependents(r, position, static_cast<int>(list.size()));
+  list.push_back(c);
 }
 
 }  // namespace
@@ -43,11 +57,8 @@ void read_loop(BuildContext& ctx, const XMLElement* e) {
   const auto& pts = ctx.model().points;
   if (pts[c.point1].body == pts[c.point2].body)
     r.fail("point1 and point2 are on the same link; a loop joins points of two links");
-  c.direction = r.unit_vector("direction");
-  c.frame_body = direction_frame(ctx, r);
-  auto& list = ctx.model().position_constraints;
-  ctx.read_dependents(r, true, static_cast<int>(list.size()));
-  list.push_back(c);
+  read_direction(ctx, r, c);
+  add_constraint(ctx, r, ctx.model().position_constraints, c, true);
 }
 
 void read_rolling(BuildContext& ctx, const XMLElement* e) {
@@ -88,12 +99,9 @@ void read_speed_constraint(BuildContext& ctx, const XMLElement* e) {
   c.point = ctx.point_ref(r, "point");
   if (ctx.model().points[c.point].body < 0)
     r.fail_attr("point", "a point on a moving link (a ground point has no velocity)");
-  c.direction = r.unit_vector("direction");
-  c.frame_body = direction_frame(ctx, r);
+  read_direction(ctx, r, c);
   c.offset = r.vec3("offset", Vec3::Zero());
-  auto& list = ctx.model().speed_constraints;
-  ctx.read_dependents(r, false, static_cast<int>(list.size()));
-  list.push_back(c);
+  add_constraint(ctx, r, ctx.model().speed_constraints, c, false);
 }
 
 }  // namespace vsim::vehicles

@@ -17,6 +17,15 @@ bool frame_is_body(const Reader& r) {
   return f == "body";
 }
 
+// A load's magnitude gain * input + constant (core::LineForce, core::Moment).
+template <class Params>
+void read_magnitude(const BuildContext& ctx, const Reader& r, Params& p) {
+  p.input = ctx.input_ref(r, "input");
+  p.gain = r.number("gain", 1.0);
+  p.constant = r.number("constant", 0.0);
+  if (p.input < 0 && !r.has("constant")) r.fail("expected an 'input' or a 'constant' attribute");
+}
+
 }  // namespace
 
 void read_point(BuildContext& ctx, const XMLElement* e) {
@@ -45,8 +54,8 @@ void read_description(BuildContext& ctx, const XMLElement* e) {
 
 void read_strut(BuildContext& ctx, const XMLElement* e) {
   Reader r(ctx.file(), e);
-  r.allow({"name", "point1", "point2", "stiffness", "damping", "free_length", "preload",
-           "actuator", "wn", "delta", "stroke", "rate_limit", "force_input"});
+  r.allow({"name", "point1", "point2", "stiffness", "damping", "free_length", "preload", "actuator",
+           "wn", "delta", "stroke", "rate_limit", "force_input"});
   core::Strut::Params p;
   const std::string name = ctx.element_name(r);
   p.point1 = ctx.point_ref(r, "point1");
@@ -63,8 +72,9 @@ void read_strut(BuildContext& ctx, const XMLElement* e) {
     if (r.has("stroke")) p.stroke = r.positive("stroke");
     if (r.has("rate_limit")) p.rate_limit = r.positive("rate_limit");
   } else if (r.has("wn") || r.has("delta") || r.has("stroke") || r.has("rate_limit")) {
-    r.fail("'wn', 'delta', 'stroke' and 'rate_limit' belong to the Sharp actuator; give "
-           "'actuator' (its command input) or remove them");
+    r.fail(
+        "'wn', 'delta', 'stroke' and 'rate_limit' belong to the Sharp actuator; give "
+        "'actuator' (its command input) or remove them");
   }
   p.force_input = ctx.input_ref(r, "force_input");
   ctx.add_element(r, std::make_unique<core::Strut>(name, p));
@@ -93,10 +103,7 @@ void read_line_force(BuildContext& ctx, const XMLElement* e) {
   p.point = ctx.point_ref(r, "point");
   p.direction = r.unit_vector("direction");
   p.body_frame = frame_is_body(r);
-  p.input = ctx.input_ref(r, "input");
-  p.gain = r.number("gain", 1.0);
-  p.constant = r.number("constant", 0.0);
-  if (p.input < 0 && !r.has("constant")) r.fail("expected an 'input' or a 'constant' attribute");
+  read_magnitude(ctx, r, p);
   ctx.add_element(r, std::make_unique<core::LineForce>(name, p));
 }
 
@@ -111,14 +118,9 @@ void read_moment(BuildContext& ctx, const XMLElement* e) {
   if (p.body2 == p.body1 && p.body1 >= 0) r.fail_attr("reaction_link", "a link other than 'link'");
   p.axis = r.unit_vector("axis");
   p.body_frame = frame_is_body(r);
-  p.input = ctx.input_ref(r, "input");
-  p.gain = r.number("gain", 1.0);
-  p.constant = r.number("constant", 0.0);
-  if (p.input < 0 && !r.has("constant")) r.fail("expected an 'input' or a 'constant' attribute");
+  read_magnitude(ctx, r, p);
   ctx.add_element(r, std::make_unique<core::Moment>(name, p));
 }
-
-// --- tyres and wheel torques (tyres/) ---------------------------------------------------
 
 void read_gravity(BuildContext& ctx, const XMLElement* e) {
   Reader r(ctx.file(), e);

@@ -16,7 +16,9 @@ namespace {
 
 constexpr std::string_view kPrefix = "vsim:";
 
-bool is_vsim(const XMLElement* e) { return std::string_view(e->Name()).starts_with(kPrefix); }
+bool is_vsim(const XMLElement* e) {
+  return std::string_view(e->Name()).starts_with(kPrefix);
+}
 
 std::string tag_of(const XMLElement* e) {
   return std::string(std::string_view(e->Name()).substr(kPrefix.size()));
@@ -29,10 +31,9 @@ void check_placement(const BuildContext& ctx, const XMLElement* e, bool top) {
     const std::string n = c->Name();
     const bool ok = top || (n == "vsim:set" && std::string(e->Name()) == "vsim:parameter_set");
     if (is_vsim(c) && !ok)
-      ctx.reader(c).fail("vsim elements must be direct children of <robot>" +
-                         std::string(n == "vsim:set"
-                                         ? " (vsim:set belongs in a vsim:parameter_set)"
-                                         : ""));
+      ctx.reader(c).fail(
+          "vsim elements must be direct children of <robot>" +
+          std::string(n == "vsim:set" ? " (vsim:set belongs in a vsim:parameter_set)" : ""));
     if (top && n == "vsim:set") ctx.reader(c).fail("vsim:set belongs inside a vsim:parameter_set");
     check_placement(ctx, c, false);
   }

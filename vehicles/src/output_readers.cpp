@@ -32,12 +32,16 @@ void read_output(BuildContext& ctx, const XMLElement* e) {
     return d;
   };
   // Attributes of the other output types would be silently ignored.
-  if (type == "joint_sum") r.allow({"name", "type", "unit", "gain", "joints"});
-  else if (type.rfind("joint_", 0) == 0) r.allow({"name", "type", "unit", "gain", "joint"});
+  if (type == "joint_sum")
+    r.allow({"name", "type", "unit", "gain", "joints"});
+  else if (type.rfind("joint_", 0) == 0)
+    r.allow({"name", "type", "unit", "gain", "joint"});
   else if (type.rfind("point_", 0) == 0)
     r.allow({"name", "type", "unit", "gain", "point", "direction"});
-  else if (type == "element") r.allow({"name", "type", "unit", "gain", "element", "quantity"});
-  else if (type == "input") r.allow({"name", "type", "unit", "gain", "input"});
+  else if (type == "element")
+    r.allow({"name", "type", "unit", "gain", "element", "quantity"});
+  else if (type == "input")
+    r.allow({"name", "type", "unit", "gain", "input"});
   if (type == "joint_position" || type == "joint_velocity" || type == "joint_acceleration") {
     o.kind = type == "joint_position"   ? OutputKind::JointPosition
              : type == "joint_velocity" ? OutputKind::JointVelocity
@@ -53,8 +57,7 @@ void read_output(BuildContext& ctx, const XMLElement* e) {
       if (d < 0) r.fail_name("joints", "joint coordinate (space-separated list)", coords);
       o.indices.push_back(d);
     }
-  } else if (type == "point_position" || type == "point_velocity" ||
-             type == "point_acceleration") {
+  } else if (type == "point_position" || type == "point_velocity" || type == "point_acceleration") {
     o.kind = type == "point_position"   ? OutputKind::PointPosition
              : type == "point_velocity" ? OutputKind::PointVelocity
                                         : OutputKind::PointAcceleration;

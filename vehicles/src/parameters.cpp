@@ -68,7 +68,8 @@ void read_parameters(BuildContext& ctx, const XMLElement* robot) {
     r.allow({"name", "value", "unit", "doc", "min", "max"});
     const std::string name = r.str("name");
     bool identifier = std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_';
-    for (char c : name) identifier = identifier && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+    for (char c : name)
+      identifier = identifier && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
     if (!identifier)
       r.fail_attr("name", "a name of letters, digits and '_' not starting with a digit");
     if (name == "pi") r.fail_attr("name", "a name other than 'pi' (the constant)");
@@ -110,7 +111,8 @@ void read_parameters(BuildContext& ctx, const XMLElement* robot) {
       throw LoadError(ctx.file() + ": unknown parameter set '" + ctx.options().parameter_set +
                       "'; this model has: " + (list.empty() ? "none" : list));
     }
-    for (auto& [n, v] : set->values) chosen[n] = {v, "set " + set->name, set_lines[set->name + "/" + n]};
+    for (auto& [n, v] : set->values)
+      chosen[n] = {v, "set " + set->name, set_lines[set->name + "/" + n]};
     ctx.vehicle.active_set = set->name;
   }
   for (const auto& o : ctx.options().overrides) {
@@ -148,7 +150,8 @@ void read_parameters(BuildContext& ctx, const XMLElement* robot) {
       if (set_line > 0)
         throw LoadError(ctx.file() + ":" + std::to_string(set_line) + ": <vsim:set name=\"" +
                         p.name + "\"> (from " + p.source + "): attribute 'value': " + err.what());
-      r.fail(std::string(p.source == "default" ? "attribute 'value'" : "value (from " + p.source + ")") +
+      r.fail(std::string(p.source == "default" ? "attribute 'value'"
+                                               : "value (from " + p.source + ")") +
              ": " + err.what());
     }
     if (set_line > 0) {  // a set value out of range is reported where it is written
@@ -162,16 +165,20 @@ void read_parameters(BuildContext& ctx, const XMLElement* robot) {
         throw LoadError(at + "above the maximum " + r.str("max") + decl);
     }
     if (r.has("min") && p.value < r.number("min"))
-      r.fail("value " + format_number(p.value) + (p.source == "default" ? "" : " (from " + p.source + ")") +
-             " is below the minimum " + r.str("min"));
+      r.fail("value " + format_number(p.value) +
+             (p.source == "default" ? "" : " (from " + p.source + ")") + " is below the minimum " +
+             r.str("min"));
     if (r.has("max") && p.value > r.number("max"))
-      r.fail("value " + format_number(p.value) + (p.source == "default" ? "" : " (from " + p.source + ")") +
-             " is above the maximum " + r.str("max"));
+      r.fail("value " + format_number(p.value) +
+             (p.source == "default" ? "" : " (from " + p.source + ")") + " is above the maximum " +
+             r.str("max"));
     ctx.parameter_values[p.name] = p.value;
     ctx.vehicle.parameters.push_back(p);
   }
 }
 
-void substitute_parameters(BuildContext& ctx, XMLElement* robot) { substitute(ctx, robot); }
+void substitute_parameters(BuildContext& ctx, XMLElement* robot) {
+  substitute(ctx, robot);
+}
 
 }  // namespace vsim::vehicles

@@ -85,9 +85,9 @@ double read_radius(const Reader& r, const tyres::TyreModel* characteristic) {
   if (r.has("radius")) return r.positive("radius");
   if (characteristic && characteristic->unloaded_radius() > 0)
     return characteristic->unloaded_radius();
-  r.fail_attr("radius", "the wheel radius (m), a positive number" +
-                            std::string(characteristic ? " (this tyre characteristic defines none)"
-                                                       : ""));
+  r.fail_attr("radius",
+              "the wheel radius (m), a positive number" +
+                  std::string(characteristic ? " (this tyre characteristic defines none)" : ""));
 }
 
 // The compliant tyres' contact: geometry, road input and the vertical law with its preload.
@@ -146,8 +146,7 @@ void read_rigid_tyre(BuildContext& ctx, const Reader& r) {
   const Wheel w = read_wheel(ctx, r);
   const double radius = read_radius(r, nullptr);
   auto& m = ctx.model();
-  if (m.find_point(w.name + ".ground") >= 0)
-    r.fail("point '" + w.name + ".ground' already exists");
+  if (m.find_point(w.name + ".ground") >= 0) r.fail("point '" + w.name + ".ground' already exists");
   m.points.push_back(core::Point{w.name + ".ground", -1, Vec3::Zero()});
   core::PositionConstraint pc;
   pc.name = w.name + ".height";
@@ -162,9 +161,28 @@ void read_rigid_tyre(BuildContext& ctx, const Reader& r) {
 // type="magic_formula" (T5): a tyre characteristic (mf1987 or a .tir file, relative to the
 // model file) at the contact patch, with slip relaxation.
 void read_magic_formula_tyre(BuildContext& ctx, const Reader& r) {
-  r.allow({"name", "wheel", "centre", "type", "model", "radius", "kt", "ct", "road", "preload",
-           "up", "forward", "relaxation_length", "low_speed", "lift_off", "lateral",
-           "relaxation_length_y", "pressure", "limits", "equations", "alpha_star", "turn_slip"});
+  r.allow({"name",
+           "wheel",
+           "centre",
+           "type",
+           "model",
+           "radius",
+           "kt",
+           "ct",
+           "road",
+           "preload",
+           "up",
+           "forward",
+           "relaxation_length",
+           "low_speed",
+           "lift_off",
+           "lateral",
+           "relaxation_length_y",
+           "pressure",
+           "limits",
+           "equations",
+           "alpha_star",
+           "turn_slip"});
   const Wheel w = read_wheel(ctx, r);
   std::string spec = r.str("model");
   if (spec != "mf1987") {
@@ -257,8 +275,7 @@ void read_wheel_torque(BuildContext& ctx, const XMLElement* e) {
       r.fail_attr("outboard",
                   "a number from 0 (brake reaction on 'reaction') to 1 (on 'brake_reaction')");
   } else if (r.has("outboard")) {
-    r.fail(
-        "'outboard' needs 'brake_reaction' (the link that takes the outboard brake's reaction)");
+    r.fail("'outboard' needs 'brake_reaction' (the link that takes the outboard brake's reaction)");
   }
   p.axis = ctx.model().bodies[static_cast<std::size_t>(p.wheel_body)].axis;
   p.up = r.unit_vector("up", Vec3::UnitZ());

@@ -5,9 +5,9 @@
 #include <map>
 #include <set>
 
-#include <Eigen/Eigenvalues>
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
+#include <Eigen/Eigenvalues>
 
 #include "readers.hpp"
 #include "vsim/files/expression.hpp"
@@ -67,13 +67,13 @@ std::vector<std::string> validate_urdf(BuildContext& ctx, const XMLElement* robo
       const double tol = 1e-9 * std::max(1.0, ev.cwiseAbs().maxCoeff());
       if (ev.minCoeff() < -tol || ev[0] + ev[1] < ev[2] - tol)
         ri.fail("the inertia matrix is not physical: its principal moments " +
-                format_number(ev[0]) + ", " + format_number(ev[1]) + ", " +
-                format_number(ev[2]) + " must be non-negative and satisfy the triangle inequality");
+                format_number(ev[0]) + ", " + format_number(ev[1]) + ", " + format_number(ev[2]) +
+                " must be non-negative and satisfy the triangle inequality");
       (void)mv;
     }
   }
-  static const std::set<std::string> types = {"fixed", "revolute", "continuous",
-                                              "prismatic", "planar", "floating"};
+  static const std::set<std::string> types = {"fixed",     "revolute", "continuous",
+                                              "prismatic", "planar",   "floating"};
   std::set<std::string> joint_names;
   for (auto* j : children(robot, "joint")) {
     Reader r(ctx.file(), j);
@@ -97,8 +97,7 @@ std::vector<std::string> validate_urdf(BuildContext& ctx, const XMLElement* robo
       if (ln == parent_link) r.fail("its child link '" + ln + "' is also its parent");
       if (auto it = child_of.find(ln); it != child_of.end())
         rp.fail("link '" + ln + "' is already the child of joint '" + it->second.first +
-                "' (line " + std::to_string(it->second.second) +
-                "); a link has one parent joint");
+                "' (line " + std::to_string(it->second.second) + "); a link has one parent joint");
       child_of[ln] = {n, r.line()};
     }
     if (auto* ax = j->FirstChildElement("axis")) Reader(ctx.file(), ax).unit_vector("xyz");
@@ -144,8 +143,8 @@ void read_visuals(BuildContext& ctx, const urdf::Link& link) {
         std::string f = m.filename;
         if (f.rfind("file://", 0) == 0) f = f.substr(7);
         if (f.find("://") != std::string::npos)
-          throw LoadError(ctx.file() + ":" + std::to_string(ctx.link_line[link.name]) + ": <link name=\"" +
-                          link.name + "\">: mesh filename \"" + m.filename +
+          throw LoadError(ctx.file() + ":" + std::to_string(ctx.link_line[link.name]) +
+                          ": <link name=\"" + link.name + "\">: mesh filename \"" + m.filename +
                           "\": expected a path relative to the model file or file://PATH "
                           "(package:// URLs are not resolved)");
         std::filesystem::path mp(f);
@@ -225,12 +224,15 @@ void add_joint(BuildContext& ctx, const urdf::Joint& j, const urdf::Link& child)
     case urdf::Joint::FLOATING: {
       // x, y, z translations, then yaw (z), pitch (y), roll (x) intrinsic rotations (ISO 8855
       // Tait-Bryan order). Singular at pitch = +-90 degrees.
-      int b = add_body(ctx, n + "/x", parent, JointType::Prismatic, n + ".x", X, Vec3::UnitX(), true);
+      int b =
+          add_body(ctx, n + "/x", parent, JointType::Prismatic, n + ".x", X, Vec3::UnitX(), true);
       b = add_body(ctx, n + "/y", b, JointType::Prismatic, n + ".y", {}, Vec3::UnitY(), true);
       b = add_body(ctx, n + "/z", b, JointType::Prismatic, n + ".z", {}, Vec3::UnitZ(), true);
       b = add_body(ctx, n + "/yaw", b, JointType::Revolute, n + ".yaw", {}, Vec3::UnitZ(), true);
-      b = add_body(ctx, n + "/pitch", b, JointType::Revolute, n + ".pitch", {}, Vec3::UnitY(), true);
-      body = add_body(ctx, child.name, b, JointType::Revolute, n + ".roll", {}, Vec3::UnitX(), false);
+      b = add_body(ctx, n + "/pitch", b, JointType::Revolute, n + ".pitch", {}, Vec3::UnitY(),
+                   true);
+      body =
+          add_body(ctx, child.name, b, JointType::Revolute, n + ".roll", {}, Vec3::UnitX(), false);
       break;
     }
     default:
@@ -269,17 +271,19 @@ void build_tree(BuildContext& ctx, const XMLElement* robot, const tinyxml2::XMLD
     const auto& msg = capture.messages;
     if (auto a = msg.find('['), b = msg.find(']'); a != std::string::npos && b > a) {
       const std::string n = msg.substr(a + 1, b - a - 1);
-      if (ctx.joint_line.count(n)) line = ctx.joint_line[n];
-      else if (ctx.link_line.count(n)) line = ctx.link_line[n];
+      if (ctx.joint_line.count(n))
+        line = ctx.joint_line[n];
+      else if (ctx.link_line.count(n))
+        line = ctx.link_line[n];
     }
-    throw LoadError(ctx.file() + ":" + std::to_string(line) + ": invalid URDF: " +
-                    (msg.empty() ? "urdfdom rejected the model" : msg));
+    throw LoadError(ctx.file() + ":" + std::to_string(line) +
+                    ": invalid URDF: " + (msg.empty() ? "urdfdom rejected the model" : msg));
   }
   auto root = urdf->getRoot();
   ctx.ground = root->name;
   if (root->inertial && root->inertial->mass > 0)
-    throw LoadError(ctx.file() + ":" + std::to_string(ctx.link_line[ctx.ground]) + ": <link name=\"" +
-                    ctx.ground +
+    throw LoadError(ctx.file() + ":" + std::to_string(ctx.link_line[ctx.ground]) +
+                    ": <link name=\"" + ctx.ground +
                     "\">: the root link is the ground (fixed to the world); it must not have "
                     "mass. Add a link for the ground, e.g. <link name=\"world\"/>, as parent");
   ctx.body_of[ctx.ground] = -1;

@@ -51,7 +51,4 @@ lti::StateSpace linearise(const LinearProblem& p);
 void read_operating_point(const std::string& file, const core::Model& model,
                           core::OperatingPoint& op);
 
-/// Comma-separated names (empty items dropped).
-std::vector<std::string> split_list(const std::string& s);
-
 }  // namespace vsim::analysis

@@ -51,7 +51,7 @@ class Strut final : public ForceElement {
   const Params& params() const { return p_; }
   double nominal_length() const { return nominal_length_; }
   /// Changes the preload (used by preload_to_nominal before a model is used).
-  void set_preload(double f) { p_.law.preload = f; }
+  void set_preload(double f) { p_.preload = f; }
   bool set_static_preload(double f) override {
     set_preload(f);
     return true;

@@ -112,6 +112,14 @@ class YamlReader {
       throw E(file, e.mark.line + 1, "", "malformed YAML: " + e.msg);
     }
   }
+  /// Parses text; malformed YAML is an E naming `display_name` and the line.
+  static YAML::Node load_text(const std::string& text, const std::string& display_name) {
+    try {
+      return YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+      throw E(display_name, e.mark.line + 1, "", "malformed YAML: " + e.msg);
+    }
+  }
 
   static std::string join(const std::string& key, const std::string& k) {
     return key.empty() ? k : key + "." + k;

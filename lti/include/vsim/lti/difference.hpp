@@ -10,7 +10,8 @@
 namespace vsim::lti {
 
 /// Writes f(x, u) into xdot (size nx) and g(x, u) into y (size ny).
-using SystemFunction = std::function<void(const double* x, const double* u, double* xdot, double* y)>;
+using SystemFunction =
+    std::function<void(const double* x, const double* u, double* xdot, double* y)>;
 
 /// A = df/dx, B = df/du, C = dg/dx, D = dg/du at (x, u), resized here, by central differences
 /// with the step h_j = 1e-6 max(1, |z_j|) in each variable z_j (the truncation error is

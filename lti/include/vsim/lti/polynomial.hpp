@@ -16,6 +16,9 @@ Polynomial poly_multiply(const Polynomial& a, const Polynomial& b);
 /// Coefficients of prod(s - r_i) (real parts: real for roots in conjugate pairs).
 Polynomial poly_from_roots(const Eigen::VectorXcd& roots);
 Polynomial poly_from_roots(const std::vector<std::complex<double>>& roots);
+/// The roots of p, as the eigenvalues of its companion matrix (leading zero coefficients
+/// dropped); none for a constant.
+Eigen::VectorXcd poly_roots(const Polynomial& p);
 /// p(s) by Horner's rule.
 std::complex<double> poly_value(const Polynomial& p, std::complex<double> s);
 

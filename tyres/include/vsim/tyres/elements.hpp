@@ -1,6 +1,7 @@
 // Tyre and wheel force elements that plug into core (docs/tyres.md, "Tyre elements"):
-//   VerticalContact   - wheel radius, road height, and core's ContactLaw (linear, damped, lift-off);
-//   SlipRelaxationTyre - VerticalContact plus the longitudinal force of a TyreModel at the
+//   VerticalContact   - wheel radius, road height, and core's ContactLaw (linear, damped,
+//   lift-off); SlipRelaxationTyre - VerticalContact plus the longitudinal force of a TyreModel at
+//   the
 //                       contact patch, with first-order slip relaxation (one state);
 //   WheelTorque       - drive and brake torque between a wheel and a reaction body, gated by
 //                       tables of the wheel's spin and forward speed (thesis tables TB, FB, dz).
@@ -39,13 +40,54 @@ struct ContactGeometry {
 /// through the damper.
 using core::ContactLaw;
 
-class VerticalContact final : public core::ForceElement {
+/// Checks a road contact for its element's finalize (core::Error naming `element`).
+void check_road_contact(const core::Model& model, const ContactGeometry& contact,
+                        const ContactLaw& law, const std::string& element);
+/// The deflection d = r - s of the contact at the configuration in `data`, with the road r
+/// frozen at the inputs `data` holds.
+double road_deflection(const core::Model& model, const core::Data& data,
+                       const ContactGeometry& contact, const Vec3& nominal_centre);
+/// The wheel centre's position at the nominal configuration.
+Vec3 nominal_centre(const core::Model& model, const ContactGeometry& contact);
+
+/// What every tyre on the road shares (VerticalContact, SlipRelaxationTyre): Params with the
+/// contact geometry (`contact`) and core's contact law (`law`), the nominal centre, and what
+/// follows from them alone: the spring's potential energy and the static preload.
+template <class P>
+class RoadContact : public core::ForceElement {
  public:
-  struct Params {
-    ContactGeometry contact;
-    ContactLaw law{0.0, 0.0, 0.0, true};
-  };
-  VerticalContact(std::string name, Params p);
+  using Params = P;
+  RoadContact(std::string name, Params p) : ForceElement(std::move(name)), p_(std::move(p)) {}
+  double potential_energy(const core::Model& model, const core::Data& data,
+                          const double*) const override {
+    return p_.law.potential_energy(road_deflection(model, data, p_.contact, nominal_));
+  }
+  bool set_static_preload(double f) override {
+    p_.law.preload = f;
+    return true;
+  }
+  const Params& params() const { return p_; }
+
+ protected:
+  /// The first step of finalize: checks the contact and the law, records the nominal centre.
+  void finalize_contact(const core::Model& model) {
+    check_road_contact(model, p_.contact, p_.law, name());
+    nominal_ = nominal_centre(model, p_.contact);
+  }
+  Params p_;
+  Vec3 nominal_ = Vec3::Zero();
+};
+
+struct VerticalContactParams {
+  ContactGeometry contact;
+  ContactLaw law{0.0, 0.0, 0.0, true};
+};
+
+/// A wheel's vertical contact with the road alone (the rigid rolling disc T3 adds core's no-slip
+/// constraint): Fz of the contact law along up at the contact point.
+class VerticalContact final : public RoadContact<VerticalContactParams> {
+ public:
+  using RoadContact::RoadContact;
   std::string_view type() const override { return "vertical_contact"; }
   /// Fz (N, up), deflection (m, positive compressed), road (m), centre_height (m, s).
   std::vector<std::string> quantity_names() const override;
@@ -54,17 +96,23 @@ class VerticalContact final : public core::ForceElement {
                 const Eigen::VectorXd& u, double* xdot, double* values) const override;
   void add_jacobian(const core::Model& model, const core::Data& data, const double* x,
                     const Eigen::VectorXd& u, core::JacobianView& jac) const override;
-  double potential_energy(const core::Model& model, const core::Data& data,
-                          const double* x) const override;
-  bool set_static_preload(double f) override {
-    p_.law.preload = f;
-    return true;
-  }
-  const Params& params() const { return p_; }
+};
 
- private:
-  Params p_;
-  Vec3 nominal_ = Vec3::Zero();
+struct SlipRelaxationParams {
+  ContactGeometry contact;
+  ContactLaw law{0.0, 0.0, 0.0, true};
+  std::shared_ptr<const TyreModel> model;
+  Vec3 axis = Vec3::UnitY();  ///< rolling axis in the wheel body's frame, unit
+  /// World forward direction at the nominal configuration: finalize() flips `axis` so that
+  /// axis x up points forward there (forward rolling is then a positive spin).
+  Vec3 forward = Vec3::UnitX();
+  double relaxation_length = 0.0;  ///< sigma (m); 0: the model's at the current load
+  double low_speed = 1.0;          ///< v_low (m/s), > 0
+  /// Lateral force too: a second state, the relaxed slip angle a, with
+  /// sigma_y a' + |vx| a = V_sy (contact-point velocity along up x h, left), the same
+  /// low-speed term, and Fy = model.fy(Fz, k_eff, a_eff) along up x h.
+  bool lateral = false;
+  double relaxation_length_y = 0.0;  ///< sigma_y (m); 0: the model's at the current load
 };
 
 /// Magic Formula tyre element (tyres.md T5, with slip relaxation instead of the thesis's FB gate):
@@ -82,25 +130,9 @@ class VerticalContact final : public core::ForceElement {
 /// longitudinal spring C/sigma and the low-speed term a damper C/v_low in parallel (C the slip
 /// stiffness), so braking to rest ends at rest without oscillation and nothing divides by vx.
 /// Fx acts along h at c, Fz along up at c, on the wheel; the reaction goes to ground.
-class SlipRelaxationTyre final : public core::ForceElement {
+class SlipRelaxationTyre final : public RoadContact<SlipRelaxationParams> {
  public:
-  struct Params {
-    ContactGeometry contact;
-    ContactLaw law{0.0, 0.0, 0.0, true};
-    std::shared_ptr<const TyreModel> model;
-    Vec3 axis = Vec3::UnitY();  ///< rolling axis in the wheel body's frame, unit
-    /// World forward direction at the nominal configuration: finalize() flips `axis` so that
-    /// axis x up points forward there (forward rolling is then a positive spin).
-    Vec3 forward = Vec3::UnitX();
-    double relaxation_length = 0.0;  ///< sigma (m); 0: the model's at the current load
-    double low_speed = 1.0;          ///< v_low (m/s), > 0
-    /// Lateral force too: a second state, the relaxed slip angle a, with
-    /// sigma_y a' + |vx| a = V_sy (contact-point velocity along up x h, left), the same
-    /// low-speed term, and Fy = model.fy(Fz, k_eff, a_eff) along up x h.
-    bool lateral = false;
-    double relaxation_length_y = 0.0;  ///< sigma_y (m); 0: the model's at the current load
-  };
-  SlipRelaxationTyre(std::string name, Params p);
+  using RoadContact::RoadContact;
   std::string_view type() const override { return "magic_formula_tyre"; }
   int num_states() const override { return p_.lateral ? 2 : 1; }
   std::vector<std::string> state_names() const override;
@@ -112,14 +144,6 @@ class SlipRelaxationTyre final : public core::ForceElement {
                 const Eigen::VectorXd& u, double* xdot, double* values) const override;
   void add_jacobian(const core::Model& model, const core::Data& data, const double* x,
                     const Eigen::VectorXd& u, core::JacobianView& jac) const override;
-  double potential_energy(const core::Model& model, const core::Data& data,
-                          const double* x) const override;
-  bool set_static_preload(double f) override {
-    p_.law.preload = f;
-    return true;
-  }
-  const Params& params() const { return p_; }
-
   /// The kinematics one evaluation needs (also used by the tests).
   struct Kinematics {
     Vec3 centre, contact, heading, lateral;
@@ -130,8 +154,6 @@ class SlipRelaxationTyre final : public core::ForceElement {
   Kinematics kinematics(const core::Model& model, const core::Data& data) const;
 
  private:
-  Params p_;
-  Vec3 nominal_ = Vec3::Zero();
   double sigma(double fz) const;
   double sigma_y(double fz) const;
   double low_speed_weight(double vx) const;

@@ -80,10 +80,10 @@ class BuildContext {
   void choose_auto_preloads();
 
   // --- what the loader's passes fill in ---------------------------------------------------
-  Vehicle vehicle;                              ///< the result
-  std::map<std::string, double> parameter_values;  ///< ${name} -> value
-  std::string ground;                           ///< the root link
-  std::map<std::string, int> body_of;           ///< link -> body (-1 for the ground)
+  Vehicle vehicle;                                   ///< the result
+  std::map<std::string, double> parameter_values;    ///< ${name} -> value
+  std::string ground;                                ///< the root link
+  std::map<std::string, int> body_of;                ///< link -> body (-1 for the ground)
   std::map<std::string, int> link_line, joint_line;  ///< name -> line in the file
 
  private:
