@@ -20,23 +20,6 @@ using Mat3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
 using core::add_to_body;
 using core::point_force;
 
-void check_contact(const Model& m, const ContactGeometry& c, const std::string& elem) {
-  if (c.centre_point < 0 || c.centre_point >= static_cast<int>(m.points.size()))
-    throw Error("tyre '" + elem + "' refers to a missing wheel-centre point");
-  if (m.points[c.centre_point].body < 0)
-    throw Error("tyre '" + elem + "': the wheel centre must be on a moving link");
-  if (c.road_input >= static_cast<int>(m.inputs.size()))
-    throw Error("tyre '" + elem + "' refers to a missing road input");
-  if (!(c.radius > 0)) throw Error("tyre '" + elem + "': the radius must be positive");
-  if (std::fabs(c.up.norm() - 1.0) > 1e-9)
-    throw Error("tyre '" + elem + "': up must be a unit vector");
-}
-
-void check_law(const VerticalLaw& l, const std::string& elem) {
-  if (!(l.stiffness >= 0) || !(l.damping >= 0))
-    throw Error("tyre '" + elem + "' has negative vertical stiffness or damping");
-}
-
 Vec3 body_angular_velocity(const Data& data, int body) {
   if (body < 0) return Vec3::Zero();
   return data.pose[body].R * data.v[body].head<3>();
@@ -52,32 +35,41 @@ void add_angular_row(const Model& model, const Data& data, int body, const Vec3&
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
-double VerticalLaw::force(double d, double d_rate) const {
-  const double spring = preload + stiffness * d;
-  if (!lift_off) return spring + damping * d_rate;
-  if (spring <= 0.0) return 0.0;  // the tyre is off the road: no force, also not from the damper
-  return std::max(0.0, spring + damping * d_rate);
+void check_road_contact(const Model& m, const ContactGeometry& c, const ContactLaw& l,
+                        const std::string& elem) {
+  if (c.centre_point < 0 || c.centre_point >= static_cast<int>(m.points.size()))
+    throw Error("tyre '" + elem + "' refers to a missing wheel-centre point");
+  if (m.points[c.centre_point].body < 0)
+    throw Error("tyre '" + elem + "': the wheel centre must be on a moving link");
+  if (c.road_input >= static_cast<int>(m.inputs.size()))
+    throw Error("tyre '" + elem + "' refers to a missing road input");
+  if (!(c.radius > 0)) throw Error("tyre '" + elem + "': the radius must be positive");
+  if (std::fabs(c.up.norm() - 1.0) > 1e-9)
+    throw Error("tyre '" + elem + "': up must be a unit vector");
+  if (!(l.stiffness >= 0) || !(l.damping >= 0))
+    throw Error("tyre '" + elem + "' has negative vertical stiffness or damping");
 }
 
-std::pair<double, double> VerticalLaw::slopes(double d, double d_rate) const {
-  const double spring = preload + stiffness * d;
-  if (!lift_off) return {stiffness, damping};
-  if (spring <= 0.0 || spring + damping * d_rate <= 0.0) return {0.0, 0.0};
-  return {stiffness, damping};
+double road_deflection(const Model& model, const Data& data, const ContactGeometry& c,
+                       const Vec3& nominal) {
+  const double s = c.up.dot(core::point_position(model, data, c.centre_point) - nominal);
+  const double road =
+      c.road_input >= 0 && c.road_input < data.u.size() ? data.u[c.road_input] : 0.0;
+  return road - s;
+}
+
+Vec3 nominal_centre(const Model& model, const ContactGeometry& c) {
+  return core::nominal_point_position(model, c.centre_point);
 }
 
 // ---------------------------------------------------------------------------------------------
-VerticalContact::VerticalContact(std::string name, Params p)
-    : ForceElement(std::move(name)), p_(p) {}
 
 std::vector<std::string> VerticalContact::quantity_names() const {
   return {"Fz", "deflection", "road", "centre_height"};
 }
 
 void VerticalContact::finalize(const Model& model) {
-  check_contact(model, p_.contact, name());
-  check_law(p_.law, name());
-  nominal_ = core::nominal_point_position(model, p_.contact.centre_point);
+  finalize_contact(model);
 }
 
 void VerticalContact::evaluate(const Model& model, Data& data, const double*,
@@ -116,21 +108,7 @@ void VerticalContact::add_jacobian(const Model& model, const Data& data, const d
   jac.J.block(nv, nv, nv, nv).noalias() += cz * g.transpose() * g;
 }
 
-double VerticalContact::potential_energy(const Model& model, const Data& data,
-                                         const double*) const {
-  const auto& c = p_.contact;
-  const double s = c.up.dot(core::point_position(model, data, c.centre_point) - nominal_);
-  const double road =
-      c.road_input >= 0 && c.road_input < data.u.size() ? data.u[c.road_input] : 0.0;
-  const double spring = p_.law.preload + p_.law.stiffness * (road - s);
-  if (p_.law.stiffness <= 0) return -p_.law.preload * s;
-  return spring > 0 ? 0.5 * spring * spring / p_.law.stiffness : 0.0;
-}
-
 // ---------------------------------------------------------------------------------------------
-SlipRelaxationTyre::SlipRelaxationTyre(std::string name, Params p)
-    : ForceElement(std::move(name)), p_(std::move(p)) {}
-
 std::vector<std::string> SlipRelaxationTyre::quantity_names() const {
   return {"Fx", "Fz",         "slip",     "slip_speed", "vx", "spin", "deflection",
           "Fy", "slip_angle", "pressure", "Mx",         "My", "Mz"};
@@ -142,8 +120,7 @@ std::vector<std::string> SlipRelaxationTyre::state_names() const {
 }
 
 void SlipRelaxationTyre::finalize(const Model& model) {
-  check_contact(model, p_.contact, name());
-  check_law(p_.law, name());
+  finalize_contact(model);
   if (!p_.model) throw Error("tyre '" + name() + "' has no tyre characteristic");
   if (!(p_.low_speed > 0)) throw Error("tyre '" + name() + "': low_speed must be positive");
   if (!(p_.relaxation_length >= 0) || !(p_.relaxation_length_y >= 0))
@@ -153,7 +130,6 @@ void SlipRelaxationTyre::finalize(const Model& model) {
   if (p_.pressure_input >= 0 && !(p_.model->inflation_pressure() > 0))
     throw Error("tyre '" + name() + "': its characteristic (" + p_.model->source() +
                 ") has no inflation pressure dependence (a .tir file with NOMPRES has)");
-  nominal_ = core::nominal_point_position(model, p_.contact.centre_point);
   const int b = model.points[p_.contact.centre_point].body;
   // Nominal heading: the rolling axis must not be vertical.
   Data d(model);
@@ -339,17 +315,6 @@ void SlipRelaxationTyre::add_jacobian(const Model& model, const Data& data, cons
   const double sy = sigma_y(Fz, p);
   jac.J.block(xo + 1, nv, 1, nv) -= (ay - sgn * alpha * bx) / sy;
   jac.J(xo + 1, xo + 1) += std::fabs(k.vx) / sy;
-}
-
-double SlipRelaxationTyre::potential_energy(const Model& model, const Data& data,
-                                            const double*) const {
-  const auto& c = p_.contact;
-  const double s = c.up.dot(core::point_position(model, data, c.centre_point) - nominal_);
-  const double road =
-      c.road_input >= 0 && c.road_input < data.u.size() ? data.u[c.road_input] : 0.0;
-  const double spring = p_.law.preload + p_.law.stiffness * (road - s);
-  if (p_.law.stiffness <= 0) return -p_.law.preload * s;
-  return spring > 0 ? 0.5 * spring * spring / p_.law.stiffness : 0.0;
 }
 
 // ---------------------------------------------------------------------------------------------

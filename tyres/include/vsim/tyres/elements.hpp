@@ -1,6 +1,7 @@
 // Tyre and wheel force elements that plug into core (docs/tyres.md, "Tyre elements"):
-//   VerticalContact   - wheel radius, road height, linear (damped) vertical stiffness, lift-off;
-//   SlipRelaxationTyre - VerticalContact plus the longitudinal force of a TyreModel at the
+//   VerticalContact   - wheel radius, road height, and core's ContactLaw (linear, damped,
+//   lift-off); SlipRelaxationTyre - VerticalContact plus the longitudinal force of a TyreModel at
+//   the
 //                       contact patch, with first-order slip relaxation (one state);
 //   WheelTorque       - drive and brake torque between a wheel and a reaction body, gated by
 //                       tables of the wheel's spin and forward speed (thesis tables TB, FB, dz).
@@ -13,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "vsim/core/contact_law.hpp"
 #include "vsim/core/element.hpp"
 #include "vsim/core/signal.hpp"
 #include "vsim/tyres/tyre.hpp"
@@ -31,32 +33,61 @@ struct ContactGeometry {
   int road_input = -1;      ///< input index of the road height (m, along up), -1: flat
 };
 
-/// Linear vertical tyre spring with lift-off (tyres.md T1/T3/T5 with lift-off added). With
-/// centre displacement s = up.(p - p_nominal), road height r and deflection d = r - s,
-///   Fz = max(0, preload + kt d - ct ds/dt)  while preload + kt d > 0,   Fz = 0 otherwise,
+/// The vertical law of every compliant tyre is core's one contact law (core/contact_law.hpp),
 /// applied along up at the contact point (equivalently at the centre: the lever arm is along
-/// up). Never a pull, also not through the damper. The preload is the load at the nominal
-/// configuration (preload="auto" chooses it for static equilibrium).
-struct VerticalLaw {
-  double stiffness = 0.0;  ///< kt (N/m), >= 0
-  double damping = 0.0;    ///< ct (N s/m), >= 0
-  double preload = 0.0;    ///< Fz at zero deflection (N), >= 0 for a physical tyre
-  /// false: the linear spring of the thesis's gravity-free models (T1, T3), which may pull.
-  bool lift_off = true;
+/// up) with the deflection d = r - s of the centre displacement s = up.(p - p_nominal) below
+/// the road height r. Tyres lift off by default (lift_off="true"); never a pull, also not
+/// through the damper.
+using core::ContactLaw;
 
-  /// Fz for deflection d and its rate (both along up).
-  double force(double d, double d_rate) const;
-  /// dFz/dd and dFz/d(d_rate) at (d, d_rate) (zero when lifted off).
-  std::pair<double, double> slopes(double d, double d_rate) const;
+/// Checks a road contact for its element's finalize (core::Error naming `element`).
+void check_road_contact(const core::Model& model, const ContactGeometry& contact,
+                        const ContactLaw& law, const std::string& element);
+/// The deflection d = r - s of the contact at the configuration in `data`, with the road r
+/// frozen at the inputs `data` holds.
+double road_deflection(const core::Model& model, const core::Data& data,
+                       const ContactGeometry& contact, const Vec3& nominal_centre);
+/// The wheel centre's position at the nominal configuration.
+Vec3 nominal_centre(const core::Model& model, const ContactGeometry& contact);
+
+/// What every tyre on the road shares (VerticalContact, SlipRelaxationTyre): Params with the
+/// contact geometry (`contact`) and core's contact law (`law`), the nominal centre, and what
+/// follows from them alone: the spring's potential energy and the static preload.
+template <class P>
+class RoadContact : public core::ForceElement {
+ public:
+  using Params = P;
+  RoadContact(std::string name, Params p) : ForceElement(std::move(name)), p_(std::move(p)) {}
+  double potential_energy(const core::Model& model, const core::Data& data,
+                          const double*) const override {
+    return p_.law.potential_energy(road_deflection(model, data, p_.contact, nominal_));
+  }
+  bool set_static_preload(double f) override {
+    p_.law.preload = f;
+    return true;
+  }
+  const Params& params() const { return p_; }
+
+ protected:
+  /// The first step of finalize: checks the contact and the law, records the nominal centre.
+  void finalize_contact(const core::Model& model) {
+    check_road_contact(model, p_.contact, p_.law, name());
+    nominal_ = nominal_centre(model, p_.contact);
+  }
+  Params p_;
+  Vec3 nominal_ = Vec3::Zero();
 };
 
-class VerticalContact final : public core::ForceElement {
+struct VerticalContactParams {
+  ContactGeometry contact;
+  ContactLaw law{0.0, 0.0, 0.0, true};
+};
+
+/// A wheel's vertical contact with the road alone (the rigid rolling disc T3 adds core's no-slip
+/// constraint): Fz of the contact law along up at the contact point.
+class VerticalContact final : public RoadContact<VerticalContactParams> {
  public:
-  struct Params {
-    ContactGeometry contact;
-    VerticalLaw law;
-  };
-  VerticalContact(std::string name, Params p);
+  using RoadContact::RoadContact;
   std::string_view type() const override { return "vertical_contact"; }
   /// Fz (N, up), deflection (m, positive compressed), road (m), centre_height (m, s).
   std::vector<std::string> quantity_names() const override;
@@ -65,17 +96,32 @@ class VerticalContact final : public core::ForceElement {
                 const Eigen::VectorXd& u, double* xdot, double* values) const override;
   void add_jacobian(const core::Model& model, const core::Data& data, const double* x,
                     const Eigen::VectorXd& u, core::JacobianView& jac) const override;
-  double potential_energy(const core::Model& model, const core::Data& data,
-                          const double* x) const override;
-  bool set_static_preload(double f) override {
-    p_.law.preload = f;
-    return true;
-  }
-  const Params& params() const { return p_; }
+};
 
- private:
-  Params p_;
-  Vec3 nominal_ = Vec3::Zero();
+struct SlipRelaxationParams {
+  ContactGeometry contact;
+  ContactLaw law{0.0, 0.0, 0.0, true};
+  std::shared_ptr<const TyreModel> model;
+  Vec3 axis = Vec3::UnitY();  ///< rolling axis in the wheel body's frame, unit
+  /// World forward direction at the nominal configuration: finalize() flips `axis` so that
+  /// axis x up points forward there (forward rolling is then a positive spin).
+  Vec3 forward = Vec3::UnitX();
+  double relaxation_length = 0.0;  ///< sigma (m); 0: the model's at the current load
+  double low_speed = 1.0;          ///< v_low (m/s), > 0
+  /// Lateral force too: a second state, the relaxed slip angle a, with
+  /// sigma_y a' + |vx| a = V_sy (contact-point velocity along up x h, left), the same
+  /// low-speed term, and Fy = model.fy(Fz, k_eff, a_eff) along up x h.
+  bool lateral = false;
+  double relaxation_length_y = 0.0;  ///< sigma_y (m); 0: the model's at the current load
+  /// Input index of the change of inflation pressure dp (Pa), -1: none. The model is then
+  /// evaluated at p = model.inflation_pressure() + u[pressure_input], which must stay
+  /// positive and finite (an error naming the tyre otherwise); the model must have a
+  /// pressure dependence (inflation_pressure() > 0).
+  int pressure_input = -1;
+  /// Also apply the model's moments at the contact point, in the W-axes: Mx about the
+  /// heading h, My (rolling resistance) about the lateral axis up x h (the spin axis when
+  /// the wheel is upright) and Mz about up, as a couple on the wheel, reaction on ground.
+  bool moments = false;
 };
 
 /// Magic Formula tyre element (tyres.md T5, with slip relaxation instead of the thesis's FB gate):
@@ -93,34 +139,9 @@ class VerticalContact final : public core::ForceElement {
 /// longitudinal spring C/sigma and the low-speed term a damper C/v_low in parallel (C the slip
 /// stiffness), so braking to rest ends at rest without oscillation and nothing divides by vx.
 /// Fx acts along h at c, Fz along up at c, on the wheel; the reaction goes to ground.
-class SlipRelaxationTyre final : public core::ForceElement {
+class SlipRelaxationTyre final : public RoadContact<SlipRelaxationParams> {
  public:
-  struct Params {
-    ContactGeometry contact;
-    VerticalLaw law;
-    std::shared_ptr<const TyreModel> model;
-    Vec3 axis = Vec3::UnitY();  ///< rolling axis in the wheel body's frame, unit
-    /// World forward direction at the nominal configuration: finalize() flips `axis` so that
-    /// axis x up points forward there (forward rolling is then a positive spin).
-    Vec3 forward = Vec3::UnitX();
-    double relaxation_length = 0.0;  ///< sigma (m); 0: the model's at the current load
-    double low_speed = 1.0;          ///< v_low (m/s), > 0
-    /// Lateral force too: a second state, the relaxed slip angle a, with
-    /// sigma_y a' + |vx| a = V_sy (contact-point velocity along up x h, left), the same
-    /// low-speed term, and Fy = model.fy(Fz, k_eff, a_eff) along up x h.
-    bool lateral = false;
-    double relaxation_length_y = 0.0;  ///< sigma_y (m); 0: the model's at the current load
-    /// Input index of the change of inflation pressure dp (Pa), -1: none. The model is then
-    /// evaluated at p = model.inflation_pressure() + u[pressure_input], which must stay
-    /// positive and finite (an error naming the tyre otherwise); the model must have a
-    /// pressure dependence (inflation_pressure() > 0).
-    int pressure_input = -1;
-    /// Also apply the model's moments at the contact point, in the W-axes: Mx about the
-    /// heading h, My (rolling resistance) about the lateral axis up x h (the spin axis when
-    /// the wheel is upright) and Mz about up, as a couple on the wheel, reaction on ground.
-    bool moments = false;
-  };
-  SlipRelaxationTyre(std::string name, Params p);
+  using RoadContact::RoadContact;
   std::string_view type() const override { return "magic_formula_tyre"; }
   int num_states() const override { return p_.lateral ? 2 : 1; }
   std::vector<std::string> state_names() const override;
@@ -134,14 +155,6 @@ class SlipRelaxationTyre final : public core::ForceElement {
                 const Eigen::VectorXd& u, double* xdot, double* values) const override;
   void add_jacobian(const core::Model& model, const core::Data& data, const double* x,
                     const Eigen::VectorXd& u, core::JacobianView& jac) const override;
-  double potential_energy(const core::Model& model, const core::Data& data,
-                          const double* x) const override;
-  bool set_static_preload(double f) override {
-    p_.law.preload = f;
-    return true;
-  }
-  const Params& params() const { return p_; }
-
   /// The kinematics one evaluation needs (also used by the tests).
   struct Kinematics {
     Vec3 centre, contact, heading, lateral;
@@ -152,8 +165,6 @@ class SlipRelaxationTyre final : public core::ForceElement {
   Kinematics kinematics(const core::Model& model, const core::Data& data) const;
 
  private:
-  Params p_;
-  Vec3 nominal_ = Vec3::Zero();
   double sigma(double fz, double pressure) const;
   double sigma_y(double fz, double pressure) const;
   double low_speed_weight(double vx) const;
