@@ -1,7 +1,8 @@
-add_library(vsim_scenarios src/scenario.cpp src/runner.cpp)
+add_library(vsim_scenarios src/scenario.cpp src/runner.cpp src/road.cpp src/ride_metrics.cpp
+            src/road_section.cpp src/road_input.cpp src/ride_block.cpp)
 add_library(vsim::scenarios ALIAS vsim_scenarios)
 target_include_directories(vsim_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(vsim_scenarios PRIVATE VSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vsim_scenarios
   PUBLIC vsim::core vsim::files
-  PRIVATE vsim::controllers vsim::vehicles yaml-cpp nlohmann_json::nlohmann_json vsim_warnings)
+  PRIVATE vsim::controllers vsim::vehicles vsim::tyres yaml-cpp nlohmann_json::nlohmann_json vsim_warnings)

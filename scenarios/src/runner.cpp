@@ -14,7 +14,9 @@
 #include "vsim/core/linearise.hpp"
 #include "vsim/core/outputs.hpp"
 #include "vsim/files/atomic_file.hpp"
+#include "vsim/scenarios/ride_metrics.hpp"
 #include "vsim/scenarios/scenario.hpp"
+#include "ride_block.hpp"
 #include "vsim/vehicles/vehicle.hpp"
 
 namespace vsim::scenarios {
@@ -101,6 +103,17 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     }
   }
 
+  // A road driven over at speed (docs/ride.md): its feedback commands the road inputs and
+  // wraps the controller. It adds outputs to the model; the signals are the model's own.
+  const std::size_t n_model_outputs = model.outputs.size();
+  std::unique_ptr<RideRun> ride;
+  if (sc.road.present)
+    ride = prepare_ride(sc, vehicle, lo, loop.get(),
+                        loop ? loop->commanded_inputs() : std::vector<int>{});
+  if (sc.metrics.from > sc.duration)
+    throw ScenarioError(file + ":" + std::to_string(sc.metrics.line) +
+                        ": key 'metrics.from': expected at most the duration");
+
   // Inputs.
   core::InputSchedule schedule(model.inputs.size());
   std::vector<std::string> input_names;
@@ -118,6 +131,12 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
                             "': the input is commanded by the controller '" + loop->spec().name +
                             "' (" + loop->spec().file + "); remove it from the scenario's inputs");
     }
+    if (ride)
+      for (const auto& w : ride->wheels)
+        if (w.input_index == i)
+          throw ScenarioError(file + ":" + std::to_string(spec.line) + ": key 'inputs." +
+                              spec.name + "': the input follows the road (road: section); remove "
+                              "it from the scenario's inputs");
     schedule.set(static_cast<std::size_t>(i), spec.signal);
   }
   std::vector<std::string> ctrl_states;
@@ -126,10 +145,12 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   // Signals: model outputs, or inputs by name.
   std::vector<std::string> signals = sc.signals;
   if (signals.empty()) {
-    for (const auto& o : model.outputs) signals.push_back(o.name);
-    // With a controller, its commands too.
+    for (std::size_t o = 0; o < n_model_outputs; ++o) signals.push_back(model.outputs[o].name);
+    // With a controller, its commands too; with a road, the height under every wheel.
     if (loop)
       for (int i : loop->commanded_inputs()) signals.push_back(model.inputs[i].name);
+    if (ride)
+      for (const auto& w : ride->wheels) signals.push_back(w.input);
   }
   std::vector<int> output_sel, input_sel;
   // >= 0: position in output_sel, < 0: -(input index) - 1, <= kStateBase: controller state
@@ -235,8 +256,19 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   for (const auto& in : model.inputs) ss << ",u:" << in.name;
   ss << "\n";
 
-  core::Simulator sim(model, schedule, sc.solver, loop.get());
+  core::Feedback* feedback = ride ? static_cast<core::Feedback*>(ride->feedback.get()) : loop.get();
+  core::Simulator sim(model, schedule, sc.solver, feedback);
   std::vector<SignalStats> stats(signals.size());
+  // RMS, weighted RMS and VDV from metrics.from on (ride_metrics.hpp).
+  auto column_unit = [&](std::size_t c) {
+    const int src = column_source[c];
+    return src >= 0           ? model.outputs[output_sel[static_cast<std::size_t>(src)]].unit
+           : src > kStateBase ? model.inputs[static_cast<std::size_t>(-src - 1)].unit
+                              : std::string();
+  };
+  std::vector<SignalMetrics> metrics;
+  for (std::size_t c = 0; c < signals.size(); ++c)
+    metrics.emplace_back(sc.metrics.from, sc.output_dt, column_unit(c));
   std::vector<double> outs(output_sel.size());
   double max_pos_violation = 0.0, max_vel_violation = 0.0;
   // Numbers are written shortest round-trip (std::to_chars): read back, they are the doubles
@@ -274,7 +306,9 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
                                           : sim.y()[model.ny() + (kStateBase - src)];
       put(true, v);
       stats[c].add(t, v + 0.0);
+      metrics[c].add(t, v + 0.0);
     }
+    if (ride) ride->row(sim.dae().data(), sim.y().data(), sim.yp().data(), t, u_plant);
     row += '\n';
     os.write(row.data(), static_cast<std::streamsize>(row.size()));
     row.clear();
@@ -340,9 +374,24 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     e["t_max"] = st.t_max;
     e["peak_abs"] = std::max(std::fabs(st.min), std::fabs(st.max));
     e["final"] = st.final;
-    e["rms"] = st.n > 0 ? std::sqrt(st.sum_sq / static_cast<double>(st.n)) : 0.0;
+    const auto& mt = metrics[c];
+    e["rms"] = mt.rms();
+    if (mt.weighted()) {
+      e["rms_wk"] = mt.rms_weighted();
+      e["weighting"] = mt.weighting() == Weighting::Wk ? "Wk" : "We";
+      e["vdv"] = mt.vdv();
+    }
     sig[signals[c]] = e;
-    result.signals.push_back({signals[c], e["unit"], st.min, st.t_min, st.max, st.t_max, st.final});
+    result.signals.push_back({signals[c], e["unit"], st.min, st.t_min, st.max, st.t_max, st.final,
+                              mt.rms(), mt.weighted(), mt.rms_weighted(), mt.vdv()});
+  }
+  j["metrics"] = {{"from", sc.metrics.from},
+                  {"rms", "over the output rows at or after from"},
+                  {"rms_wk", "ISO 2631-1 Wk (m/s^2) or We (rad/s^2) weighted RMS"},
+                  {"vdv", "ISO 2631-1 vibration dose value, m/s^1.75 (rad/s^1.75)"}};
+  if (ride) {
+    j["road"] = ride->description;
+    j["ride"] = ride->block->json();
   }
   j["signals"] = sig;
   const auto& s = result.stats;

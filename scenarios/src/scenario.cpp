@@ -10,6 +10,7 @@
 
 #include "vsim/files/yaml_reader.hpp"
 #include "vsim/scenarios/scenario.hpp"
+#include "road_section.hpp"
 
 namespace vsim::scenarios {
 namespace {
@@ -144,7 +145,7 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
   r.mapping(root, "",
             {"name", "description", "model", "parameter_set", "parameters", "duration", "output",
              "inputs", "solver", "initial", "label", "render", "plots", "compare", "controller",
-             "allow_other_model"},
+             "allow_other_model", "road", "metrics"},
             {"model", "duration"});
   Scenario s;
   s.file = display_name;
@@ -193,6 +194,8 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
     s.allow_other_model = a.Scalar() == "true";
   }
   if (auto rn = root["render"]) read_render(r, rn, s.render);
+  if (auto rd = root["road"]) read_road_section(r, rd, base_dir, s.road);
+  if (auto m = root["metrics"]) read_metrics_section(r, m, s.metrics);
   if (auto pl = root["plots"]) {
     if (!pl.IsSequence()) r.expected(pl, "plots", "a list of plots");
     for (std::size_t i = 0; i < pl.size(); ++i) {
