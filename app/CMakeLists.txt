@@ -12,7 +12,7 @@ target_link_libraries(vsim_app_common PUBLIC vsim::analysis_linear vsim::plot vs
                       PRIVATE vsim_warnings)
 
 add_executable(vsim main.cpp module.cpp run_common.cpp cmd_info.cpp cmd_run.cpp cmd_linearise.cpp
-                    cmd_modes.cpp cmd_freqresp.cpp cmd_equilibrium.cpp cmd_tyre.cpp
+                    cmd_modes.cpp cmd_freqresp.cpp cmd_ride.cpp cmd_equilibrium.cpp cmd_tyre.cpp
                     cmd_controllers.cpp)
 target_compile_definitions(vsim PRIVATE VSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vsim PRIVATE vsim_app_common vsim::plot vsim::tyres vsim::scenarios

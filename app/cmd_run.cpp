@@ -41,11 +41,17 @@ void add_run_command(CLI::App& app) {
       std::printf("%s%s: %.6g s simulated in %.3f s wall (%ld steps, %ld rows)\n",
                   sc.name.c_str(), i ? (" (compare: " + sc.compare.label + ")").c_str() : "",
                   sc.duration, r.wall_time, r.stats.steps, r.rows);
-      std::printf("  %-14s %-8s %13s %9s %13s %9s %13s\n", "signal", "unit", "min", "at [s]",
-                  "max", "at [s]", "final");
-      for (const auto& s : r.signals)
-        std::printf("  %-14s %-8s %13.6g %9.4g %13.6g %9.4g %13.6g\n", s.name.c_str(),
-                    s.unit.c_str(), s.min, s.t_min, s.max, s.t_max, s.final);
+      // rms (and rms_wk, ISO 2631-1 weighted, for accelerations) over metrics.from .. end.
+      std::printf("  %-14s %-8s %13s %9s %13s %9s %13s %12s %12s\n", "signal", "unit", "min",
+                  "at [s]", "max", "at [s]", "final", "rms", "rms_wk");
+      for (const auto& s : r.signals) {
+        std::printf("  %-14s %-8s %13.6g %9.4g %13.6g %9.4g %13.6g %12.6g", s.name.c_str(),
+                    s.unit.c_str(), s.min, s.t_min, s.max, s.t_max, s.final, s.rms);
+        if (s.weighted)
+          std::printf(" %12.6g\n", s.rms_wk);
+        else
+          std::printf("\n");
+      }
       std::printf("written: %s\n         %s\n         %s\n", r.timeseries.string().c_str(),
                   r.states.string().c_str(), r.summary.string().c_str());
     }

@@ -61,6 +61,7 @@ void add_run_command(CLI::App& app);
 void add_linearise_command(CLI::App& app);
 void add_modes_command(CLI::App& app);
 void add_freqresp_command(CLI::App& app);
+void add_ride_command(CLI::App& app);
 void add_passivity_command(CLI::App& app);
 void add_equilibrium_command(CLI::App& app);
 /// vsim render and vsim plot live in the render module (module.hpp); the program lists them in

@@ -24,7 +24,7 @@ vsim_test_folder(tyres vsim::tyres vsim::scenarios vsim::vehicles vsim::core)
 vsim_test_folder(vehicles vsim::vehicles vsim::core vsim_reference)
 vsim_test_folder(scenarios vsim::scenarios vsim::controllers vsim::vehicles vsim::core vsim_reference
                  nlohmann_json::nlohmann_json)
-vsim_test_folder(app vsim::scenarios vsim::vehicles vsim::core vsim_reference
+vsim_test_folder(app vsim::scenarios vsim::analysis_linear vsim::vehicles vsim::core vsim_reference
                  nlohmann_json::nlohmann_json)
 if(TARGET test_app)
   add_dependencies(test_app vsim)

@@ -60,7 +60,7 @@ void write_plot(const std::vector<PlotRun>& runs, const PlotOptions& opt) {
      << "set output " << quote(partial.string()) << "\n"
      << "set datafile separator ','\n"
      << "set grid\nset key top right\n"
-     << (opt.log_x ? "set logscale x\n" : "")
+     << (opt.log_x ? "set logscale x\n" : "") << (opt.log_y ? "set logscale y\n" : "")
      << "set multiplot layout " << panels << ",1"
      << (opt.title.empty() ? "" : " title " + quote(opt.title)) << "\n";
   for (int p = 0; p < panels; ++p) {

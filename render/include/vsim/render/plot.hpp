@@ -24,6 +24,7 @@ struct PlotOptions {
   std::string x_column = "time";     ///< name of the first CSV column, the x axis
   std::string x_label = "time [s]";
   bool log_x = false;                ///< logarithmic x axis (Bode plots)
+  bool log_y = false;                ///< logarithmic y axes (power spectral densities)
 };
 
 /// Line colours of the runs, in order (also what the tests look for).

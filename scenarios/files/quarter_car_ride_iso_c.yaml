@@ -1,0 +1,13 @@
+# Ride on a random road (docs/ride.md): the quarter car at 20 m/s on ISO 8608 class C,
+# active (controllers/thesis/quarter_car_hinf.yaml) against passive (the compare run).
+name: quarter_car_ride_iso_c
+description: Quarter car on ISO 8608 class C at 20 m/s - active (quarter_car_hinf) vs passive
+model: ../../vehicles/models/quarter_car.urdf
+duration: 30
+road: {speed: 20, iso8608: {class: C, seed: 1}}
+metrics: {from: 5}
+output: {dt: 0.002, signals: [zs, zu, D, Fr, zs_ddot, zr, u]}
+controller: ../../controllers/thesis/quarter_car_hinf.yaml
+compare: {label: passive, controller: none}
+plots:
+  - {file: ride.png, signals: [zs_ddot, D, Fr, zr], title: "Quarter car, ISO C, 20 m/s (active solid, passive dashed)"}
