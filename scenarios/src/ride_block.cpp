@@ -293,6 +293,19 @@ std::unique_ptr<RideRun> prepare_ride(const Scenario& sc, vehicles::Vehicle& veh
       model.outputs.push_back(o);
       contact.push_back(static_cast<int>(model.outputs.size()) - 1);
     }
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const auto& e : r->profile.events)
+    shortest = std::min(shortest, e.kind == RoadEvent::Kind::Sine ? e.wavelength : e.length);
+  for (const auto& t : r->profile.tables)
+    for (std::size_t k = 1; k < t.s.size(); ++k) shortest = std::min(shortest, t.s[k] - t.s[k - 1]);
+  for (const auto& i : r->profile.iso) shortest = std::min(shortest, 1.0 / i.n_max);
+  if (r->forward >= 0) {
+    r->max_step = sc.output_dt;
+  } else {
+    double v_max = 0.0;
+    for (const auto& row : sc.road.speed.rows()) v_max = std::max(v_max, row.second);
+    if (v_max > 0 && std::isfinite(shortest)) r->max_step = shortest / (8 * v_max);
+  }
   bool gravity = false;
   std::vector<double> loads = static_tyre_loads(sc, lo, r->wheels, gravity);
   r->block =

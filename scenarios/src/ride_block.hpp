@@ -67,6 +67,11 @@ struct RideRun {
   std::unique_ptr<core::OutputEvaluator> evaluator;
   std::vector<double> values;
   nlohmann::ordered_json description;  ///< the road as summary.json reports it
+  /// The largest step the integrator may take so that it cannot step over a road feature:
+  /// the road's inputs are not breakpoints, so a bump met after a quiet start would otherwise
+  /// pass unseen between two long steps. Shortest feature / (8 x top speed); for forward
+  /// models (speed unknown beforehand) at most the output interval.
+  double max_step = 0.0;
 
   /// Evaluates the ride outputs at the current row (data evaluated at y, as for the signals).
   void row(const core::Data& data, const double* y, const double* yp, double t,

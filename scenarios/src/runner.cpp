@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ride_block.hpp"
 #include "vsim/controllers/controller_file.hpp"
 #include "vsim/core/element.hpp"
 #include "vsim/core/linearise.hpp"
@@ -16,7 +17,6 @@
 #include "vsim/files/atomic_file.hpp"
 #include "vsim/scenarios/ride_metrics.hpp"
 #include "vsim/scenarios/scenario.hpp"
-#include "ride_block.hpp"
 #include "vsim/vehicles/vehicle.hpp"
 
 namespace vsim::scenarios {
@@ -135,7 +135,8 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
       for (const auto& w : ride->wheels)
         if (w.input_index == i)
           throw ScenarioError(file + ":" + std::to_string(spec.line) + ": key 'inputs." +
-                              spec.name + "': the input follows the road (road: section); remove "
+                              spec.name +
+                              "': the input follows the road (road: section); remove "
                               "it from the scenario's inputs");
     schedule.set(static_cast<std::size_t>(i), spec.signal);
   }
@@ -257,7 +258,10 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   ss << "\n";
 
   core::Feedback* feedback = ride ? static_cast<core::Feedback*>(ride->feedback.get()) : loop.get();
-  core::Simulator sim(model, schedule, sc.solver, feedback);
+  core::SolverOptions solver = sc.solver;
+  if (ride && ride->max_step > 0 && (solver.max_step == 0 || solver.max_step > ride->max_step))
+    solver.max_step = ride->max_step;
+  core::Simulator sim(model, schedule, solver, feedback);
   std::vector<SignalStats> stats(signals.size());
   // RMS, weighted RMS and VDV from metrics.from on (ride_metrics.hpp).
   auto column_unit = [&](std::size_t c) {
@@ -409,6 +413,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
       {"rtol", sc.solver.rtol},
       {"newton_convergence", sc.solver.newton_convergence},
       {"atol", sc.solver.atol},
+      {"max_step", solver.max_step},
       {"steps", s.steps},
       {"residual_evals", s.residual_evals},
       {"jacobian_evals", s.jacobian_evals},
