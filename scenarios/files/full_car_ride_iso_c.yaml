@@ -12,6 +12,7 @@ output:
   signals: [zs, ztheta, zphi, D1, D2, D3, D4, Fr1, Fr2, Fr3, Fr4, zs_ddot, ztheta_ddot, zphi_ddot,
             zr1, zr2, zr3, zr4, u1, u2, u3, u4]
 controller: ../../controllers/thesis/full_car.yaml
+label: active
 compare: {label: passive, controller: none}
 plots:
   - {file: ride.png, signals: [zs_ddot, ztheta_ddot, zphi_ddot, D1, Fr1], title: "Full car, ISO C, 20 m/s (active solid, passive dashed)"}

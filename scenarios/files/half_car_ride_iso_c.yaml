@@ -9,6 +9,7 @@ road: {speed: 20, iso8608: {class: C, seed: 1}}
 metrics: {from: 5}
 output: {dt: 0.002, signals: [zs, zpsi, D1, D2, Fr1, Fr2, zs_ddot, zpsi_ddot, zr1, zr2, u1, u2]}
 controller: ../../controllers/thesis/half_car.yaml
+label: active
 compare: {label: passive, controller: none}
 plots:
   - {file: ride.png, signals: [zs_ddot, zpsi_ddot, D1, Fr1], title: "Half car, ISO C, 20 m/s (active solid, passive dashed)"}

@@ -10,6 +10,7 @@ road:
     - bump: {at: 10, height: 0.075, length: 3.7, shape: cosine}
 output: {dt: 0.001, signals: [zs, zpsi, D1, D2, Fr1, Fr2, zs_ddot, zpsi_ddot, zr1, zr2, u1, u2]}
 controller: ../../controllers/thesis/half_car.yaml
+label: active
 compare: {label: passive, controller: none}
 plots:
   - {file: bump.png, signals: [zr1, zr2, zs, zpsi, zs_ddot, D1, D2], title: "Half car over a speed bump at 8 m/s (active solid, passive dashed)"}

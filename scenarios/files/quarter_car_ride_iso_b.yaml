@@ -8,6 +8,7 @@ road: {speed: 20, iso8608: {class: B, seed: 1}}
 metrics: {from: 5}
 output: {dt: 0.002, signals: [zs, zu, D, Fr, zs_ddot, zr, u]}
 controller: ../../controllers/thesis/quarter_car_hinf.yaml
+label: active
 compare: {label: passive, controller: none}
 plots:
   - {file: ride.png, signals: [zs_ddot, D, Fr, zr], title: "Quarter car, ISO B, 20 m/s (active solid, passive dashed)"}

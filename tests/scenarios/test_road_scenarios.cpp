@@ -52,7 +52,7 @@ TEST(RoadScenario, ErrorsNameTheKey) {
       HasSubstr("road.yaml:5: key 'road.wheels.zq': model 'quarter_car' has no input 'zq'"));
   EXPECT_THAT(run_error("model: quarter_car.urdf\nduration: 1\nroad:\n  speed: 1\n  events:\n"
                         "    - bump: {at: 1, height: 0.1}\n"),
-              HasSubstr("road.yaml:6: key 'road.events[0].bump.length': expected a number"));
+              HasSubstr("road.yaml:6: key 'road.events[0].bump': missing required key 'length'"));
   EXPECT_THAT(run_error("model: quarter_car.urdf\nduration: 1\nmetrics: {from: 2}\n"),
               HasSubstr("key 'metrics.from': expected at most the duration"));
 }
