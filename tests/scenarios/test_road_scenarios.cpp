@@ -98,13 +98,15 @@ TEST(RoadScenario, RearWheelSeesTheFrontProfileWheelbaseOverSpeedLater) {
   nlohmann::json j;
   std::ifstream(r.summary) >> j;
   EXPECT_DOUBLE_EQ(j["road"]["wheels"]["zr2"]["distance_behind_front"].get<double>(), 2.5);
-  // The ride block: the static loads share the weight (1600 + 2 x 100 kg) by the lever rule
-  // l2 : l1, plus each unsprung mass.
+  // The ride block: the static loads carry the weight (1600 + 2 x 100 kg) and share it by
+  // the lever rule l2 : l1 plus each unsprung mass, to the geometry's change at the
+  // equilibrium (the body sinks and pitches; a few parts in 1e5).
   const double g = 9.81, W = 1600 * g;
-  EXPECT_NEAR(j["ride"]["corners"]["zr1"]["static_load"].get<double>(), W * 1.35 / 2.5 + 100 * g,
-              1e-6);
-  EXPECT_NEAR(j["ride"]["corners"]["zr2"]["static_load"].get<double>(), W * 1.15 / 2.5 + 100 * g,
-              1e-6);
+  const double f1 = j["ride"]["corners"]["zr1"]["static_load"].get<double>();
+  const double f2 = j["ride"]["corners"]["zr2"]["static_load"].get<double>();
+  EXPECT_NEAR(f1 + f2, W + 200 * g, 1e-6);
+  EXPECT_NEAR(f1 / (W * 1.35 / 2.5 + 100 * g), 1.0, 1e-4);
+  EXPECT_NEAR(f2 / (W * 1.15 / 2.5 + 100 * g), 1.0, 1e-4);
   EXPECT_EQ(j["ride"]["corners"]["zr1"]["strut"], "strut1");
   fs::remove_all(o.out_dir);
 }

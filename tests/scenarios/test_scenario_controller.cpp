@@ -133,6 +133,7 @@ TEST(ScenarioController, ShippedActiveScenariosRunWithTheirTwins) {
     if (sc.controller.empty()) continue;
     ASSERT_TRUE(sc.compare.present && sc.compare.controller_set) << f.path();
     sc.duration = std::min(sc.duration, 0.5);
+    sc.metrics.from = std::min(sc.metrics.from, sc.duration);
     sc.render.present = false;
     sc.plots.clear();
     RunOptions o;

@@ -174,8 +174,8 @@ TEST(ScenarioErrors, UnknownTopLevelKeyListsAllowedKeys) {
   EXPECT_THAT(msg, StartsWith(at(yaml, "solvr")));
   EXPECT_THAT(msg, HasSubstr("key 'solvr': unknown key"));
   EXPECT_THAT(msg, HasSubstr("expected one of: allow_other_model, compare, controller, "
-                             "description, duration, initial, inputs, label, model, name, output, "
-                             "parameter_set, parameters, plots, render, solver"));
+                             "description, duration, initial, inputs, label, metrics, model, name, "
+                             "output, parameter_set, parameters, plots, render, road, solver"));
 }
 
 TEST(ScenarioErrors, UnknownNestedKey) {
