@@ -58,6 +58,13 @@ if(TARGET test_plugins)
     VSIM_EXAMPLE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/lib/vsim/plugins")
 endif()
 
+# Reliability (issue 18): hostile inputs, bounded parsing and runs, no silent NaN, outputs.
+vsim_test_folder(reliability vsim::files vsim::scenarios vsim::controllers vsim::vehicles
+                 vsim::tyres vsim::core nlohmann_json::nlohmann_json)
+if(TARGET test_reliability)
+  add_dependencies(test_reliability vsim)
+endif()
+
 # The layering invariants: includes between the floors, and no Fortran in the vsim program.
 add_test(NAME layering.invariants
          COMMAND ${CMAKE_COMMAND} -DVSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}

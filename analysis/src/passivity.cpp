@@ -121,8 +121,9 @@ PassivitySpec read_passivity_spec(const std::string& file) {
     if (fq["to"]) s.to = r.positive(fq["to"], "frequency.to");
     if (fq["points"]) {
       const double pts = r.number(fq["points"], "frequency.points");
-      if (pts < 2 || pts != std::floor(pts))
-        r.expected(fq["points"], "frequency.points", "an integer of at least 2");
+      // The test evaluates the port matrices at every point: 10^5 is far beyond any plot.
+      if (pts < 2 || pts > 100000 || pts != std::floor(pts))
+        r.expected(fq["points"], "frequency.points", "an integer from 2 to 100000");
       s.points = static_cast<int>(pts);
     }
     if (!(s.to > s.from)) r.fail(fq, "frequency", "expected from < to");

@@ -11,13 +11,17 @@
 #include "vsim/controllers/blocks.hpp"
 #include "vsim/controllers/plugin.hpp"
 #include "vsim/core/linearise.hpp"
+#include "vsim/files/expression.hpp"
+#include "vsim/files/text.hpp"
+#include "vsim/files/yaml_reader.hpp"
 #include "vsim/lti/algebra.hpp"
 #include "vsim/lti/realise.hpp"
-#include "vsim/files/expression.hpp"
-#include "vsim/files/yaml_reader.hpp"
 
 namespace vsim::controllers {
 namespace {
+
+// How deeply blocks may nest in a controller file.
+constexpr int kMaxBlockDepth = 256;
 
 const std::set<std::string> kBlockKinds = {"gain",     "tf",         "zpk",    "ss",
                                            "series",   "parallel",   "diag",   "stack",
@@ -143,6 +147,16 @@ class Reader : public files::YamlReader<ControllerError> {
   }
 
   std::shared_ptr<Controller> block(const YAML::Node& n, const std::string& where) {
+    // Blocks nest (series of parallels of ...) and refer to each other by name: both are
+    // bounded, so a hostile file is an error, not a stack overflow.
+    struct Nest {
+      int& depth;
+      ~Nest() { --depth; }
+    } nest{++depth_};
+    if (depth_ > kMaxBlockDepth)
+      fail(n, where,
+           "blocks nested (or referring to each other by name) more than " +
+               std::to_string(kMaxBlockDepth) + " levels deep");
     if (n.IsScalar()) {
       const std::string name = n.Scalar();
       if (auto it = built_.find(name); it != built_.end()) return it->second;
@@ -359,6 +373,7 @@ class Reader : public files::YamlReader<ControllerError> {
   std::map<std::string, YAML::Node> blocks_;
   std::map<std::string, std::shared_ptr<Controller>> built_;
   std::set<std::string> active_;
+  int depth_ = 0;  ///< of block() calls
 };
 
 std::vector<std::string> names(const Reader& r, const YAML::Node& n, const std::string& key) {
@@ -383,7 +398,7 @@ ControllerSpec load_controller_from_string(const std::string& text, const std::s
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ControllerError(display_name + ":" + std::to_string(e.mark.line + 1) +
-                          ": malformed YAML: " + e.msg);
+                          ": malformed YAML: " + files::YamlReader<>::parser_message(e));
   }
   Reader r(display_name, base_dir, model_parameters, plant);
   if (!root.IsMap())
@@ -433,7 +448,7 @@ std::shared_ptr<Controller> load_block_from_string(const std::string& text,
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ControllerError(display_name + ":" + std::to_string(e.mark.line + 1) +
-                          ": malformed YAML: " + e.msg);
+                          ": malformed YAML: " + files::YamlReader<>::parser_message(e));
   }
   Reader r(display_name, base_dir, model_parameters, {});
   return r.block(root, "block");
@@ -441,9 +456,10 @@ std::shared_ptr<Controller> load_block_from_string(const std::string& text,
 
 std::string controller_model(const std::filesystem::path& file) {
   try {
-    const YAML::Node root = YAML::LoadFile(file.string());
+    const YAML::Node root = YAML::Load(files::read_text_file(file, "controller file"));
     if (root.IsMap() && root["model"] && root["model"].IsScalar()) return root["model"].Scalar();
   } catch (const YAML::Exception&) {
+  } catch (const files::FileError&) {  // load_controller says why
   }
   return "";
 }
@@ -472,11 +488,13 @@ PlantLinearisation nominal_linearisation(const core::Model& model) {
 ControllerSpec load_controller(const std::filesystem::path& file,
                                const ParameterLookup& model_parameters,
                                const PlantLinearisation& plant) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ControllerError(file.string() + ": cannot open the controller file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return load_controller_from_string(ss.str(), file.string(), file.parent_path(), model_parameters,
+  std::string text;
+  try {
+    text = files::read_text_file(file, "controller file");
+  } catch (const files::FileError& e) {
+    throw ControllerError(e.what());
+  }
+  return load_controller_from_string(text, file.string(), file.parent_path(), model_parameters,
                                      plant);
 }
 

@@ -1,5 +1,7 @@
 #include "vsim/files/expression.hpp"
 
+#include "vsim/files/text.hpp"
+
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -15,6 +17,8 @@ namespace {
 // unary := ('-'|'+') unary | power; power := primary ('^' unary)? (right-associative, and
 // binding tighter than unary minus, so -2^2 = -4 and 2^-1 = 0.5, as in mathematics);
 // primary := number | name | name '(' args ')' | '(' expr ')'.
+// Nesting (parentheses, calls, unary signs, powers) is limited to kMaxExpressionDepth levels, so
+// a hostile expression is an error, not a stack overflow.
 class Parser {
  public:
   Parser(const std::string& s, const NameLookup& lookup) : s_(s), lookup_(lookup) {}
@@ -29,12 +33,26 @@ class Parser {
  private:
   [[noreturn]] void fail(const std::string& expected) const {
     std::string found = pos_ < s_.size() ? "'" + s_.substr(pos_, 1) + "'" : "the end";
-    throw ExpressionError("in expression \"" + s_ + "\" at column " + std::to_string(pos_ + 1) +
-                          ": expected " + expected + ", found " + found);
+    throw ExpressionError("in expression \"" + shown() + "\" at column " +
+                          std::to_string(pos_ + 1) + ": expected " + expected + ", found " + found);
   }
   void skip() {
     while (pos_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[pos_]))) ++pos_;
   }
+  // One level of nesting for the lifetime of the guard.
+  struct Nest {
+    explicit Nest(Parser& p) : p_(p) {
+      if (++p_.depth_ > kMaxExpressionDepth)
+        throw ExpressionError("in expression \"" + p_.shown() + "\" at column " +
+                              std::to_string(p_.pos_ + 1) + ": nested more than " +
+                              std::to_string(kMaxExpressionDepth) +
+                              " levels deep (parentheses, function calls or signs)");
+    }
+    ~Nest() { --p_.depth_; }
+    Parser& p_;
+  };
+  // The expression as echoed in messages: at most 80 characters.
+  std::string shown() const { return escape_text(s_, 80); }
   bool accept(char c) {
     skip();
     if (pos_ < s_.size() && s_[pos_] == c) {
@@ -60,18 +78,28 @@ class Parser {
     }
   }
   double unary() {
-    if (accept('-')) return -unary();
-    if (accept('+')) return unary();
+    if (accept('-')) {
+      const Nest nest(*this);
+      return -unary();
+    }
+    if (accept('+')) {
+      const Nest nest(*this);
+      return unary();
+    }
     return power();
   }
   double power() {
     const double base = primary();
-    if (accept('^')) return std::pow(base, unary());
+    if (accept('^')) {
+      const Nest nest(*this);
+      return std::pow(base, unary());
+    }
     return base;
   }
   double primary() {
     skip();
     if (accept('(')) {
+      const Nest nest(*this);
       const double v = expr();
       if (!accept(')')) fail("')'");
       return v;
@@ -94,11 +122,12 @@ class Parser {
       if (name == "pi") return std::numbers::pi;
       if (auto v = lookup_(name)) return *v;
       pos_ = start;
-      throw ExpressionError("in expression \"" + s_ + "\": unknown name '" + name + "'");
+      throw ExpressionError("in expression \"" + shown() + "\": unknown name '" + name + "'");
     }
     fail("a number, a name or '('");
   }
   double call(const std::string& f, std::size_t start) {
+    const Nest nest(*this);
     std::vector<double> args;
     if (!accept(')')) {
       do args.push_back(expr());
@@ -107,7 +136,7 @@ class Parser {
     }
     auto need = [&](std::size_t n) {
       if (args.size() != n)
-        throw ExpressionError("in expression \"" + s_ + "\": function '" + f + "' takes " +
+        throw ExpressionError("in expression \"" + shown() + "\": function '" + f + "' takes " +
                               std::to_string(n) + " argument(s), got " +
                               std::to_string(args.size()));
     };
@@ -123,20 +152,24 @@ class Parser {
     if (f == "min") return need(2), std::fmin(args[0], args[1]);
     if (f == "max") return need(2), std::fmax(args[0], args[1]);
     pos_ = start;
-    throw ExpressionError("in expression \"" + s_ + "\": unknown function '" + f + "'");
+    throw ExpressionError("in expression \"" + shown() + "\": unknown function '" + f + "'");
   }
 
   const std::string& s_;
   const NameLookup& lookup_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace
 
 double evaluate_expression(const std::string& text, const NameLookup& lookup) {
   const double v = Parser(text, lookup).parse();
-  if (!std::isfinite(v))
-    throw ExpressionError("expression \"" + text + "\" does not evaluate to a finite number");
+  if (!is_normal_number(v))
+    throw ExpressionError("expression \"" + escape_text(text, 80) + "\" does not evaluate to " +
+                          (std::isfinite(v)
+                               ? "a normal number (it is subnormal, " + format_number(v) + ")"
+                               : std::string("a finite number")));
   return v;
 }
 
@@ -151,7 +184,7 @@ std::string substitute_expressions(const std::string& text, const NameLookup& lo
     }
     const std::size_t close = text.find('}', open);
     if (close == std::string::npos)
-      throw ExpressionError("unterminated '${' in \"" + text + "\"");
+      throw ExpressionError("unterminated '${' in \"" + escape_text(text, 80) + "\"");
     out += text.substr(pos, open - pos);
     out += format_number(evaluate_expression(text.substr(open + 2, close - open - 2), lookup));
     pos = close + 1;
@@ -167,7 +200,7 @@ std::optional<double> parse_number(const std::string& text) {
   const std::string t = text.substr(b, e - b);
   char* end = nullptr;
   const double v = std::strtod(t.c_str(), &end);
-  if (end != t.c_str() + t.size() || !std::isfinite(v)) return std::nullopt;
+  if (end != t.c_str() + t.size() || !is_normal_number(v)) return std::nullopt;
   return v;
 }
 

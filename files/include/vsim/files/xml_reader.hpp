@@ -14,6 +14,7 @@
 
 #include "vsim/files/error.hpp"
 #include "vsim/files/expression.hpp"
+#include "vsim/files/text.hpp"
 
 namespace vsim::files {
 
@@ -25,7 +26,7 @@ class XmlReader {
   /// "<tag name="...">", how messages name an element.
   static std::string describe(const tinyxml2::XMLElement* e) {
     std::string s = "<" + std::string(e->Name());
-    if (const char* n = e->Attribute("name")) s += " name=\"" + std::string(n) + "\"";
+    if (const char* n = e->Attribute("name")) s += " name=\"" + escape_text(n, 80) + "\"";
     return s + ">";
   }
 
@@ -35,7 +36,7 @@ class XmlReader {
   [[noreturn]] void fail_attr(const char* attr, const std::string& expected) const {
     const char* v = e_->Attribute(attr);
     fail("attribute '" + std::string(attr) + "': expected " + expected +
-         (v ? ", found \"" + std::string(v) + "\"" : ", but it is missing"));
+         (v ? ", found \"" + escape_text(v, 80) + "\"" : ", but it is missing"));
   }
 
   /// Every attribute must be one of `allowed`: a misspelt attribute would otherwise be ignored.
@@ -62,7 +63,7 @@ class XmlReader {
   double number(const char* attr) const {
     if (!has(attr)) fail_attr(attr, "a number");
     auto v = parse_number(e_->Attribute(attr));
-    if (!v) fail_attr(attr, "a number");
+    if (!v) fail_attr(attr, number_expected(e_->Attribute(attr)));
     return *v;
   }
   double number(const char* attr, double dflt) const { return has(attr) ? number(attr) : dflt; }

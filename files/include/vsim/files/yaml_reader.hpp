@@ -6,6 +6,7 @@
 // 1 when the node has no position (a missing key). E is the error thrown: a FileError.
 #pragma once
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -15,6 +16,7 @@
 #include <string>
 
 #include "vsim/files/error.hpp"
+#include "vsim/files/text.hpp"
 
 namespace vsim::files {
 
@@ -37,7 +39,7 @@ class YamlReader {
   /// "nothing", "\"text\"", "a list" or "a mapping".
   static std::string found(const YAML::Node& n) {
     if (!n.IsDefined() || n.IsNull()) return "nothing";
-    if (n.IsScalar()) return "\"" + n.Scalar() + "\"";
+    if (n.IsScalar()) return "\"" + escape_text(n.Scalar(), 80) + "\"";
     if (n.IsSequence()) return "a list";
     return "a mapping";
   }
@@ -55,7 +57,8 @@ class YamlReader {
     const std::string& s = n.Scalar();
     char* end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v)) expected(n, key, "a number");
+    if (s.empty() || end != s.c_str() + s.size() || !is_normal_number(v))
+      expected(n, key, number_expected(s));
     return v;
   }
   double positive(const YAML::Node& n, const std::string& key) const {
@@ -96,20 +99,31 @@ class YamlReader {
     for (const auto& kv : n) {
       const std::string k = kv.first.Scalar();
       if (!allowed.count(k))
-        fail(kv.first, join(key, k), "unknown key; expected one of: " + join_names(allowed));
+        fail(kv.first, join(key, escape_text(k, 80)),
+             "unknown key; expected one of: " + join_names(allowed));
     }
     for (const auto& r : required)
       if (!n[r]) fail(n, key, "missing required key '" + r + "'");
   }
 
+  /// yaml-cpp's message, but for its depth limit, whose message is "bad file".
+  static std::string parser_message(const YAML::ParserException& e) {
+    if (dynamic_cast<const YAML::DeepRecursion*>(&e)) return "nested more than 2000 levels deep";
+    return e.msg;
+  }
+
   /// Loads a file; a file that cannot be read or parsed is an E naming it (and the line).
   static YAML::Node load_file(const std::string& file, const std::string& what) {
+    std::string text;
     try {
-      return YAML::LoadFile(file);
-    } catch (const YAML::BadFile&) {
-      throw E(file + ": cannot open the " + what);
+      text = read_text_file(file, what);
+    } catch (const FileError& e) {
+      throw E(e.what());
+    }
+    try {
+      return YAML::Load(text);
     } catch (const YAML::ParserException& e) {
-      throw E(file, e.mark.line + 1, "", "malformed YAML: " + e.msg);
+      throw E(file, e.mark.line + 1, "", "malformed YAML: " + parser_message(e));
     }
   }
 
