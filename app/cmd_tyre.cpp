@@ -164,6 +164,18 @@ void add_tyre_command(CLI::App& app) {
           in.gamma = opt->camber;
           in.vx = opt->speed;
           const tyres::TyreForces f = tyre->forces(in);
+          // No silent NaN: a non-finite force or moment (e.g. from a coefficient of 1e308) is
+          // an error naming the first one and the row.
+          for (const auto& [name, value] : {std::pair<const char*, double>{"fx", f.fx},
+                                            {"fy", f.fy},
+                                            {"mz", f.mz},
+                                            {"mx", f.mx},
+                                            {"my", f.my}})
+            if (!std::isfinite(value))
+              throw std::runtime_error(opt->tyre + ": " + name + " is not finite (" + fmt(value) +
+                                       ") at fz " + fmt(in.fz) + " N, slip " + fmt(in.kappa) +
+                                       ", slip_angle " + fmt(in.alpha) +
+                                       " rad: check the file's coefficients");
           const std::string row = fmt(in.fz) + "," + fmt(in.kappa) + "," + fmt(in.alpha) + "," +
                                   fmt(f.fx) + "," + fmt(f.fy) + "," + fmt(f.mz) + "," + fmt(f.mx) +
                                   "," + fmt(f.my) + "\n";

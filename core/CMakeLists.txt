@@ -3,6 +3,7 @@ add_library(vsim_core
   src/constraints.cpp
   src/dae.cpp
   src/dae_feedback.cpp
+  src/diagnostics.cpp
   src/eigen_linear_solver.cpp
   src/elements.cpp
   src/equilibrium.cpp

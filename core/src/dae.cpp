@@ -275,9 +275,12 @@ void MultibodyDae::close_positions(double* y, const Eigen::VectorXd& u,
   }
   if (!(err <= 1e-10)) {
     std::ostringstream os;
-    os << "cannot close the position constraints of model '" << model_.name
-       << "' near the given configuration (largest |g| = " << err
-       << " m after Newton): the loops do not close there";
+    // Each loop's residual, so the user sees which loop the initial position cannot close.
+    os << "cannot assemble the loops from this initial position (model '" << model_.name
+       << "', largest |g| = " << err << " m after Newton); residual of each loop:";
+    for (int k = 0; k < ng; ++k)
+      os << (k ? "," : "") << " '" << model_.position_constraints[static_cast<std::size_t>(k)].name
+         << "' " << ct_.g[k] << " m";
     throw Error(os.str());
   }
 }

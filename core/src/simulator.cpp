@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <limits>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "diagnostics.hpp"
 #include "eigen_linear_solver.hpp"
 
 namespace vsim::core {
@@ -35,6 +37,12 @@ struct Simulator::Ida {
 };
 
 namespace {
+
+std::string seconds_text(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
 
 int residual_fn(realtype t, N_Vector y, N_Vector yp, N_Vector r, void* user) {
   return static_cast<Simulator*>(user)->residual_callback(t, N_VGetArrayPointer(y),
@@ -88,10 +96,43 @@ void Simulator::check(int flag, const char* where) {
   if (flag >= 0) return;
   std::ostringstream os;
   os << "solver failure in " << where << " at t = " << t_ << " s (flag " << flag;
-  if (ida_->mem) os << ", " << IDAGetReturnFlagName(flag);
+  if (ida_->mem) {
+    char* name = IDAGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
+    os << ", " << name;
+    std::free(name);
+  }
   os << ")";
   if (!last_error_.empty()) os << ": " << last_error_;
+  if (std::string(where) == "IDASolve") os << failure_report();
   throw Error(os.str());
+}
+
+int Simulator::solve(double target, double* tret) {
+  // IDA runs in chunks of at most 2000 steps: between them the budget of the run is checked,
+  // so a hopeless run stops in time proportional to what it was given.
+  for (;;) {
+    const long steps = stats().steps;
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+    std::string limit;
+    if (steps >= options_.max_steps)
+      limit = "the run took solver.max_steps = " + std::to_string(options_.max_steps) + " steps";
+    else if (options_.max_wall_time > 0 && wall > options_.max_wall_time)
+      limit =
+          "the run took more than solver.max_wall_time = " + seconds_text(options_.max_wall_time) +
+          " s of wall time";
+    if (!limit.empty()) {
+      std::ostringstream os;
+      os << "solver failure in IDASolve at t = " << t_ << " s: " << limit << failure_report();
+      throw Error(os.str());
+    }
+    check(IDASetMaxNumSteps(ida_->mem, std::min(options_.max_steps - steps, 2000L)),
+          "IDASetMaxNumSteps");
+    const int flag = IDASolve(ida_->mem, target, tret, ida_->y, ida_->yp, IDA_NORMAL);
+    if (flag != IDA_TOO_MUCH_WORK) return flag;
+    t_ = *tret;
+    last_error_.clear();
+  }
 }
 
 int Simulator::residual_callback(double t, const double* y, const double* yp, double* res) {
@@ -111,7 +152,12 @@ int Simulator::residual_callback(double t, const double* y, const double* yp, do
   }
   const int n = minimal_ ? static_cast<int>(N_VGetLength(ida_->y)) : dae_.size();
   for (int i = 0; i < n; ++i)
-    if (!std::isfinite(res[i])) return 1;  // recoverable: IDA cuts the step
+    if (!std::isfinite(res[i])) {
+      // Recoverable: IDA cuts the step. What went non-finite is kept for the report, should
+      // the step fail for good.
+      if (nonfinite_.empty()) note_non_finite(t, y, yp, res, n);
+      return 1;
+    }
   return 0;
 }
 
@@ -189,7 +235,9 @@ void Simulator::initialize(double t0, const Eigen::VectorXd& y0, const std::vect
   check(IDASetLinearSolver(mem, ida_->LS, ida_->A), "IDASetLinearSolver");
   // Minimal coordinates: IDA's difference-quotient Newton matrix (nz columns).
   if (options_.analytic_jacobian && !minimal_) check(IDASetJacFn(mem, jacobian_fn), "IDASetJacFn");
-  check(IDASetMaxNumSteps(mem, options_.max_steps), "IDASetMaxNumSteps");
+  if (options_.max_steps < 1) throw Error("solver.max_steps must be at least 1");
+  if (options_.min_step > 0) check(IDASetMinStep(mem, options_.min_step), "IDASetMinStep");
+  wall_start_ = std::chrono::steady_clock::now();
   check(IDASetMaxOrd(mem, options_.max_order), "IDASetMaxOrd");
   // IDA's default 0.33; 0.1 saves 12-15 % of the steps on the loop and tyre models but fails
   // harder cases (docs/performance.md), so it is a scenario's choice.
@@ -226,7 +274,8 @@ void Simulator::advance_to(double t_out) {
     const double target = hits_breakpoint ? segment_end_ : t_out;
     double tret = t_;
     last_error_.clear();
-    const int flag = IDASolve(mem, target, &tret, ida_->y, ida_->yp, IDA_NORMAL);
+    nonfinite_.clear();
+    const int flag = solve(target, &tret);
     t_ = tret;
     check(flag, "IDASolve");
     if (minimal_) {
@@ -507,6 +556,59 @@ SolverStats Simulator::current_stats() const {
   s.error_test_failures = v;
   IDAGetLastStep(mem, &s.last_step);
   return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Failure reports (diagnostics.hpp).
+
+std::string Simulator::failure_report() {
+  std::ostringstream os;
+  if (!nonfinite_.empty()) os << "; " << nonfinite_;
+  const auto n = N_VGetLength(ida_->y);
+  N_Vector w = N_VNew_Serial(n, ida_->ctx), e = N_VNew_Serial(n, ida_->ctx);
+  double h = 0.0;
+  if (w && e && IDAGetCurrentStep(ida_->mem, &h) == IDA_SUCCESS &&
+      IDAGetErrWeights(ida_->mem, w) == IDA_SUCCESS &&
+      IDAGetEstLocalErrors(ida_->mem, e) == IDA_SUCCESS) {
+    Eigen::VectorXd we = Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(w), n)
+                             .cwiseProduct(Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(e), n));
+    std::vector<std::string> names;
+    for (sunindextype k = 0; k < n; ++k) {
+      int i = static_cast<int>(k);
+      if (minimal_) {  // z = [q_i, v_i, x, x_c] to y
+        const int niq = static_cast<int>(min_->iq.size()), niv = static_cast<int>(min_->iv.size());
+        const int nv = dae_.model().nv(), nx = dae_.model().nx();
+        i = i < niq              ? min_->iq[static_cast<std::size_t>(i)]
+            : i < niq + niv      ? nv + min_->iv[static_cast<std::size_t>(i - niq)]
+            : i < niq + niv + nx ? 2 * nv + (i - niq - niv)
+                                 : dae_.model().ny() + (i - niq - niv - nx);
+      }
+      names.push_back(diagnostics::component_name(dae_, i));
+    }
+    if (!minimal_ && dae_.model().constrained())  // algebraic: outside the error test
+      for (int i = 0; i < dae_.size(); ++i)
+        if (dae_.is_algebraic(i)) we[i] = 0.0;
+    os << "; step size " << h
+       << " s; largest weighted local errors: " << diagnostics::largest(we, names);
+  }
+  if (w) N_VDestroy(w);
+  if (e) N_VDestroy(e);
+  return os.str();
+}
+
+void Simulator::note_non_finite(double t, const double* y, const double* yp, const double* res,
+                                int n) {
+  int row = 0;
+  while (row < n && std::isfinite(res[row])) ++row;
+  // The full y, y' for the names (minimal coordinates: the expanded work vectors).
+  const Eigen::VectorXd yy = minimal_ ? min_->yw : Eigen::Map<const Eigen::VectorXd>(y, n);
+  const Eigen::VectorXd yyp = minimal_ ? min_->ypw : Eigen::Map<const Eigen::VectorXd>(yp, n);
+  try {
+    nonfinite_ = "the residual is not finite at t = " + std::to_string(t) + " s: " +
+                 diagnostics::first_non_finite(dae_, t, yy, yyp, u_cb_, minimal_ ? 0 : row);
+  } catch (...) {
+    nonfinite_ = "the residual is not finite at t = " + std::to_string(t) + " s";
+  }
 }
 
 }  // namespace vsim::core

@@ -1,9 +1,11 @@
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <limits>
 
@@ -14,6 +16,7 @@
 #include "vsim/core/linearise.hpp"
 #include "vsim/core/outputs.hpp"
 #include "vsim/files/atomic_file.hpp"
+#include "vsim/files/expression.hpp"
 #include "vsim/scenarios/scenario.hpp"
 #include "vsim/vehicles/vehicle.hpp"
 
@@ -251,6 +254,22 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     p = std::to_chars(p, buf + sizeof buf, v + 0.0).ptr;  // + 0.0: no "-0" in the files
     row.append(buf, static_cast<std::size_t>(p - buf));
   };
+  const std::string context = "scenario '" + sc.name + "' (" + file + ")";
+  // No silent NaN: a value that is not finite stops the run, and nothing is written.
+  auto non_finite = [&](const std::string& what, double v, double t) {
+    throw ScenarioError(context + ": " + what + " is not finite (" +
+                        (std::isnan(v) ? "nan"
+                         : v > 0       ? "inf"
+                                       : "-inf") +
+                        ") at t = " + files::format_number(t) + " s");
+  };
+  // A full disk (ENOSPC) or a file-size limit (EFBIG; SIGXFSZ is ignored): errno is the
+  // write's, read right after the stream failed.
+  auto write_failed = [](const fs::path& f) {
+    const int e = errno;
+    throw ScenarioError(f.string() + ": write failed" +
+                        (e ? " (" + std::string(std::strerror(e)) + ")" : std::string()));
+  };
   auto write_row = [&]() {
     // The commands in place, with IDA's rates at the output time (no re-solve per row); the
     // kinematics evaluated there also serve the constraint check.
@@ -272,21 +291,31 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
                        : src > kStateBase ? u_plant[-src - 1]
                        : src == kNoState  ? 0.0
                                           : sim.y()[model.ny() + (kStateBase - src)];
+      if (!std::isfinite(v)) non_finite("signal '" + signals[c] + "'", v, t);
       put(true, v);
       stats[c].add(t, v + 0.0);
     }
     row += '\n';
     os.write(row.data(), static_cast<std::streamsize>(row.size()));
+    if (!os) write_failed(result.timeseries);
     row.clear();
     put(false, t);
-    for (int d = 0; d < model.nq(); ++d) put(true, sim.y()[d]);
-    for (Eigen::Index i = 0; i < u_plant.size(); ++i) put(true, u_plant[i]);
+    for (int d = 0; d < model.nq(); ++d) {
+      if (!std::isfinite(sim.y()[d]))
+        non_finite("coordinate '" + model.dof_name(d) + "'", sim.y()[d], t);
+      put(true, sim.y()[d]);
+    }
+    for (Eigen::Index i = 0; i < u_plant.size(); ++i) {
+      if (!std::isfinite(u_plant[i]))
+        non_finite("input '" + model.inputs[static_cast<std::size_t>(i)].name + "'", u_plant[i], t);
+      put(true, u_plant[i]);
+    }
     row += '\n';
     ss.write(row.data(), static_cast<std::streamsize>(row.size()));
+    if (!ss) write_failed(result.states);
     ++result.rows;
   };
 
-  const std::string context = "scenario '" + sc.name + "' (" + file + ")";
   try {
     sim.initialize(0.0, y0, keep_q, keep_v);
     write_row();
@@ -375,7 +404,9 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   j["status"] = "ok";
 
   AtomicFile summary(result.summary);
-  summary.stream() << j.dump(2) << "\n";
+  // Names and labels come from the user's files: invalid UTF-8 is replaced, not an exception.
+  summary.stream() << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
+                   << "\n";
   csv.commit();
   states_csv.commit();
   summary.commit();

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "vsim/files/text.hpp"
 #include "vsim/files/yaml_reader.hpp"
 #include "vsim/scenarios/scenario.hpp"
 
@@ -137,7 +138,7 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(display_name + ":" + std::to_string(e.mark.line + 1) +
-                        ": malformed YAML: " + e.msg);
+                        ": malformed YAML: " + files::YamlReader<>::parser_message(e));
   }
   if (!root.IsMap())
     throw ScenarioError(display_name + ":1: expected a mapping of scenario keys");
@@ -238,9 +239,20 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
     }
   }
   if (auto so = root["solver"]) {
-    r.mapping(so, "solver", {"rtol", "atol", "max_step", "initial_step", "max_order", "jacobian",
-                             "newton_matrix", "linear_solver", "formulation",
-                             "newton_convergence"});
+    r.mapping(so, "solver",
+              {"rtol", "atol", "max_step", "initial_step", "max_order", "jacobian", "newton_matrix",
+               "linear_solver", "formulation", "newton_convergence", "max_steps", "max_wall_time",
+               "min_step"});
+    // The bounds of a run (docs/reliability.md).
+    if (so["max_steps"]) {
+      const double m = r.number(so["max_steps"], "solver.max_steps");
+      if (m != std::floor(m) || m < 1 || m > 1e12)
+        r.expected(so["max_steps"], "solver.max_steps", "an integer from 1 to 1e12");
+      s.solver.max_steps = static_cast<long>(m);
+    }
+    if (so["max_wall_time"])
+      s.solver.max_wall_time = r.positive(so["max_wall_time"], "solver.max_wall_time");
+    if (so["min_step"]) s.solver.min_step = r.positive(so["min_step"], "solver.min_step");
     if (so["rtol"]) s.solver.rtol = r.positive(so["rtol"], "solver.rtol");
     if (so["atol"]) s.solver.atol = r.positive(so["atol"], "solver.atol");
     if (so["max_step"]) s.solver.max_step = r.positive(so["max_step"], "solver.max_step");
@@ -313,11 +325,13 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
 }
 
 Scenario load_scenario(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ScenarioError(file.string() + ": cannot open the scenario file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return load_scenario_from_string(ss.str(), file.string(), file.parent_path());
+  std::string text;
+  try {
+    text = files::read_text_file(file, "scenario file");
+  } catch (const files::FileError& e) {
+    throw ScenarioError(e.what());
+  }
+  return load_scenario_from_string(text, file.string(), file.parent_path());
 }
 
 }  // namespace vsim::scenarios

@@ -3,6 +3,7 @@
 // exactly with IDASetStopTime, after which IDA is re-initialised with consistent rates.
 #pragma once
 
+#include <chrono>
 #include <exception>
 #include <limits>
 #include <memory>
@@ -35,7 +36,13 @@ struct SolverOptions {
   double max_step = 0.0;      ///< 0: no limit
   double initial_step = 0.0;  ///< 0: IDA's choice
   int max_order = 5;
-  long max_steps = 1000000;   ///< per call of advance_to
+  /// Bounds of a run (docs/reliability.md): IDA steps over the whole run, wall time in s over
+  /// the whole run (0: none), and the smallest step IDA may take in s (0: IDA's own limit). A
+  /// run that reaches one stops with an Error naming it, the time, the step size and the
+  /// components with the largest weighted local errors.
+  long max_steps = 1000000;
+  double max_wall_time = 3600.0;
+  double min_step = 0.0;
   bool analytic_jacobian = true;  ///< false: IDA's difference-quotient Jacobian
   LinearSolver linear_solver = LinearSolver::EigenDense;
   NewtonMatrix newton_matrix = NewtonMatrix::Analytic;  ///< with analytic_jacobian (measured: docs/performance.md)
@@ -130,6 +137,13 @@ class Simulator {
   long reinits_ = 0;
   SolverStats totals_;
   std::string last_error_;
+  // Failure reports (diagnostics.hpp): the first non-finite residual of the current solve, and
+  // the budget of the run.
+  std::string nonfinite_;
+  std::chrono::steady_clock::time_point wall_start_{};
+  std::string failure_report();
+  void note_non_finite(double t, const double* y, const double* yp, const double* res, int n);
+  int solve(double target, double* tret);
   std::exception_ptr pending_;  ///< thrown inside an IDA callback, rethrown by check()
   friend void ida_error_handler(int, const char*, const char*, char*, void*);
 };
