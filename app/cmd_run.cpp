@@ -28,10 +28,16 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--set", opt->sets,
                   "override a model parameter: name=value, applied after the scenario's "
                   "parameters (repeatable)");
-  cmd->callback([opt]() {
+  cmd->callback([opt, cmd]() {
+    if (cmd->count("--out") > 0 && opt->out.empty())
+      throw CLI::ValidationError("--out: expected a directory, found an empty string");
     const auto sc = scenarios::load_scenario(opt->scenario);
     scenarios::RunOptions ro;
-    ro.out_dir = opt->out;
+    ro.out_dir = opt->out.empty() ? std::filesystem::path("runs") / sc.name
+                                  : std::filesystem::path(opt->out);
+    // Checked before the run; the earlier outputs come back if anything below fails.
+    RunOutputs outputs(sc, ro.out_dir);
+    outputs.begin();
     ro.parameter_set = opt->params;
     for (const auto& o : parse_sets(opt->sets)) ro.overrides.emplace_back(o.name, o.value);
     std::vector<scenarios::RunResult> results;
@@ -51,6 +57,7 @@ void add_run_command(CLI::App& app) {
     }
     // Plots and videos through the render module, loaded only for scenarios that ask for them.
     if (!sc.plots.empty() || sc.render.present) module_scenario_outputs(opt->scenario, dirs);
+    outputs.commit();
   });
 }
 

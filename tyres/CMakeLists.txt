@@ -5,4 +5,4 @@ add_library(vsim_tyres src/mf1987.cpp src/make_tyre.cpp src/tir.cpp src/magic_fo
 target_sources(vsim_tyres PRIVATE src/elements.cpp)
 add_library(vsim::tyres ALIAS vsim_tyres)
 target_include_directories(vsim_tyres PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vsim_tyres PUBLIC vsim::core PRIVATE vsim_warnings)
+target_link_libraries(vsim_tyres PUBLIC vsim::core PRIVATE vsim::files vsim_warnings)

@@ -1,5 +1,9 @@
 #include "vsim/files/atomic_file.hpp"
 
+#include <cerrno>
+#include <cstring>
+
+#include "vsim/files/cleanup.hpp"
 #include "vsim/files/error.hpp"
 
 namespace vsim::files {
@@ -8,12 +12,19 @@ namespace fs = std::filesystem;
 
 AtomicFile::AtomicFile(fs::path target, bool open_stream)
     : target_(std::move(target)), partial_(target_.string() + ".partial") {
+  // SIGINT/SIGTERM remove the partial file (cleanup.hpp).
+  ticket_ = Cleanup::remove_on_signal(partial_);
   if (!open_stream) return;
   out_.open(partial_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw FileError(target_.string() + ": cannot open for writing");
+  if (!out_) {
+    const std::string why = std::strerror(errno);
+    Cleanup::forget(ticket_);
+    throw FileError(target_.string() + ": cannot open for writing (" + why + ")");
+  }
 }
 
 AtomicFile::~AtomicFile() {
+  Cleanup::forget(ticket_);
   if (committed_) return;
   if (out_.is_open()) out_.close();
   std::error_code ec;
@@ -22,8 +33,16 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::commit() {
   if (out_.is_open()) {
+    errno = 0;
+    out_.flush();
+    const int flush_errno = errno;
     out_.close();
-    if (!out_) throw FileError(target_.string() + ": write failed");
+    if (!out_) {
+      // EFBIG (a file-size limit; SIGXFSZ is ignored) reads like ENOSPC: a full disk.
+      const int e = flush_errno ? flush_errno : errno;
+      throw FileError(target_.string() + ": write failed" +
+                      (e ? " (" + std::string(std::strerror(e)) + ")" : std::string()));
+    }
   }
   std::error_code ec;
   fs::rename(partial_, target_, ec);

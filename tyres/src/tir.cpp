@@ -1,6 +1,9 @@
 // The .tir syntax: sections, KEY = value lines, comments, quoted strings.
 #include "vsim/tyres/tir.hpp"
 
+#include "vsim/files/error.hpp"
+#include "vsim/files/text.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -222,12 +225,13 @@ TirFile parse_tir(std::string_view text, const std::string& path) {
 }
 
 TirFile read_tir(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the tyre property file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw std::runtime_error(path + ": read error");
-  return parse_tir(ss.str(), path);
+  std::string text;
+  try {
+    text = files::read_text_file(path, "tyre property file");
+  } catch (const files::FileError& e) {
+    throw std::runtime_error(e.what());
+  }
+  return parse_tir(text, path);
 }
 
 }  // namespace vsim::tyres

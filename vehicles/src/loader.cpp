@@ -16,10 +16,11 @@
 #include "vsim/core/elements.hpp"
 #include "vsim/core/linearise.hpp"
 #include "vsim/core/signal.hpp"
+#include "vsim/files/expression.hpp"
+#include "vsim/files/text.hpp"
+#include "vsim/files/xml_reader.hpp"
 #include "vsim/tyres/elements.hpp"
 #include "vsim/tyres/tyre.hpp"
-#include "vsim/files/expression.hpp"
-#include "vsim/files/xml_reader.hpp"
 #include "vsim/vehicles/vehicle.hpp"
 
 namespace vsim::vehicles {
@@ -1264,11 +1265,13 @@ Vehicle load_vehicle_from_string(const std::string& xml, const std::string& disp
 }
 
 Vehicle load_vehicle(const std::filesystem::path& file, const LoadOptions& options) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw LoadError(file.string() + ": cannot open the model file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return load_vehicle_from_string(ss.str(), file.string(), options);
+  std::string text;
+  try {
+    text = files::read_text_file(file, "model file");
+  } catch (const files::FileError& e) {
+    throw LoadError(e.what());
+  }
+  return load_vehicle_from_string(text, file.string(), options);
 }
 
 }  // namespace vsim::vehicles

@@ -32,6 +32,7 @@ class AtomicFile {
   std::filesystem::path target_, partial_;
   std::ofstream out_;
   bool committed_ = false;
+  int ticket_ = -1;  ///< Cleanup's: the partial file is removed on SIGINT/SIGTERM
 };
 
 }  // namespace vsim::files
