@@ -18,6 +18,22 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(VSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(VSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# docs/reliability.md: `make test-sanitize` (ASan + UBSan, build-sanitize/) and `make fuzz`
+# (libFuzzer targets, clang, build-fuzz/).
+option(VSIM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VSIM_FUZZ "Build the libFuzzer targets of fuzz/ (clang; implies the sanitizers)" OFF)
+if(VSIM_SANITIZE OR VSIM_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(VSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VSIM_FUZZ needs clang (cmake -DCMAKE_CXX_COMPILER=clang++ "
+                        "-DCMAKE_C_COMPILER=clang)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6 REQUIRED COMPONENTS ida nvecserial sunmatrixdense sunlinsoldense)
@@ -47,6 +63,9 @@ add_subdirectory(analysis)
 add_subdirectory(render)
 add_subdirectory(app)
 add_subdirectory(examples)
+if(VSIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # Invariant: vsim_analysis is the only target that links the Fortran design stack (SLICOT,
 # LAPACK, gfortran); everything else reaches it only through vsim::analysis.

@@ -6,7 +6,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 DEFAULT_SCENARIO ?= scenarios/files/full_car_accel_brake.yaml
 RUN_DIR ?= runs/full_car_accel_brake
 
-.PHONY: all deps configure build run test bench format clean
+.PHONY: all deps configure build run test bench format clean test-sanitize fuzz
 
 all: build
 
@@ -34,6 +34,26 @@ test: build
 BENCH_ARGS ?=
 bench: build
 	@$(BUILD)/bin/bench_vsim $(BENCH_ARGS)
+
+# docs/reliability.md. The whole suite built with AddressSanitizer and UndefinedBehaviorSanitizer
+# in its own folder (LeakSanitizer on; scripts/lsan.supp lists the leaks of system libraries).
+SAN_BUILD ?= build-sanitize
+test-sanitize: deps
+	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVSIM_SANITIZE=ON \
+	  -DVSIM_BUILD_BENCH=OFF > $(SAN_BUILD).configure.log 2>&1 || (cat $(SAN_BUILD).configure.log; exit 1)
+	@cmake --build $(SAN_BUILD) -j $(JOBS)
+	@cd $(SAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp:print_suppressions=0 \
+	  ctest --output-on-failure -j $(JOBS) --timeout 600
+
+# libFuzzer targets (fuzz/), FUZZ_TIME seconds each (default 60), seeded from the shipped files.
+# A crash fails with its reproducer in $(FUZZ_BUILD)/findings/.
+FUZZ_BUILD ?= build-fuzz
+FUZZ_TIME ?= 60
+fuzz:
+	@./scripts/install-deps.sh && ./scripts/install-deps.sh fuzz
+	@FUZZ_BUILD=$(FUZZ_BUILD) FUZZ_TIME=$(FUZZ_TIME) JOBS=$(JOBS) ./scripts/fuzz.sh
 
 format:
 	@find core vehicles scenarios app tests bench -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i

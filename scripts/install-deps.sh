@@ -6,6 +6,8 @@ liburdfdom-headers-dev libtinyxml2-dev libyaml-cpp-dev libcli11-dev nlohmann-jso
 googletest libgtest-dev libgmock-dev libbenchmark-dev
 libosmesa6-dev libassimp-dev libpng-dev ffmpeg gnuplot-nox
 libslicot-dev liblapack-dev libblas-dev gfortran libmujoco-dev"
+# `install-deps.sh fuzz` (make fuzz): the compiler and runtime of the libFuzzer targets instead.
+[ "${1:-}" = fuzz ] && PKGS="clang libclang-rt-14-dev cmake"
 missing=""
 for p in $PKGS; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
