@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -25,9 +26,13 @@ const fs::path kModels = fs::path(VSIM_SOURCE_DIR) / "vehicles/models";
 struct TempDir {
   fs::path path;
   TempDir() {
+    // A parameterised test's name is "Name/0": one directory, not a subdirectory of a shared
+    // (and never removed) "Name".
+    std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::replace(name.begin(), name.end(), '/', '_');
     path = fs::temp_directory_path() /
            ("vsim_lin_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+            name);
     fs::remove_all(path);
     fs::create_directories(path);
   }
