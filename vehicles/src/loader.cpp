@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "readers.hpp"
+#include "vsim/files/text.hpp"
 
 namespace vsim::vehicles {
 namespace {
@@ -113,11 +114,13 @@ Vehicle load_vehicle_from_string(const std::string& xml, const std::string& disp
 }
 
 Vehicle load_vehicle(const std::filesystem::path& file, const LoadOptions& options) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw LoadError(file.string() + ": cannot open the model file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return load_vehicle_from_string(ss.str(), file.string(), options);
+  std::string text;
+  try {
+    text = files::read_text_file(file, "model file");
+  } catch (const files::FileError& e) {
+    throw LoadError(e.what());
+  }
+  return load_vehicle_from_string(text, file.string(), options);
 }
 
 }  // namespace vsim::vehicles
