@@ -58,6 +58,7 @@ std::vector<vehicles::Override> parse_sets(const std::vector<std::string>& sets)
 
 void add_info_command(CLI::App& app);
 void add_run_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
 void add_linearise_command(CLI::App& app);
 void add_modes_command(CLI::App& app);
 void add_freqresp_command(CLI::App& app);

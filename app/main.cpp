@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
   }
   vsim::app::add_info_command(app);
   vsim::app::add_run_command(app);
+  vsim::app::add_sweep_command(app);
   vsim::app::add_linearise_command(app);
   vsim::app::add_modes_command(app);
   vsim::app::add_freqresp_command(app);

@@ -5,3 +5,13 @@ target_compile_definitions(vsim_scenarios PRIVATE VSIM_VERSION="${PROJECT_VERSIO
 target_link_libraries(vsim_scenarios
   PUBLIC vsim::core vsim::files
   PRIVATE vsim::controllers vsim::vehicles yaml-cpp nlohmann_json::nlohmann_json vsim_warnings)
+
+# Parameter studies (vsim sweep): scenario and linearise cases, so above vsim::analysis_linear.
+find_package(Threads REQUIRED)
+add_library(vsim_sweep src/sweep_file.cpp src/sweep_run.cpp)
+add_library(vsim::sweep ALIAS vsim_sweep)
+target_include_directories(vsim_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(vsim_sweep
+  PUBLIC vsim::scenarios vsim::files
+  PRIVATE vsim::analysis_linear vsim::lti Threads::Threads yaml-cpp
+          nlohmann_json::nlohmann_json vsim_warnings)

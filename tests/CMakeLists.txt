@@ -25,7 +25,7 @@ vsim_test_folder(vehicles vsim::vehicles vsim::core vsim_reference)
 vsim_test_folder(scenarios vsim::scenarios vsim::controllers vsim::vehicles vsim::core vsim_reference
                  nlohmann_json::nlohmann_json)
 # test_linear_solver.cpp drives core's internal SUNDIALS linear solver directly.
-target_link_libraries(test_scenarios PRIVATE SUNDIALS::ida SUNDIALS::nvecserial
+target_link_libraries(test_scenarios PRIVATE vsim::sweep SUNDIALS::ida SUNDIALS::nvecserial
                       SUNDIALS::sunmatrixdense)
 vsim_test_folder(app vsim::scenarios vsim::vehicles vsim::core vsim_reference
                  nlohmann_json::nlohmann_json)

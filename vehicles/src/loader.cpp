@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -372,6 +373,10 @@ class Builder {
     tinyxml2::XMLPrinter printer;
     doc.Print(&printer);
     CaptureHandler capture;
+    // console_bridge's output handler is one per process: models loaded on several threads
+    // (vsim sweep -j N) take turns here, so each captures only its own messages.
+    static std::mutex console_mutex;
+    std::unique_lock<std::mutex> console_lock(console_mutex);
     console_bridge::useOutputHandler(&capture);
     urdf::ModelInterfaceSharedPtr urdf;
     try {
@@ -380,6 +385,7 @@ class Builder {
       capture.messages += e.what();
     }
     console_bridge::restorePreviousOutputHandler();
+    console_lock.unlock();
     if (!urdf || capture.errors) {
       // Locate the element urdfdom complains about: its messages name it in [brackets].
       int line = robot->GetLineNum();
