@@ -3,6 +3,7 @@
 // error), and turned into the body tree; multi-axis joints become chains of single-axis joints
 // through massless links (docs/decisions.md). Visuals are kept for the renderer.
 #include <map>
+#include <mutex>
 #include <set>
 
 #include <console_bridge/console.h>
@@ -257,6 +258,10 @@ void build_tree(BuildContext& ctx, const XMLElement* robot, const tinyxml2::XMLD
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
   CaptureHandler capture;
+  // console_bridge's output handler is one per process: models loaded on several threads
+  // (vsim sweep -j N) take turns here, so each captures only its own messages.
+  static std::mutex console_mutex;
+  std::unique_lock<std::mutex> console_lock(console_mutex);
   console_bridge::useOutputHandler(&capture);
   urdf::ModelInterfaceSharedPtr urdf;
   try {
@@ -265,6 +270,7 @@ void build_tree(BuildContext& ctx, const XMLElement* robot, const tinyxml2::XMLD
     capture.messages += e.what();
   }
   console_bridge::restorePreviousOutputHandler();
+  console_lock.unlock();
   if (!urdf || capture.errors) {
     // Locate the element urdfdom complains about: its messages name it in [brackets].
     int line = robot->GetLineNum();
