@@ -74,10 +74,10 @@ if(TARGET test_controllers_plugins)
 endif()
 
 # Reliability (issue 18): hostile inputs, bounded parsing and runs, no silent NaN, outputs.
-vsim_test_folder(reliability vsim::files vsim::scenarios vsim::controllers vsim::vehicles
+vsim_test_folder(app/reliability vsim::files vsim::scenarios vsim::controllers vsim::vehicles
                  vsim::tyres vsim::core nlohmann_json::nlohmann_json)
-if(TARGET test_reliability)
-  add_dependencies(test_reliability vsim)
+if(TARGET test_app_reliability)
+  add_dependencies(test_app_reliability vsim)
 endif()
 
 # The layering invariants: includes between the floors, and no Fortran in the vsim program.

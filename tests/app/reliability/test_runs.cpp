@@ -36,8 +36,9 @@ TEST(NoSilentNan, TyreWithAHugeCoefficientIsAnError) {
 }
 
 TEST(NoSilentNan, ControllerThatOverflowsStopsTheRun) {
-  // A gain of 1e308 on the measured deflection: the command overflows as soon as the load
-  // step moves the car; the error names the time and the command, nothing is written.
+  // A gain of 1e308 on the measured deflection: the command overflows as soon as the car moves
+  // at all (the load step at 0.1 s, or the rounding of the static equilibrium, whichever the
+  // linear solve's rounding makes first); the error names the time, nothing is written.
   TempDir t;
   write_file(t / "k.yaml",
              "vsim_controller: 1\nname: k\nmodel: quarter_car\ninputs: [D]\noutputs: [u]\n"
@@ -49,7 +50,7 @@ TEST(NoSilentNan, ControllerThatOverflowsStopsTheRun) {
       r.err.rfind("vsim: error: scenario 'q' (s.yaml): solver failure in IDASolve at t = ", 0), 0u)
       << r.err;
   EXPECT_NE(r.err.find("(flag -9, IDA_REP_RES_ERR)"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("the residual is not finite at t = 0.100000 s: "), std::string::npos)
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("the residual is not finite at t = [0-9.]+ s: ")))
       << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line";
   EXPECT_FALSE(fs::exists(t / "out"));
@@ -116,7 +117,8 @@ TEST(BoundedRuns, AssemblyFromAFarInitialPositionGivesUp) {
                  "\nduration: 0.1\ninitial: {positions: {upper1: 3}}\n");
   const auto r = vsim("run s.yaml --out out", t.path);
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(r.err.rfind("vsim: error: scenario 'dw' (s.yaml): cannot assemble the loops from this "
+  EXPECT_EQ(r.err.rfind("vsim: error: scenario 'dw' (s.yaml): at t = 0 s: cannot assemble the "
+                        "loops from this "
                         "initial position (model 'double_wishbone_half', largest |g| = ",
                         0),
             0u)
