@@ -11,6 +11,14 @@
 namespace vsim::core::detail {
 namespace {
 
+/// First zero pivot of an LU factor (1-based), 0 if none.
+sunindextype zero_pivot(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
+  const auto& LU = lu.matrixLU();
+  for (Eigen::Index i = 0; i < LU.rows(); ++i)
+    if (!(LU(i, i) != 0.0)) return static_cast<sunindextype>(i + 1);
+  return 0;
+}
+
 struct Content {
   explicit Content(long n) : lu(static_cast<Eigen::Index>(n)) {}
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
@@ -37,14 +45,8 @@ int setup(SUNLinearSolver S, SUNMatrix A) {
   const auto n = static_cast<Eigen::Index>(SM_ROWS_D(A));
   c->lu.compute(Eigen::Map<const Eigen::MatrixXd>(SM_DATA_D(A), n, n));
   // A zero pivot (an exactly singular Newton matrix): IDA cuts the step and tries again.
-  const auto& LU = c->lu.matrixLU();
-  for (Eigen::Index i = 0; i < n; ++i)
-    if (LU(i, i) == 0.0) {
-      c->last_flag = i + 1;
-      return SUNLS_LUFACT_FAIL;
-    }
-  c->last_flag = 0;
-  return SUNLS_SUCCESS;
+  c->last_flag = zero_pivot(c->lu);
+  return c->last_flag ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
 }
 
 int solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, realtype) {
@@ -67,12 +69,37 @@ int space(SUNLinearSolver S, long* lrw, long* liw) {
   return SUNLS_SUCCESS;
 }
 
+template <class C>
 int free_solver(SUNLinearSolver S) {
   if (!S) return SUNLS_SUCCESS;
-  delete content(S);
+  delete static_cast<C*>(S->content);
   S->content = nullptr;
   SUNLinSolFreeEmpty(S);
   return SUNLS_SUCCESS;
+}
+
+/// A custom direct solver with content `c` (owned; nullptr when out of memory) and its ops.
+template <class C>
+SUNLinearSolver new_solver(
+    SUNContext ctx, C* c, int (*init)(SUNLinearSolver), int (*setup_fn)(SUNLinearSolver, SUNMatrix),
+    int (*solve_fn)(SUNLinearSolver, SUNMatrix, N_Vector, N_Vector, realtype),
+    sunindextype (*flag_fn)(SUNLinearSolver), int (*space_fn)(SUNLinearSolver, long*, long*)) {
+  if (!c) return nullptr;
+  SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
+  if (!S) {
+    delete c;
+    return nullptr;
+  }
+  S->ops->gettype = get_type;
+  S->ops->getid = get_id;
+  S->ops->initialize = init;
+  S->ops->setup = setup_fn;
+  S->ops->solve = solve_fn;
+  S->ops->lastflag = flag_fn;
+  S->ops->space = space_fn;
+  S->ops->free = free_solver<C>;
+  S->content = c;
+  return S;
 }
 
 // ---- The block solver.
@@ -152,14 +179,6 @@ bool zero(const Eigen::Ref<const Eigen::MatrixXd>& m) {
     for (Eigen::Index i = 0; i < m.rows(); ++i)
       if (m(i, j) != 0.0) return false;
   return true;
-}
-
-/// First zero pivot of an LU factor (1-based), 0 if none.
-sunindextype zero_pivot(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
-  const auto& LU = lu.matrixLU();
-  for (Eigen::Index i = 0; i < LU.rows(); ++i)
-    if (!(LU(i, i) != 0.0)) return static_cast<sunindextype>(i + 1);
-  return 0;
 }
 
 /// True when Jp has the structure above (exact zeros, exact identities, the same G twice).
@@ -302,52 +321,15 @@ int block_space(SUNLinearSolver S, long* lrw, long* liw) {
   return SUNLS_SUCCESS;
 }
 
-int block_free(SUNLinearSolver S) {
-  if (!S) return SUNLS_SUCCESS;
-  delete block(S);
-  S->content = nullptr;
-  SUNLinSolFreeEmpty(S);
-  return SUNLS_SUCCESS;
-}
-
 }  // namespace
 
 SUNLinearSolver make_eigen_dense_solver(long n, SUNContext ctx) {
-  SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
-  if (!S) return nullptr;
-  S->ops->gettype = get_type;
-  S->ops->getid = get_id;
-  S->ops->initialize = initialize;
-  S->ops->setup = setup;
-  S->ops->solve = solve;
-  S->ops->lastflag = last_flag;
-  S->ops->space = space;
-  S->ops->free = free_solver;
-  S->content = new (std::nothrow) Content(n);
-  if (!S->content) {
-    SUNLinSolFreeEmpty(S);
-    return nullptr;
-  }
-  return S;
+  return new_solver(ctx, new (std::nothrow) Content(n), initialize, setup, solve, last_flag, space);
 }
 
 SUNLinearSolver make_eigen_block_solver(const BlockLayout& layout, SUNContext ctx) {
-  SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
-  if (!S) return nullptr;
-  S->ops->gettype = get_type;
-  S->ops->getid = get_id;
-  S->ops->initialize = initialize_block;
-  S->ops->setup = block_setup;
-  S->ops->solve = block_solve;
-  S->ops->lastflag = block_last_flag;
-  S->ops->space = block_space;
-  S->ops->free = block_free;
-  S->content = new (std::nothrow) BlockContent(layout);
-  if (!S->content) {
-    SUNLinSolFreeEmpty(S);
-    return nullptr;
-  }
-  return S;
+  return new_solver(ctx, new (std::nothrow) BlockContent(layout), initialize_block, block_setup,
+                    block_solve, block_last_flag, block_space);
 }
 
 std::pair<long, long> block_solver_setups(SUNLinearSolver S) {
