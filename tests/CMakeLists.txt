@@ -1,5 +1,8 @@
 include(GoogleTest)
 
+set(VSIM_TEST_TMPDIR ${CMAKE_BINARY_DIR}/test-tmp)
+file(MAKE_DIRECTORY ${VSIM_TEST_TMPDIR})
+
 add_subdirectory(reference)
 
 # The tests mirror the source tree: tests/<folder>/ tests <folder>/ (tests/controllers/plugins/
@@ -17,8 +20,11 @@ function(vsim_test_folder folder)
   target_compile_definitions(${target} PRIVATE
     VSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VSIM_BINARY="$<TARGET_FILE:vsim>")
+  # Each build tree has its own scratch directory, so that two trees' suites running at once
+  # never share a file under /tmp.
   gtest_discover_tests(${target} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-                       DISCOVERY_TIMEOUT 120)
+                       DISCOVERY_TIMEOUT 120
+                       PROPERTIES ENVIRONMENT "TMPDIR=${VSIM_TEST_TMPDIR}")
 endfunction()
 
 vsim_test_folder(lti vsim::lti)
