@@ -57,6 +57,10 @@ void rnea(const Model& model, Data& data, const Eigen::VectorXd& qdd) {
     Vec6 ai = data.X_up[i].motion_to_child(a_parent);
     if (b.dof >= 0) ai += motion_subspace(b) * qdd[b.dof] + cross_motion(data.v[i], data.vJ[i]);
     data.a[i] = ai;
+    if (b.mass == 0.0 && b.inertia.isZero()) {  // a massless link: I = 0, only applied forces
+      data.f[i] = Vec6::Zero() - data.pose[i].force_to_child(data.f_ext[i]);
+      continue;
+    }
     const Vec6 Iv = b.I * data.v[i];
     data.f[i] = b.I * ai + cross_force(data.v[i], Iv) - data.pose[i].force_to_child(data.f_ext[i]);
   }
@@ -115,6 +119,17 @@ Vec3 nominal_point_position(const Model& model, int point) {
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.nv());
   forward_kinematics(model, d, zero, zero);
   return point_position(model, d, point);
+}
+
+std::vector<Vec3> nominal_point_positions(const Model& model) {
+  Data d(model);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.nv());
+  forward_kinematics(model, d, zero, zero);
+  std::vector<Vec3> out;
+  out.reserve(model.points.size());
+  for (std::size_t p = 0; p < model.points.size(); ++p)
+    out.push_back(point_position(model, d, static_cast<int>(p)));
+  return out;
 }
 
 Vec3 body_point_position(const Data& data, int body, const Vec3& local) {

@@ -82,14 +82,14 @@ lti::StateSpace linearise(const Model& model, const OperatingPoint& op,
   const auto n = static_cast<int>(z0.size());
   // g(z, u) = [z'; outputs]: one evaluation gives both the dynamics and the outputs. With a
   // controller z = [plant minimal state; controller states] and y' comes from the closed loop.
-  auto g = [&](const Eigen::VectorXd& z, const Eigen::VectorXd& u) {
+  // g writes into r; the Richardson columns below reuse their buffers, so that no evaluation
+  // allocates.
+  auto g = [&](const Eigen::VectorXd& z, const Eigen::VectorXd& u, Eigen::VectorXd& r) {
     expand(dae, mc, z, u, y, yp);
     ev.evaluate(dae, y, yp, out);
-    Eigen::VectorXd r(n + no);
-    r.head(np) = minimal_rates(model, mc, y, yp);
+    minimal_rates(model, mc, y, yp, r.head(np));
     if (nc > 0) r.segment(np, nc) = yp.tail(nc);
     r.tail(no) = Eigen::Map<const Eigen::VectorXd>(out.data(), no);
-    return r;
   };
   lti::StateSpace L;
   const auto all = state_names(model);
@@ -104,23 +104,32 @@ lti::StateSpace linearise(const Model& model, const OperatingPoint& op,
   L.C.resize(no, n);
   L.B.resize(n, ni);
   L.D.resize(no, ni);
-  auto gz = [&](const Eigen::VectorXd& z) { return g(z, op.u); };
+  // richardson_derivative's arithmetic, (4 D(h/2) - D(h)) / 3 with D(s) = (g(x + s) - g(x - s))
+  // / 2s, on the variable x (a component of z or u) in place.
+  Eigen::VectorXd gp(n + no), gm(n + no), fine(n + no), d(n + no), z = z0, u = op.u;
+  auto column = [&](double& x, double h) {
+    const double x0 = x;
+    auto central = [&](double s, Eigen::VectorXd& c) {
+      x = x0 + s;
+      g(z, u, gp);
+      x = x0 - s;
+      g(z, u, gm);
+      x = x0;
+      c = (gp - gm) / (2 * s);
+    };
+    central(h / 2, fine);
+    central(h, d);
+    d = (4.0 * fine - d) / 3.0;
+  };
   for (int j = 0; j < n; ++j) {
-    const Eigen::VectorXd d = richardson_derivative(gz, z0, j, derivative_step(z0[j]));
+    column(z[j], derivative_step(z0[j]));
     L.A.col(j) = d.head(n);
     L.C.col(j) = d.tail(no);
   }
   // Inputs: perturb the full input vector along one model input at a time.
-  Eigen::VectorXd sel(1);
   for (int k = 0; k < ni; ++k) {
     const int i = inputs[static_cast<std::size_t>(k)];
-    auto gu = [&](const Eigen::VectorXd& s) {
-      Eigen::VectorXd u = op.u;
-      u[i] += s[0];
-      return g(z0, u);
-    };
-    sel[0] = 0.0;
-    const Eigen::VectorXd d = richardson_derivative(gu, sel, 0, derivative_step(op.u[i]));
+    column(u[i], derivative_step(op.u[i]));
     L.B.col(k) = d.head(n);
     L.D.col(k) = d.tail(no);
   }

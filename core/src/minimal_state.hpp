@@ -10,10 +10,6 @@
 
 namespace vsim::core::detail {
 
-/// Writes the plant part of z (size niq + niv + nx) into y = mc.y0 with those entries replaced.
-void place_minimal(const Model& m, const MinimalCoordinates& mc, const Eigen::VectorXd& z,
-                   Eigen::VectorXd& y);
-
 /// y from the minimal state z = [q_i, v_i, x, (controller states)] about mc.y0: the dependent
 /// coordinates and speeds are solved from the constraints, the multipliers and all rates from
 /// the KKT system (closed loop when the DAE has a feedback).
@@ -29,5 +25,8 @@ Eigen::VectorXd minimal_state(const Model& m, const MinimalCoordinates& mc,
 /// the element rates.
 Eigen::VectorXd minimal_rates(const Model& m, const MinimalCoordinates& mc,
                               const Eigen::VectorXd& y, const Eigen::VectorXd& yp);
+/// The same into f (of that size), without allocating.
+void minimal_rates(const Model& m, const MinimalCoordinates& mc, const Eigen::VectorXd& y,
+                   const Eigen::VectorXd& yp, Eigen::Ref<Eigen::VectorXd> f);
 
 }  // namespace vsim::core::detail

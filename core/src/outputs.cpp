@@ -12,8 +12,7 @@ OutputEvaluator::OutputEvaluator(const Model& model, std::vector<int> selection)
   for (int s : selection_)
     if (s < 0 || s >= static_cast<int>(model.outputs.size()))
       throw Error("output index " + std::to_string(s) + " out of range");
-  for (std::size_t p = 0; p < model.points.size(); ++p)
-    nominal_points_.push_back(nominal_point_position(model, static_cast<int>(p)));
+  nominal_points_ = nominal_point_positions(model);
   for (int s : selection_) {
     const Output& o = model.outputs[static_cast<std::size_t>(s)];
     if (o.kind == OutputKind::PointAcceleration)

@@ -28,6 +28,8 @@ void update_motion_subspaces(const Model& model, Data& data);
 Vec3 point_position(const Model& model, const Data& data, int point);
 /// World position of a model point at the nominal configuration (q = 0).
 Vec3 nominal_point_position(const Model& model, int point);
+/// Every point's world position at q = 0 (one forward kinematics for all of them).
+std::vector<Vec3> nominal_point_positions(const Model& model);
 /// World position of a body-fixed location.
 Vec3 body_point_position(const Data& data, int body, const Vec3& local);
 /// World velocity of a body-fixed location. Needs forward_kinematics().
