@@ -12,6 +12,7 @@ add_library(vsim_core
   src/minimal_state.cpp
   src/model.cpp
   src/outputs.cpp
+  src/serial_vector_ops.cpp
   src/signal.cpp
   src/simulator.cpp)
 add_library(vsim::core ALIAS vsim_core)

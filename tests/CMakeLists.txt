@@ -29,6 +29,8 @@ endfunction()
 
 vsim_test_folder(lti vsim::lti)
 vsim_test_folder(core vsim::core)
+# test_serial_vector_ops.cpp compares core's compiled vector operations with SUNDIALS' own.
+target_link_libraries(test_core PRIVATE vsim_sundials)
 vsim_test_folder(tyres vsim::tyres vsim::scenarios vsim::vehicles vsim::core)
 vsim_test_folder(vehicles vsim::vehicles vsim::core vsim_reference)
 vsim_test_folder(scenarios vsim::scenarios vsim::controllers vsim::vehicles vsim::core vsim_reference

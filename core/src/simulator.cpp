@@ -16,6 +16,7 @@
 
 #include "diagnostics.hpp"
 #include "eigen_linear_solver.hpp"
+#include "serial_vector_ops.hpp"
 
 namespace vsim::core {
 
@@ -81,9 +82,10 @@ Simulator::Simulator(const Model& model, InputSchedule inputs, SolverOptions opt
   ida_->mem = IDACreate(ida_->ctx);
   if (!ida_->y || !ida_->yp || !ida_->mem) throw Error("IDA: out of memory");
   // SUNDIALS' fused vector operations (one pass for IDA's multi-vector predictor and updates;
-  // off by default for serial vectors): the same results bit for bit, fewer passes over y.
-  N_VEnableFusedOps_Serial(ida_->y, SUNTRUE);
-  N_VEnableFusedOps_Serial(ida_->yp, SUNTRUE);
+  // off by default for serial vectors), compiled with optimisation (serial_vector_ops.hpp):
+  // the same results bit for bit, fewer passes over y, several times fewer instructions.
+  detail::use_compiled_vector_ops(ida_->y);
+  detail::use_compiled_vector_ops(ida_->yp);
   y_ = Eigen::VectorXd::Zero(n);
   yp_ = Eigen::VectorXd::Zero(n);
   rates_ = Eigen::VectorXd::Zero(n);
@@ -425,8 +427,8 @@ void Simulator::setup_minimal() {
   ida_->y = N_VNew_Serial(w.nz, ida_->ctx);
   ida_->yp = N_VNew_Serial(w.nz, ida_->ctx);
   if (!ida_->y || !ida_->yp) throw Error("IDA: out of memory");
-  N_VEnableFusedOps_Serial(ida_->y, SUNTRUE);
-  N_VEnableFusedOps_Serial(ida_->yp, SUNTRUE);
+  detail::use_compiled_vector_ops(ida_->y);
+  detail::use_compiled_vector_ops(ida_->yp);
 }
 
 void Simulator::write_minimal_state() {
