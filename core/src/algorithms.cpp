@@ -1,5 +1,8 @@
 #include "vsim/core/algorithms.hpp"
 
+#include <bit>
+#include <cstdint>
+
 namespace vsim::core {
 namespace {
 
@@ -26,6 +29,14 @@ Vec6 motion_subspace(const Body& b) {
 
 }  // namespace
 
+namespace {
+
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+}  // namespace
+
 void forward_kinematics(const Model& model, Data& data, const Eigen::VectorXd& q,
                         const Eigen::VectorXd& v) {
   const auto n = model.bodies.size();
@@ -41,6 +52,34 @@ void forward_kinematics(const Model& model, Data& data, const Eigen::VectorXd& q
       data.pose[i] = data.X_up[i];
       data.v[i] = data.vJ[i];
     }
+  }
+}
+
+void update_kinematics(const Model& model, Data& data, const Eigen::VectorXd& q,
+                       const Eigen::VectorXd& q_old, const Eigen::VectorXd& v,
+                       const Eigen::VectorXd& v_old) {
+  // A body's joint transform depends on its own coordinate, its pose on its parent's pose, its
+  // velocity on its parent's velocity and its own speed: each is recomputed only where one of
+  // those changed, so that everything is bit for bit what forward_kinematics(q, v) gives.
+  constexpr unsigned char kPose = 1, kSpeed = 2;
+  const auto n = model.bodies.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Body& b = model.bodies[i];
+    const unsigned char from_parent = b.parent >= 0 ? data.changed[b.parent] : 0;
+    unsigned char c = from_parent;
+    if (b.dof >= 0 && !same_bits(q[b.dof], q_old[b.dof])) {
+      data.X_up[i] = b.X_tree * joint_transform(b, q[b.dof]);
+      c |= kPose;
+    }
+    if (b.dof >= 0 && !same_bits(v[b.dof], v_old[b.dof])) {
+      data.vJ[i] = Vec6(motion_subspace(b) * v[b.dof]);
+      c |= kSpeed;
+    }
+    if (c & kPose) data.pose[i] = b.parent >= 0 ? data.pose[b.parent] * data.X_up[i] : data.X_up[i];
+    if (c != 0)
+      data.v[i] = b.parent >= 0 ? Vec6(data.X_up[i].motion_to_child(data.v[b.parent]) + data.vJ[i])
+                                : data.vJ[i];
+    data.changed[i] = c;
   }
 }
 

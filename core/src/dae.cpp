@@ -42,6 +42,14 @@ void MultibodyDae::kinematics(const double* y) {
   // row after a step, linearisation columns of element states and inputs).
   if (kin_valid_ && std::equal(y, y + nv, q_.data()) && std::equal(y + nv, y + 2 * nv, v_.data()))
     return;
+  if (kin_valid_) {  // data_ holds the kinematics of q_: recompute only the joints that moved
+    kin_q_ = Eigen::Map<const Eigen::VectorXd>(y, nv);
+    kin_v_ = Eigen::Map<const Eigen::VectorXd>(y + nv, nv);
+    update_kinematics(model_, data_, kin_q_, q_, kin_v_, v_);
+    q_ = kin_q_;
+    v_ = kin_v_;
+    return;
+  }
   q_ = Eigen::Map<const Eigen::VectorXd>(y, nv);
   v_ = Eigen::Map<const Eigen::VectorXd>(y + nv, nv);
   forward_kinematics(model_, data_, q_, v_);

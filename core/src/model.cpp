@@ -178,6 +178,7 @@ Data::Data(const Model& model) {
   for (std::size_t e = 0; e < model.elements.size(); ++e)
     element_values[e].assign(model.elements[e]->quantity_names().size(), 0.0);
   u = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.inputs.size()));
+  changed.assign(nb, 0);
 }
 
 }  // namespace vsim::core

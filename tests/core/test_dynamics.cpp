@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
 
 #include <Eigen/Eigenvalues>
 
@@ -31,6 +33,52 @@ class RandomTreeTest : public ::testing::TestWithParam<unsigned> {
   Model model;
   Eigen::VectorXd q, v;
 };
+
+// update_kinematics() keeps what did not change; the result must be forward_kinematics()'s, bit
+// for bit, whichever coordinates and speeds moved (one, several, none, a sign of zero).
+TEST_P(RandomTreeTest, UpdateKinematicsEqualsForwardKinematicsBitForBit) {
+  const int n = model.nv();
+  auto same = [](const auto& a, const auto& b) {
+    return std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) ==
+           0;
+  };
+  Data inc(model), full(model);
+  forward_kinematics(model, inc, q, v);
+  Eigen::VectorXd q_old = q, v_old = v;
+  std::mt19937 rng(GetParam() + 7);
+  for (int trial = 0; trial < 40; ++trial) {
+    Eigen::VectorXd q1 = q_old, v1 = v_old;
+    const int k = static_cast<int>(rng() % static_cast<unsigned>(n));
+    switch (trial % 5) {
+      case 0:
+        q1[k] += 1e-7;
+        break;  // one coordinate
+      case 1:
+        v1[k] -= 0.3;
+        break;  // one speed
+      case 2:
+        q1 = random_vector(n, GetParam() + 100 + trial);  // all of them
+        v1 = random_vector(n, GetParam() + 200 + trial);
+        break;
+      case 3:
+        break;  // nothing
+      case 4:
+        q1[k] = q1[k] == 0.0 ? -0.0 : 0.0;
+        break;  // a zero of either sign
+    }
+    update_kinematics(model, inc, q1, q_old, v1, v_old);
+    forward_kinematics(model, full, q1, v1);
+    for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+      ASSERT_TRUE(same(inc.pose[b].R, full.pose[b].R)) << "trial " << trial << " body " << b;
+      ASSERT_TRUE(same(inc.pose[b].p, full.pose[b].p)) << "trial " << trial << " body " << b;
+      ASSERT_TRUE(same(inc.X_up[b].R, full.X_up[b].R)) << "trial " << trial << " body " << b;
+      ASSERT_TRUE(same(inc.v[b], full.v[b])) << "trial " << trial << " body " << b;
+      ASSERT_TRUE(same(inc.vJ[b], full.vJ[b])) << "trial " << trial << " body " << b;
+    }
+    q_old = q1;
+    v_old = v1;
+  }
+}
 
 TEST_P(RandomTreeTest, CrbaColumnEqualsRneaWithUnitAccelerationMinusBias) {
   Data d(model);
@@ -114,8 +162,7 @@ INSTANTIATE_TEST_SUITE_P(Seeds, RandomTreeTest, ::testing::Values(1u, 2u, 3u, 4u
 // Two-link planar arm about z with gravity along -y; closed form from M. W. Spong, S.
 // Hutchinson, M. Vidyasagar, "Robot Modeling and Control", 2006, §7.4.2.
 TEST(ClosedForm, TwoLinkArmInverseDynamics) {
-  const double m1 = 2.0, m2 = 1.5, l1 = 0.8, lc1 = 0.35, lc2 = 0.4, I1 = 0.12, I2 = 0.07,
-               g = 9.81;
+  const double m1 = 2.0, m2 = 1.5, l1 = 0.8, lc1 = 0.35, lc2 = 0.4, I1 = 0.12, I2 = 0.07, g = 9.81;
   Model model;
   Body b1, b2;
   b1.name = "link1";
@@ -140,9 +187,11 @@ TEST(ClosedForm, TwoLinkArmInverseDynamics) {
   const double c2 = std::cos(q[1]), h = -m2 * l1 * lc2 * std::sin(q[1]);
   const double d11 = m1 * lc1 * lc1 + m2 * (l1 * l1 + lc2 * lc2 + 2 * l1 * lc2 * c2) + I1 + I2;
   const double d12 = m2 * (lc2 * lc2 + l1 * lc2 * c2) + I2, d22 = m2 * lc2 * lc2 + I2;
-  const double phi1 = (m1 * lc1 + m2 * l1) * g * std::cos(q[0]) + m2 * lc2 * g * std::cos(q[0] + q[1]);
+  const double phi1 =
+      (m1 * lc1 + m2 * l1) * g * std::cos(q[0]) + m2 * lc2 * g * std::cos(q[0] + q[1]);
   const double phi2 = m2 * lc2 * g * std::cos(q[0] + q[1]);
-  const double tau1 = d11 * qdd[0] + d12 * qdd[1] + h * qd[1] * qd[1] + 2 * h * qd[0] * qd[1] + phi1;
+  const double tau1 =
+      d11 * qdd[0] + d12 * qdd[1] + h * qd[1] * qd[1] + 2 * h * qd[0] * qd[1] + phi1;
   const double tau2 = d12 * qdd[0] + d22 * qdd[1] - h * qd[0] * qd[0] + phi2;
 
   Data d(model);

@@ -12,6 +12,14 @@ namespace vsim::core {
 void forward_kinematics(const Model& model, Data& data, const Eigen::VectorXd& q,
                         const Eigen::VectorXd& v);
 
+/// forward_kinematics() at (q, v) for data that holds the kinematics of (q_old, v_old): only
+/// the joints whose coordinate or speed changed (bit for bit) and the bodies after them are
+/// recomputed, with the same result as forward_kinematics(q, v) (a difference column of one
+/// coordinate recomputes one joint and its subtree).
+void update_kinematics(const Model& model, Data& data, const Eigen::VectorXd& q,
+                       const Eigen::VectorXd& q_old, const Eigen::VectorXd& v,
+                       const Eigen::VectorXd& v_old);
+
 /// Inverse dynamics by the recursive Newton-Euler algorithm (RBDA Table 5.1), with gravity as
 /// a base acceleration and the external forces data.f_ext. Needs forward_kinematics().
 /// Writes data.tau = M(q) qdd + C(q, v) - Q_ext.

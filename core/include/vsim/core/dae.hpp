@@ -169,6 +169,7 @@ class MultibodyDae {
   const Model& model_;
   Data data_;
   Eigen::VectorXd q_, v_, a_, xdot_;
+  Eigen::VectorXd kin_q_, kin_v_;  ///< kinematics(): the new (q, v) while (q_, v_) hold the old
   Eigen::LLT<Eigen::MatrixXd> llt_;
   ConstraintTerms ct_;
   JacobianScratch scratch_;

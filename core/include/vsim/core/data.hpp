@@ -35,6 +35,9 @@ struct Data {
   std::vector<Vec6> S_world;
 
   Eigen::VectorXd u;            ///< input values used by the last element evaluation
+  /// Scratch of update_kinematics(): per body, 1 where its pose changed, 2 where only its
+  /// velocity did.
+  std::vector<unsigned char> changed;
 };
 
 }  // namespace vsim::core
