@@ -1,5 +1,6 @@
 #include "serial_vector_ops.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vsim::core::detail {
@@ -312,7 +313,16 @@ int wrms_norm_mask_vector_array(int nvec, N_Vector* X, N_Vector* W, N_Vector id,
   return 0;
 }
 
+int zero_dense(SUNMatrix A) {
+  std::fill_n(SM_DATA_D(A), SM_LDATA_D(A), 0.0);
+  return 0;
+}
+
 }  // namespace
+
+void use_compiled_matrix_zero(SUNMatrix A) {
+  A->ops->zero = zero_dense;
+}
 
 void use_compiled_vector_ops(N_Vector v) {
   N_VEnableFusedOps_Serial(v, SUNTRUE);

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <nvector/nvector_serial.h>
+#include <sunmatrix/sunmatrix_dense.h>
 
 namespace vsim::core::detail {
 
@@ -17,5 +18,9 @@ namespace vsim::core::detail {
 /// table at this file's compiled versions. Vectors cloned from v (all of IDA's work vectors)
 /// inherit the table.
 void use_compiled_vector_ops(N_Vector v);
+
+/// The same for the one dense-matrix operation IDA calls on every Newton matrix (SUNMatZero,
+/// before the Jacobian function fills it).
+void use_compiled_matrix_zero(SUNMatrix A);
 
 }  // namespace vsim::core::detail

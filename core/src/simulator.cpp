@@ -233,6 +233,7 @@ void Simulator::initialize(double t0, const Eigen::VectorXd& y0, const std::vect
   const auto n = N_VGetLength(ida_->y);
   if (ida_->A) SUNMatDestroy(ida_->A);
   ida_->A = SUNDenseMatrix(n, n, ida_->ctx);
+  if (ida_->A) detail::use_compiled_matrix_zero(ida_->A);
   if (ida_->LS) SUNLinSolFree(ida_->LS);
   if (options_.linear_solver == LinearSolver::SundialsDense) {
     ida_->LS = SUNLinSol_Dense(ida_->y, ida_->A, ida_->ctx);

@@ -12,6 +12,7 @@
 
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
+#include <sunmatrix/sunmatrix_dense.h>
 
 #include "../../core/src/serial_vector_ops.hpp"
 
@@ -246,6 +247,19 @@ TEST_F(SerialVectorOps, ClonesInheritTheCompiledOperations) {
   EXPECT_NE(c->ops->nvlinearcombination, ref_template_->ops->nvlinearcombination);
   EXPECT_EQ(c->ops->nvwrmsnormmask, our_template_->ops->nvwrmsnormmask);
   N_VDestroy(c);
+}
+
+TEST_F(SerialVectorOps, DenseMatrixZero) {
+  SUNMatrix ref = SUNDenseMatrix(7, 5, ctx_), our = SUNDenseMatrix(7, 5, ctx_);
+  vsim::core::detail::use_compiled_matrix_zero(our);
+  for (sunindextype k = 0; k < 35; ++k)
+    SM_DATA_D(ref)[k] = SM_DATA_D(our)[k] = 1.0 + static_cast<double>(k);
+  ASSERT_EQ(SUNMatZero(ref), 0);
+  ASSERT_EQ(SUNMatZero(our), 0);
+  EXPECT_EQ(std::memcmp(SM_DATA_D(ref), SM_DATA_D(our), 35 * sizeof(double)), 0);
+  EXPECT_EQ(SM_DATA_D(our)[34], 0.0);
+  SUNMatDestroy(ref);
+  SUNMatDestroy(our);
 }
 
 }  // namespace
