@@ -1,5 +1,8 @@
 #include "vsim/core/constraints.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "vsim/core/algorithms.hpp"
 
 namespace vsim::core {
@@ -52,6 +55,33 @@ Vec3 world_direction(const Data& data, int frame_body, const Vec3& d) {
 }
 
 }  // namespace
+
+std::pair<double, double> constraint_drift(const Model& model, const Data& data) {
+  double pos = 0.0, vel = 0.0;
+  auto world_w = [&](int body) {
+    return body >= 0 ? Vec3(data.pose[body].R * data.v[body].head<3>()) : Vec3::Zero();
+  };
+  for (const PositionConstraint& c : model.position_constraints) {
+    const Point& P1 = model.points[c.point1];
+    const Point& P2 = model.points[c.point2];
+    const Vec3 dp = body_point_position(data, P2.body, P2.position) -
+                    body_point_position(data, P1.body, P1.position);
+    const Vec3 d = world_direction(data, c.frame_body, c.direction);
+    pos = std::max(pos, std::abs(d.dot(dp) - c.nominal));
+    double gd = d.dot(body_point_velocity(data, P2.body, P2.position) -
+                      body_point_velocity(data, P1.body, P1.position));
+    if (c.frame_body >= 0) gd += world_w(c.frame_body).cross(d).dot(dp);
+    vel = std::max(vel, std::abs(gd));
+  }
+  for (const SpeedConstraint& c : model.speed_constraints) {
+    const Point& P = model.points[c.point];
+    const Vec3 d = world_direction(data, c.frame_body, c.direction);
+    const double s =
+        d.dot(body_point_velocity(data, P.body, P.position) + world_w(P.body).cross(c.offset));
+    vel = std::max(vel, std::abs(s));
+  }
+  return {pos, vel};
+}
 
 double position_constraint_nominal(const Model& model, const PositionConstraint& c) {
   Data d(model);
@@ -127,12 +157,11 @@ void evaluate_constraints(const Model& model, const Data& data, ConstraintTerms&
     out.A.row(k).noalias() += c.offset.cross(d).transpose() * Jw;
     if (with_bias) {
       const BodyMotion b = body_motion(data, a0, P.body);
-      double sd = d.dot(point_bias_acceleration(data, a0, P.body, P.position) +
-                        b.alpha0.cross(c.offset));
+      double sd =
+          d.dot(point_bias_acceleration(data, a0, P.body, P.position) + b.alpha0.cross(c.offset));
       if (c.frame_body >= 0) {
         const BodyMotion f = body_motion(data, a0, c.frame_body);
-        sd += f.w.cross(d).dot(body_point_velocity(data, P.body, P.position) +
-                               b.w.cross(c.offset));
+        sd += f.w.cross(d).dot(body_point_velocity(data, P.body, P.position) + b.w.cross(c.offset));
       }
       out.Adot_v[k] = sd;
     }

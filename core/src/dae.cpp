@@ -478,14 +478,7 @@ std::pair<double, double> MultibodyDae::constraint_violation(const double* y) {
 
 std::pair<double, double> MultibodyDae::constraint_violation_at_kinematics() {
   if (!model_.constrained()) return {0.0, 0.0};
-  evaluate_constraint_terms(false);
-  double pos = 0.0, vel = 0.0;
-  if (ct_.g.size() > 0) {
-    pos = ct_.g.cwiseAbs().maxCoeff();
-    vel = (ct_.G * v_).cwiseAbs().maxCoeff();
-  }
-  if (ct_.A.rows() > 0) vel = std::max(vel, (ct_.A * v_).cwiseAbs().maxCoeff());
-  return {pos, vel};
+  return constraint_drift(model_, data_);  // no Jacobians: an output row's cost
 }
 
 double MultibodyDae::energy(const double* y, const Eigen::VectorXd& u) {

@@ -19,8 +19,10 @@ namespace {
 // (with and without an offset, world and body directions) between random points.
 void constrained_tree(Model& m, unsigned seed) {
   testing::random_tree(m, 7, seed);
-  m.points = {{"a", 2, Vec3(0.1, -0.2, 0.3)}, {"b", 5, Vec3(-0.3, 0.2, 0.1)},
-              {"c", 6, Vec3(0.2, 0.1, -0.4)}, {"w", -1, Vec3(0.5, 0.5, 0.0)}};
+  m.points = {{"a", 2, Vec3(0.1, -0.2, 0.3)},
+              {"b", 5, Vec3(-0.3, 0.2, 0.1)},
+              {"c", 6, Vec3(0.2, 0.1, -0.4)},
+              {"w", -1, Vec3(0.5, 0.5, 0.0)}};
   PositionConstraint p1{"p1", 0, 1, Vec3(1, 2, 2).normalized(), -1, 0.0, {}};
   PositionConstraint p2{"p2", 1, 2, Vec3(0, 1, 0), 4, 0.0, {}};
   PositionConstraint p3{"p3", 3, 2, Vec3(1, 0, 0), 6, 0.0, {}};
@@ -90,6 +92,27 @@ TEST(Constraints, SpeedMatrixMatchesPointVelocities) {
   const ConstraintTerms t = terms_at(m, q, v);
   for (int k = 0; k < m.num_speed_constraints(); ++k)
     EXPECT_NEAR(t.A.row(k).dot(v), speed_value(m, q, v, k), 1e-13);
+}
+
+TEST(Constraints, DriftEqualsTheJacobiansTimesTheSpeeds) {
+  // constraint_drift() uses point velocities; G v and A v use the Jacobians.
+  for (unsigned seed : {3u, 4u, 5u}) {  // the trees of the tests above (independent constraints)
+    Model m;
+    constrained_tree(m, seed);
+    std::mt19937 rng(seed + 20);
+    std::uniform_real_distribution<double> u(-1, 1);
+    Eigen::VectorXd q(m.nv()), v(m.nv());
+    for (int i = 0; i < m.nv(); ++i) q[i] = u(rng), v[i] = u(rng);
+    const ConstraintTerms t = terms_at(m, q, v);
+    Data d(m);
+    forward_kinematics(m, d, q, v);
+    const auto [pos, vel] = constraint_drift(m, d);
+    const double vel_ref =
+        std::max((t.G * v).cwiseAbs().maxCoeff(), (t.A * v).cwiseAbs().maxCoeff());
+    EXPECT_NEAR(pos, t.g.cwiseAbs().maxCoeff(), 1e-14);
+    EXPECT_NEAR(vel, vel_ref, 1e-13 * std::max(1.0, vel_ref));
+    EXPECT_GT(vel, 1e-3);  // a random state is far from the constraint manifold's tangent
+  }
 }
 
 TEST(Constraints, VelocityProductTermsMatchDifferencesAlongTheMotion) {

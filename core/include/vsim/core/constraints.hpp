@@ -3,6 +3,8 @@
 // slip, a point's velocity along a direction). Jacobians are exact (no differencing).
 #pragma once
 
+#include <utility>
+
 #include <string>
 #include <vector>
 
@@ -32,6 +34,11 @@ struct ConstraintTerms {
 /// With `with_bias` false, Gdot_v and Adot_v are not computed (cheaper, for residuals).
 void evaluate_constraints(const Model& model, const Data& data, ConstraintTerms& out,
                           bool with_bias);
+
+/// The largest |g| of the position constraints, and the largest |G v| and |A v|, from the
+/// points' velocities (G v = d.(v2 - v1) + (w_f x d).(p2 - p1), A v = d.(v_p + w x o)) without
+/// forming G or A: what a run records as its constraint drift. Needs forward_kinematics().
+std::pair<double, double> constraint_drift(const Model& model, const Data& data);
 
 /// Nominal value d.(p2 - p1) of a position constraint at q = 0 (what g measures from).
 double position_constraint_nominal(const Model& model, const PositionConstraint& c);
