@@ -46,7 +46,7 @@ void add_run_command(CLI::App& app) {
       const auto& r = results[i];
       std::printf("%s%s: %.6g s simulated in %.3f s wall (%ld steps, %ld rows)\n",
                   sc.name.c_str(), i ? (" (compare: " + sc.compare.label + ")").c_str() : "",
-                  sc.duration, r.wall_time, r.stats.steps, r.rows);
+                  r.end_time, r.wall_time, r.stats.steps, r.rows);
       // rms (and rms_wk, ISO 2631-1 weighted, for accelerations) over metrics.from .. end.
       std::printf("  %-14s %-8s %13s %9s %13s %9s %13s %12s %12s\n", "signal", "unit", "min",
                   "at [s]", "max", "at [s]", "final", "rms", "rms_wk");
@@ -58,6 +58,10 @@ void add_run_command(CLI::App& app) {
         else
           std::printf("\n");
       }
+      // Events of the scenario's `when:` that fired (docs/file-formats.md#events-when).
+      for (const auto& e : r.events)
+        std::printf("  event when[%d] (line %d) at t = %.9g s: %s\n", e.index,
+                    sc.events[static_cast<std::size_t>(e.index)].line, e.time, e.what.c_str());
       std::printf("written: %s\n         %s\n         %s\n", r.timeseries.string().c_str(),
                   r.states.string().c_str(), r.summary.string().c_str());
     }

@@ -90,3 +90,11 @@ endif()
 add_test(NAME layering.invariants
          COMMAND ${CMAKE_COMMAND} -DVSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DVSIM_BINARY=$<TARGET_FILE:vsim> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+
+# The README's tour runs as written (issue 19): tests/readme_tour.sh runs the commands of its
+# ```sh block in order, in a scratch copy of the source tree under the build tree
+# (readme-tour/), with this build's bin/ and lib/.
+add_test(NAME readme.tour
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_tour.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR})
+set_tests_properties(readme.tour PROPERTIES TIMEOUT 600 LABELS tour)

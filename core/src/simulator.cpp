@@ -56,6 +56,11 @@ int jacobian_fn(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector, SUNM
                                                           N_VGetArrayPointer(yp), SM_DATA_D(J));
 }
 
+int root_fn(realtype t, N_Vector y, N_Vector yp, realtype* g, void* user) {
+  return static_cast<Simulator*>(user)->root_callback(t, N_VGetArrayPointer(y),
+                                                      N_VGetArrayPointer(yp), g);
+}
+
 }  // namespace
 
 void ida_error_handler(int, const char* module, const char* function, char* msg, void* user) {
@@ -178,6 +183,77 @@ int Simulator::jacobian_callback(double t, double cj, const double* y, const dou
   return 0;
 }
 
+int Simulator::root_callback(double t, const double* y, const double* yp, double* g) {
+  try {
+    if (minimal_) {
+      schedule_.values(t, u_cb_);
+      dae_.set_time(t);
+      if (!expand_minimal(y, yp)) return 1;
+      root_fn_(t, min_work_y().data(), min_work_yp().data(), g);
+    } else {
+      root_fn_(t, y, yp, g);
+    }
+  } catch (...) {
+    pending_ = std::current_exception();
+    return -1;
+  }
+  return 0;
+}
+
+void Simulator::set_root_function(int n, RootFunction g, std::vector<int> directions) {
+  if (n < 0 || (n > 0 && !g)) throw Error("set_root_function: a root function needs n >= 0");
+  if (!directions.empty() && directions.size() != static_cast<std::size_t>(n))
+    throw Error("set_root_function: one direction per root component");
+  n_roots_ = n;
+  root_fn_ = std::move(g);
+  root_directions_ = std::move(directions);
+  roots_found_.assign(static_cast<std::size_t>(n), 0);
+}
+
+void Simulator::set_input_signal(std::size_t i, PiecewiseLinear s) { schedule_.set(i, std::move(s)); }
+
+void Simulator::restart() {
+  stopped_at_root_ = false;
+  // A root on a breakpoint (to rounding) restarts on the segment after it.
+  if (segment_end_ - t_ <= 1e-12 * std::max(1.0, std::fabs(t_))) t_ = std::max(t_, segment_end_);
+  reinit_here();
+}
+
+const Eigen::VectorXd& Simulator::plant_inputs_at(double t, const double* y, const double* yp) {
+  schedule_.values(t, u_ev_);
+  dae_.set_time(t);
+  if (dae_.feedback()) {
+    dae_.closed_loop_inputs(y, yp, u_ev_, u_plant_ev_);
+    dae_.forces(y, u_plant_ev_);
+  } else {
+    u_plant_ev_ = u_ev_;
+    dae_.evaluate(y, u_plant_ev_);
+  }
+  return u_plant_ev_;
+}
+
+void Simulator::reinit_here() {
+  // Restart on the input segment that begins at t_, with rates consistent with its inputs.
+  void* mem = ida_->mem;
+  dae_.set_time(t_);
+  if (next_sample_ <= t_ * (1 + 1e-12) + 1e-15) take_sample();
+  start_segment(t_);
+  // With constraints this also re-solves the multipliers for the new inputs.
+  dae_.make_consistent(y_.data(), u_, yp_.data());
+  if (minimal_) {
+    write_minimal_state();
+  } else {
+    Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->y), y_.size()) = y_;
+    Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->yp), y_.size()) = yp_;
+  }
+  totals_ = stats();
+  check(IDAReInit(mem, t_, ida_->y, ida_->yp), "IDAReInit");
+  // SUNDIALS 6.4 has no IDAClearStopTime: a stop time far away releases the old one.
+  check(IDASetStopTime(mem, std::isfinite(segment_end_) ? segment_end_ : 1e300),
+        "IDASetStopTime");
+  ++reinits_;
+}
+
 void Simulator::start_segment(double t) {
   const auto bps = schedule_.breakpoints(t, std::numeric_limits<double>::infinity());
   segment_end_ = bps.empty() ? std::numeric_limits<double>::infinity() : bps.front();
@@ -260,6 +336,12 @@ void Simulator::initialize(double t0, const Eigen::VectorXd& y0, const std::vect
   if (options_.max_step > 0) check(IDASetMaxStep(mem, options_.max_step), "IDASetMaxStep");
   if (options_.initial_step > 0) check(IDASetInitStep(mem, options_.initial_step), "IDASetInitStep");
   if (std::isfinite(segment_end_)) check(IDASetStopTime(mem, segment_end_), "IDASetStopTime");
+  stopped_at_root_ = false;
+  if (n_roots_ > 0) {
+    check(IDARootInit(mem, n_roots_, root_fn), "IDARootInit");
+    if (!root_directions_.empty())
+      check(IDASetRootDirection(mem, root_directions_.data()), "IDASetRootDirection");
+  }
   if (dae_.model().constrained() && !minimal_) {
     // The multipliers are algebraic: marked for IDA and left out of its error test (their
     // accuracy follows from that of q and v; Brenan, Campbell & Petzold 1996, sec. 5.4).
@@ -283,7 +365,7 @@ void Simulator::advance_to(double t_out) {
   // Times closer than this are the same instant (output grids k*dt meet breakpoints only up to
   // rounding; IDA refuses a tout that close to its current time).
   const double eps = 1e-12 * std::max(1.0, std::fabs(t_out));
-  void* mem = ida_->mem;
+  stopped_at_root_ = false;
   while (t_out - t_ > eps) {
     const bool hits_breakpoint = segment_end_ <= t_out + eps;
     const double target = hits_breakpoint ? segment_end_ : t_out;
@@ -304,26 +386,20 @@ void Simulator::advance_to(double t_out) {
     } else {
       y_ = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(ida_->y), y_.size());
     }
+    if (flag == IDA_ROOT_RETURN) {
+      // An event: stop exactly at the root; the caller acts and calls restart().
+      if (minimal_)
+        yp_ = min_work_yp();
+      else
+        yp_ = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(ida_->yp), yp_.size());
+      check(IDAGetRootInfo(ida_->mem, roots_found_.data()), "IDAGetRootInfo");
+      stopped_at_root_ = true;
+      schedule_.values(t_, u_);
+      return;
+    }
     if (hits_breakpoint) {
-      // Restart on the next input segment with rates consistent with the new inputs.
       t_ = segment_end_;
-      dae_.set_time(t_);
-      if (next_sample_ <= t_ * (1 + 1e-12) + 1e-15) take_sample();
-      start_segment(t_);
-      // With constraints this also re-solves the multipliers for the new inputs.
-      dae_.make_consistent(y_.data(), u_, yp_.data());
-      if (minimal_) {
-        write_minimal_state();
-      } else {
-        Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->y), y_.size()) = y_;
-        Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ida_->yp), y_.size()) = yp_;
-      }
-      totals_ = stats();
-      check(IDAReInit(mem, t_, ida_->y, ida_->yp), "IDAReInit");
-      // SUNDIALS 6.4 has no IDAClearStopTime: a stop time far away releases the old one.
-      check(IDASetStopTime(mem, std::isfinite(segment_end_) ? segment_end_ : 1e300),
-            "IDASetStopTime");
-      ++reinits_;
+      reinit_here();
     } else {
       t_ = target;
       if (minimal_)

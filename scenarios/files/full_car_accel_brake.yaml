@@ -30,6 +30,10 @@ inputs:
   brake2: {table: [[8, 0], [9, 840]]}
   brake3: {table: [[8, 0], [9, 560]]}
   brake4: {table: [[8, 0], [9, 560]]}
+# Events (docs/file-formats.md#events): the brakes are released when the car comes to rest
+# (v_forward falls through 0 once braking has begun), so it stays stopped and does not roll back.
+when:
+  - {signal: v_forward, below: 0, after: 8, stop: [brake1, brake2, brake3, brake4]}
 output:
   dt: 0.01
   signals: [v_forward, x, T1, T3, ztheta, zs, zphi, D1, D2, D3, D4, u1, u2, u3, u4, Fx1, Fx3, Fz1, Fz3, slip1, slip3, spin1, spin3, x_ddot]

@@ -15,6 +15,10 @@ inputs:
   drive2: {table: [[0, 0], [1, 2000], [2, 2000], [2, 0]]}
   brake1: {table: [[3, 0], [3, 1000]]}
   brake2: {table: [[3, 0], [3, 1000]]}
+# Events (docs/file-formats.md#events): the brakes are released when the car comes to rest
+# (v_forward falls through 0 once braking has begun), so it stays stopped and does not roll back.
+when:
+  - {signal: v_forward, below: 0, after: 3, stop: [brake1, brake2]}
 output:
   dt: 0.005
   signals: [torque1, torque2, v_forward, x, phi3, zs, zu1, zu2, D1, D2, Fx1, Fx2, Fz1, Fz2, slip1, slip2]

@@ -21,10 +21,15 @@ duration: 8
 initial:
   velocities: {body.t1: 1.0e-3}
 inputs:
-  drive1: {table: [[0, 1500], [1.511, 1500], [1.511, 0]]}
-  drive2: {table: [[0, 750], [1.511, 750], [1.511, 0]]}
+  drive1: 1500
+  drive2: 750
   brake1: {table: [[2, 0], [2, 1147]]}
   brake2: {table: [[2, 0], [2, 1687]]}
+# Events (docs/file-formats.md#events): the drive is cut when the car reaches 12 m/s, as the
+# thesis does; the brakes are released when it comes to rest, so it does not roll back.
+when:
+  - {signal: v_forward, above: 12, stop: [drive1, drive2]}
+  - {signal: v_forward, below: 0, after: 2, stop: [brake1, brake2]}
 output:
   dt: 0.005
   signals: [torque1, torque2, v_forward, x, phi3, zs, D1, D2]

@@ -26,6 +26,10 @@ inputs:
   drive2: {table: [[0, 0], [1, 400], [5, 400], [5, 0]]}
   brake1: {table: [[6, 0], [6, 573.33333]]}
   brake2: {table: [[6, 0], [6, 843.33333]]}
+# Events (docs/file-formats.md#events): the brakes are released when the car comes to rest
+# (v_forward falls through 0 once braking has begun), so it stays stopped and does not roll back.
+when:
+  - {signal: v_forward, below: 0, after: 6, stop: [brake1, brake2]}
 output:
   dt: 0.01
   signals: [torque1, torque2, v_forward, x, phi3, zs, D1, D2, u1, u2, zs_ddot, phi3_ddot]

@@ -50,6 +50,71 @@ struct SignalStats {
   }
 };
 
+// Levenshtein distance, for "did you mean".
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> d(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t prev = d[0];
+    d[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cur = d[j];
+      d[j] = std::min({d[j] + 1, d[j - 1] + 1, prev + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      prev = cur;
+    }
+  }
+  return d[b.size()];
+}
+
+// "; did you mean 'x'?" for the closest name within a third of the length, or "".
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& names) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(2, name.size() / 3) + 1;
+  for (const auto& n : names)
+    if (const std::size_t d = edit_distance(name, n); d < best_d) best_d = d, best = n;
+  return best.empty() ? "" : "; did you mean '" + best + "'?";
+}
+
+// A controller that an event can switch off (commands zero, states held) and on again.
+class SwitchableFeedback final : public core::Feedback {
+ public:
+  explicit SwitchableFeedback(core::Feedback& inner) : f_(inner) {}
+  bool on = true;
+  int num_states() const override { return f_.num_states(); }
+  std::vector<std::string> state_names() const override { return f_.state_names(); }
+  const std::vector<int>& measured_outputs() const override { return f_.measured_outputs(); }
+  const std::vector<int>& commanded_inputs() const override { return f_.commanded_inputs(); }
+  bool direct_feedthrough() const override { return f_.direct_feedthrough(); }
+  void evaluate(double t, const double* x, const double* m, double* xdot,
+                double* u) const override {
+    if (on) return f_.evaluate(t, x, m, xdot, u);
+    if (xdot) std::fill(xdot, xdot + f_.num_states(), 0.0);
+    if (u) std::fill(u, u + f_.commanded_inputs().size(), 0.0);
+  }
+  void jacobians(double t, const double* x, const double* m, Eigen::MatrixXd& A,
+                 Eigen::MatrixXd& B, Eigen::MatrixXd& C, Eigen::MatrixXd& D) const override {
+    if (on) return f_.jacobians(t, x, m, A, B, C, D);
+    const auto nx = f_.num_states();
+    const auto nm = static_cast<Eigen::Index>(f_.measured_outputs().size());
+    const auto nu = static_cast<Eigen::Index>(f_.commanded_inputs().size());
+    A.setZero(nx, nx);
+    B.setZero(nx, nm);
+    C.setZero(nu, nx);
+    D.setZero(nu, nm);
+  }
+  bool linear_time_invariant() const override { return false; }  // switched: not constant
+  void initial_states(double t0, const double* m0, double* x0) const override {
+    f_.initial_states(t0, m0, x0);
+  }
+  double sample_period() const override { return f_.sample_period(); }
+  void sample(double t, const double* x, const double* m) override {
+    if (on) f_.sample(t, x, m);
+  }
+
+ private:
+  core::Feedback& f_;
+};
+
 }  // namespace
 
 RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
@@ -183,6 +248,93 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   }
   core::OutputEvaluator evaluator(model, output_sel);
 
+  // Events (`when:`): the signal each trigger tests, and the inputs its actions change.
+  struct EventRun {
+    const EventSpec* spec = nullptr;
+    int source = 0;  ///< as column_source; kNoState: a time trigger
+    bool armed = false, active = true;
+    struct NewInput {
+      int input;
+      core::PiecewiseLinear signal;
+      bool from_trigger;  ///< start: the profile's times count from the trigger
+    };
+    std::vector<NewInput> inputs;
+    std::vector<double> fire_times;  ///< of the current burst (chattering check)
+  };
+  std::vector<EventRun> events;
+  std::vector<int> event_output_sel;
+  bool controller_events = false;
+  {
+    std::vector<std::string> names;  // every signal a trigger may test
+    for (const auto& x : model.outputs) names.push_back(x.name);
+    names.insert(names.end(), input_names.begin(), input_names.end());
+    names.insert(names.end(), ctrl_states.begin(), ctrl_states.end());
+    for (const auto& e : sc.events) {
+      EventRun ev;
+      ev.spec = &e;
+      ev.source = kNoState;
+      const std::string where = file + ":" + std::to_string(e.line) + ": key 'when[" +
+                                std::to_string(&e - sc.events.data()) + "]";
+      if (!e.signal.empty()) {
+        if (auto it = std::find(ctrl_states.begin(), ctrl_states.end(), e.signal);
+            it != ctrl_states.end()) {
+          ev.source = kStateBase - static_cast<int>(it - ctrl_states.begin());
+        } else if (const int o = model.find_output(e.signal); o >= 0) {
+          ev.source = static_cast<int>(event_output_sel.size());
+          event_output_sel.push_back(o);
+        } else if (const int i = model.find_input(e.signal); i >= 0) {
+          ev.source = -i - 1;
+        } else {
+          throw ScenarioError(file + ":" + std::to_string(e.signal_line) + ": key 'when[" +
+                              std::to_string(&e - sc.events.data()) + "].signal': '" + e.signal +
+                              "' is not a signal of model '" + model.name + "'" +
+                              did_you_mean(e.signal, names) + " (outputs: " +
+                              list_names(names) + ")");
+        }
+      }
+      auto input_index = [&](const std::string& name, int line, const std::string& key) {
+        const int i = model.find_input(name);
+        const std::string at = file + ":" + std::to_string(line) + ": key '" + key + "'";
+        if (i < 0)
+          throw ScenarioError(at + ": model '" + model.name + "' has no input '" + name + "'" +
+                              did_you_mean(name, input_names) +
+                              "; its inputs are: " + list_names(input_names));
+        if (loop) {
+          const auto& cmd = loop->commanded_inputs();
+          if (std::find(cmd.begin(), cmd.end(), i) != cmd.end())
+            throw ScenarioError(at + ": the input '" + name + "' is commanded by the controller '" +
+                                loop->spec().name + "'");
+        }
+        if (ride)
+          for (const auto& w : ride->wheels)
+            if (w.input_index == i)
+              throw ScenarioError(at + ": the input '" + name + "' follows the road (road: section)");
+        return i;
+      };
+      const std::string k = where.substr(where.find("key '") + 5);
+      for (std::size_t j = 0; j < e.stop.size(); ++j)
+        ev.inputs.push_back({input_index(e.stop[j], e.line, k + ".stop"),
+                             core::PiecewiseLinear(0.0), false});
+      for (const auto& in : e.start)
+        ev.inputs.push_back(
+            {input_index(in.name, in.line, k + ".start." + in.name), in.signal, true});
+      for (const auto& in : e.replace)
+        ev.inputs.push_back(
+            {input_index(in.name, in.line, k + ".replace." + in.name), in.signal, false});
+      if (e.controller >= 0) {
+        controller_events = true;
+        if (ride && loop)
+          throw ScenarioError(where + ".controller': switching the controller is not supported "
+                                      "in a run with a road: section");
+      }
+      events.push_back(std::move(ev));
+    }
+  }
+  core::OutputEvaluator event_evaluator(model, event_output_sel);
+  std::vector<double> event_outs(event_output_sel.size());
+  std::unique_ptr<SwitchableFeedback> switchable;
+  if (controller_events && loop && !ride) switchable = std::make_unique<SwitchableFeedback>(*loop);
+
   // Initial state: nominal configuration at rest, plus any given coordinates.
   Eigen::VectorXd y0 = Eigen::VectorXd::Zero(model.ny());
   auto set_coords = [&](const std::map<std::string, double>& values,
@@ -260,11 +412,46 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   for (const auto& in : model.inputs) ss << ",u:" << in.name;
   ss << "\n";
 
-  core::Feedback* feedback = ride ? static_cast<core::Feedback*>(ride->feedback.get()) : loop.get();
+  core::Feedback* feedback = ride ? static_cast<core::Feedback*>(ride->feedback.get())
+                             : switchable ? static_cast<core::Feedback*>(switchable.get())
+                                          : loop.get();
   core::SolverOptions solver = sc.solver;
   if (ride && ride->max_step > 0 && (solver.max_step == 0 || solver.max_step > ride->max_step))
     solver.max_step = ride->max_step;
   core::Simulator sim(model, schedule, solver, feedback);
+  // The events' root function: for event e, component 2e is the trigger's signal minus its
+  // threshold (1 while the event is not armed or has fired), 2e + 1 is t - after until the
+  // event is armed.
+  auto event_signal = [&](const EventRun& ev, double t, const double* y, const double* yp) {
+    const Eigen::VectorXd& up = sim.plant_inputs_at(t, y, yp);
+    if (ev.source >= 0) {
+      event_evaluator.evaluate(sim.dae().data(), y, yp, event_outs.data());
+      return event_outs[static_cast<std::size_t>(ev.source)];
+    }
+    if (ev.source > kStateBase) return up[-ev.source - 1];
+    return y[model.ny() + (kStateBase - ev.source)];
+  };
+  auto event_g = [&](const EventRun& ev, double t, const double* y, const double* yp) {
+    return event_signal(ev, t, y, yp) - ev.spec->value;
+  };
+  if (!events.empty()) {
+    std::vector<int> dirs;
+    for (const auto& ev : events) {
+      const auto kind = ev.spec->kind;
+      dirs.push_back(kind == EventSpec::Kind::Above ? 1 : kind == EventSpec::Kind::Below ? -1 : 0);
+      dirs.push_back(1);
+    }
+    sim.set_root_function(
+        static_cast<int>(2 * events.size()),
+        [&](double t, const double* y, const double* yp, double* g) {
+          for (std::size_t e = 0; e < events.size(); ++e) {
+            const auto& ev = events[e];
+            g[2 * e] = ev.armed && ev.active && ev.source != kNoState ? event_g(ev, t, y, yp) : 1.0;
+            g[2 * e + 1] = !ev.armed && ev.active ? t - ev.spec->after : 1.0;
+          }
+        },
+        dirs);
+  }
   std::vector<SignalStats> stats(signals.size());
   // RMS, weighted RMS and VDV from metrics.from on (ride_metrics.hpp).
   auto column_unit = [&](std::size_t c) {
@@ -354,16 +541,141 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     ++result.rows;
   };
 
+  // What an event does, once it fires: its actions, then IDA restarts there. An action that
+  // moves another (or the same) trigger's signal across its threshold fires that one too, at
+  // the same instant. Chattering protection: an event that fires kChatter times within
+  // kChatterWindow s stops the run with an error.
+  bool ended = false;
+  constexpr int kChatter = 100;
+  const double kChatterWindow = 1e-6 * std::max(1.0, sc.duration);
+  auto describe = [&](const EventSpec& e) {
+    std::string d;
+    if (!e.signal.empty()) {
+      const char* k = e.kind == EventSpec::Kind::Above   ? " above "
+                      : e.kind == EventSpec::Kind::Below ? " below "
+                                                         : " crosses ";
+      d = e.signal + k + files::format_number(e.value);
+      if (e.after > 0) d += " after " + files::format_number(e.after) + " s";
+    } else {
+      d = "after " + files::format_number(e.after) + " s";
+    }
+    std::vector<std::string> acts;
+    if (!e.stop.empty()) acts.push_back("stop " + list_names(e.stop));
+    for (const auto* part : {&e.start, &e.replace}) {
+      std::vector<std::string> n;
+      for (const auto& in : *part) n.push_back(in.name);
+      if (!n.empty()) acts.push_back((part == &e.start ? "start " : "replace ") + list_names(n));
+    }
+    if (e.controller >= 0) acts.push_back(e.controller ? "controller on" : "controller off");
+    if (e.end) acts.push_back("end");
+    return d + ": " + list_names(acts);
+  };
+  auto condition = [&](const EventRun& ev) {
+    if (ev.source == kNoState) return true;
+    const double g = event_g(ev, sim.time(), sim.y().data(), sim.yp().data());
+    return ev.spec->kind == EventSpec::Kind::Above ? g > 0
+           : ev.spec->kind == EventSpec::Kind::Below ? g < 0
+                                                     : false;
+  };
+  auto fire_all = [&](std::vector<std::size_t> fire) {
+    while (!fire.empty()) {
+      std::sort(fire.begin(), fire.end());
+      fire.erase(std::unique(fire.begin(), fire.end()), fire.end());
+      const double t = sim.time();
+      // Trigger values before the actions, to see which the actions move across.
+      std::vector<double> before(events.size(), 0.0);
+      for (std::size_t e = 0; e < events.size(); ++e)
+        if (events[e].armed && events[e].active && events[e].source != kNoState)
+          before[e] = event_g(events[e], t, sim.y().data(), sim.yp().data());
+      for (std::size_t e : fire) {
+        auto& ev = events[e];
+        const EventSpec& spec = *ev.spec;
+        auto& ft = ev.fire_times;
+        ft.push_back(t);
+        while (!ft.empty() && t - ft.front() > kChatterWindow) ft.erase(ft.begin());
+        if (static_cast<int>(ft.size()) >= kChatter)
+          throw ScenarioError(file + ":" + std::to_string(spec.line) + ": key 'when[" +
+                              std::to_string(e) + "]': the event chatters: it fired " +
+                              std::to_string(kChatter) + " times between t = " +
+                              files::format_number(ft.front()) + " and " +
+                              files::format_number(t) +
+                              " s (its actions cross a trigger's threshold back at once; give "
+                              "the opposite triggers different thresholds, or drop repeat)");
+        if (!spec.repeat) ev.active = false;
+        for (const auto& in : ev.inputs) {
+          auto rows = in.signal.rows();
+          if (in.from_trigger)
+            for (auto& r : rows) r.first += t;
+          sim.set_input_signal(static_cast<std::size_t>(in.input),
+                               rows.size() <= 1 ? core::PiecewiseLinear(in.signal.value(0.0))
+                                                : core::PiecewiseLinear(std::move(rows)));
+        }
+        if (spec.controller >= 0 && switchable) switchable->on = spec.controller == 1;
+        result.events.push_back({static_cast<int>(e), t, describe(spec)});
+        if (spec.end) ended = true;
+      }
+      if (ended) return;
+      sim.restart();
+      std::vector<std::size_t> next;
+      for (std::size_t e = 0; e < events.size(); ++e) {
+        const auto& ev = events[e];
+        if (!ev.armed || !ev.active || ev.source == kNoState) continue;
+        if (std::find(fire.begin(), fire.end(), e) != fire.end()) continue;
+        const double after = event_g(ev, t, sim.y().data(), sim.yp().data());
+        const double tol = 1e-10 * (1 + std::fabs(ev.spec->value));
+        const auto kind = ev.spec->kind;
+        const bool up = before[e] <= 0 && after > tol, down = before[e] >= 0 && after < -tol;
+        if ((kind == EventSpec::Kind::Above && up) || (kind == EventSpec::Kind::Below && down) ||
+            (kind == EventSpec::Kind::Crosses && (up || down)))
+          next.push_back(e);
+      }
+      fire = std::move(next);
+    }
+  };
+  // Arms the events whose `after` has come; a time trigger fires, a signal trigger whose
+  // condition (above, below) already holds fires.
+  auto arm_due = [&](bool from_root) {
+    std::vector<std::size_t> fire;
+    for (std::size_t e = 0; e < events.size(); ++e) {
+      auto& ev = events[e];
+      if (ev.armed || !ev.active) continue;
+      const bool due = from_root ? sim.roots_found()[2 * e + 1] != 0 : ev.spec->after <= 0;
+      if (!due) continue;
+      ev.armed = true;
+      if (condition(ev)) fire.push_back(e);
+    }
+    return fire;
+  };
+  auto at_root = [&]() {
+    std::vector<std::size_t> fire = arm_due(true);
+    for (std::size_t e = 0; e < events.size(); ++e)
+      if (sim.roots_found()[2 * e] != 0 && events[e].armed && events[e].active)
+        fire.push_back(e);
+    if (fire.empty())
+      sim.restart();  // an armed trigger whose condition does not hold yet
+    else
+      fire_all(fire);
+  };
+  auto advance = [&](double t) {
+    for (;;) {
+      sim.advance_to(t);
+      if (!sim.stopped_at_root()) return;
+      at_root();
+      if (ended) return;
+    }
+  };
+
   try {
     sim.initialize(0.0, y0, keep_q, keep_v);
+    if (!events.empty()) fire_all(arm_due(false));
     write_row();
     const long n_out = static_cast<long>(std::floor(sc.duration / sc.output_dt + 1e-9));
-    for (long k = 1; k <= n_out; ++k) {
-      sim.advance_to(std::min(static_cast<double>(k) * sc.output_dt, sc.duration));
+    for (long k = 1; k <= n_out && !ended; ++k) {
+      advance(std::min(static_cast<double>(k) * sc.output_dt, sc.duration));
       write_row();
     }
-    if (sim.time() < sc.duration * (1 - 1e-12)) {
-      sim.advance_to(sc.duration);
+    if (!ended && sim.time() < sc.duration * (1 - 1e-12)) {
+      advance(sc.duration);
       write_row();
     }
   } catch (const core::Error& e) {
@@ -397,6 +709,17 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   for (const auto& p : vehicle.parameters) params[p.name] = p.value;
   j["parameters"] = params;
   j["duration"] = sc.duration;
+  result.end_time = sim.time();
+  if (!sc.events.empty()) {
+    nlohmann::ordered_json ev = nlohmann::ordered_json::array();
+    for (const auto& r : result.events)
+      ev.push_back({{"when", r.index},
+                    {"line", sc.events[static_cast<std::size_t>(r.index)].line},
+                    {"time", r.time},
+                    {"event", r.what}});
+    j["events"] = ev;
+    j["end_time"] = result.end_time;
+  }
   j["output_dt"] = sc.output_dt;
   j["rows"] = result.rows;
   nlohmann::ordered_json sig;

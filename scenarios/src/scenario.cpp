@@ -129,6 +129,90 @@ void read_render(const Reader& r, const YAML::Node& n, RenderSpec& spec) {
   if (n["frames"]) spec.frames = r.string(n["frames"], "render.frames");
 }
 
+// `when:` (docs/file-formats.md#events).
+void read_events(const Reader& r, const YAML::Node& w, double duration,
+                 std::vector<EventSpec>& out) {
+  if (!w.IsSequence() || w.size() == 0) r.expected(w, "when", "a list of events");
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const std::string k = "when[" + std::to_string(i) + "]";
+    const YAML::Node& n = w[i];
+    r.mapping(n, k,
+              {"signal", "above", "below", "crosses", "after", "repeat", "stop", "start",
+               "replace", "end", "controller"});
+    EventSpec e;
+    e.line = n.Mark().line + 1;
+    int conditions = 0;
+    for (const auto& [key, kind] :
+         {std::pair{"above", EventSpec::Kind::Above}, std::pair{"below", EventSpec::Kind::Below},
+          std::pair{"crosses", EventSpec::Kind::Crosses}})
+      if (n[key]) {
+        ++conditions;
+        e.kind = kind;
+        e.value = r.number(n[key], k + "." + key);
+      }
+    if (conditions > 1) r.fail(n, k, "expected one of above, below, crosses, not several");
+    if (n["signal"]) {
+      e.signal = r.string(n["signal"], k + ".signal");
+      e.signal_line = n["signal"].Mark().line + 1;
+      if (conditions == 0)
+        r.fail(n, k, "a signal trigger needs one of above, below, crosses (a threshold)");
+    } else if (conditions == 1) {
+      r.fail(n, k, "expected 'signal' (the signal that above, below or crosses tests)");
+    } else if (!n["after"]) {
+      r.fail(n, k, "expected a trigger: signal with above, below or crosses, or after (a time)");
+    }
+    if (n["after"]) {
+      e.after = r.nonnegative(n["after"], k + ".after");
+      if (e.after > duration) r.expected(n["after"], k + ".after", "a time within the duration");
+    }
+    if (n["repeat"]) {
+      const auto& v = n["repeat"];
+      if (!v.IsScalar() || (v.Scalar() != "true" && v.Scalar() != "false"))
+        r.expected(v, k + ".repeat", "true or false");
+      e.repeat = v.Scalar() == "true";
+      if (e.repeat && e.signal.empty())
+        r.fail(v, k + ".repeat", "a time trigger fires once; repeat needs a signal trigger");
+    }
+    if (auto st = n["stop"]) {
+      if (st.IsScalar()) {
+        e.stop.push_back(r.string(st, k + ".stop"));
+      } else {
+        if (!st.IsSequence() || st.size() == 0)
+          r.expected(st, k + ".stop", "an input name or a list of input names");
+        for (std::size_t j = 0; j < st.size(); ++j)
+          e.stop.push_back(r.string(st[j], k + ".stop[" + std::to_string(j) + "]"));
+      }
+    }
+    for (const char* part : {"start", "replace"}) {
+      auto m = n[part];
+      if (!m) continue;
+      const std::string pk = k + "." + part;
+      if (!m.IsMap() || m.size() == 0) r.expected(m, pk, "a mapping of input names to signals");
+      r.unique_keys(m, pk);
+      for (const auto& kv : m) {
+        InputSpec spec;
+        spec.name = kv.first.Scalar();
+        spec.line = kv.first.Mark().line + 1;
+        spec.signal = read_signal(r, kv.second, pk + "." + spec.name, duration, spec.kind);
+        (std::string(part) == "start" ? e.start : e.replace).push_back(std::move(spec));
+      }
+    }
+    if (auto en = n["end"]) {
+      if (!en.IsScalar() || en.Scalar() != "true") r.expected(en, k + ".end", "true");
+      e.end = true;
+    }
+    if (auto c = n["controller"]) {
+      const std::string v = c.IsScalar() ? c.Scalar() : "";
+      // YAML 1.1 reads a bare on/off as a boolean; yaml-cpp keeps the text.
+      if (v != "on" && v != "off") r.expected(c, k + ".controller", "on or off");
+      e.controller = v == "on" ? 1 : 0;
+    }
+    if (e.stop.empty() && e.start.empty() && e.replace.empty() && !e.end && e.controller < 0)
+      r.fail(n, k, "expected an action: stop, start, replace, end or controller");
+    out.push_back(std::move(e));
+  }
+}
+
 }  // namespace
 
 Scenario load_scenario_from_string(const std::string& text, const std::string& display_name,
@@ -140,7 +224,7 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
   r.mapping(root, "",
             {"name", "description", "model", "parameter_set", "parameters", "duration", "output",
              "inputs", "solver", "initial", "label", "render", "plots", "compare", "controller",
-             "allow_other_model", "road", "metrics"},
+             "allow_other_model", "road", "metrics", "when"},
             {"model", "duration"});
   Scenario s;
   s.file = display_name;
@@ -292,6 +376,7 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
                                                  : core::LinearSolver::SundialsDense;
     }
   }
+  if (auto w = root["when"]) read_events(r, w, s.duration, s.events);
   if (auto init = root["initial"]) {
     s.initial_line = init.Mark().line + 1;
     if (init.IsScalar()) {

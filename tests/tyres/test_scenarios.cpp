@@ -30,6 +30,25 @@ std::map<std::string, scenarios::SignalSummary> run(const std::string& file,
   return out;
 }
 
+struct FullRun {
+  std::vector<scenarios::EventRecord> events;
+  std::map<std::string, scenarios::SignalSummary> s;
+};
+
+FullRun run_full(const std::string& file) {
+  const auto sc =
+      scenarios::load_scenario(std::string(VSIM_SOURCE_DIR) + "/scenarios/files/" + file);
+  scenarios::RunOptions o;
+  o.out_dir = std::filesystem::temp_directory_path() /
+              ("vsim_tyre_scenario_" + std::to_string(::getpid()) + "_" + sc.name);
+  o.quiet = true;
+  const auto r = scenarios::run_scenario(sc, o);
+  std::filesystem::remove_all(o.out_dir);
+  FullRun out{r.events, {}};
+  for (const auto& s : r.signals) out.s[s.name] = s;
+  return out;
+}
+
 TEST(ShippedScenarios, FullCarFig77SquatsThenDivesAndStops) {
   const auto s = run("full_car_fig7_7.yaml");
   // Load transfer by hand: pitch = F h / K, K = 2 (kf ks/(kf + kt))(Lf^2 + Lr^2) = 116.5 kN m/rad,
@@ -38,6 +57,7 @@ TEST(ShippedScenarios, FullCarFig77SquatsThenDivesAndStops) {
   EXPECT_NEAR(s.at("ztheta").max, 9112.0 / 116481.0, 0.01);   // nose down (dive)
   EXPECT_GT(s.at("ztheta").t_max, 9.0);
   EXPECT_LT(std::fabs(s.at("v_forward").final), 1e-3);  // stopped
+  EXPECT_GT(s.at("v_forward").min, -1e-3);  // brakes released at rest: no roll-back
   // Speed at 6 s: 2 x 1000 N m / 0.3 m over 1600 + 200 kg + 4 I/r^2, 5 s at full torque plus
   // the 1 s ramp (half), less the slip: about 19.9 m/s.
   EXPECT_NEAR(s.at("v_forward").max, 2000.0 / 0.3 / (1800.0 + 4.0 / 0.09) * 5.5, 0.3);
@@ -55,6 +75,7 @@ TEST(ShippedScenarios, FullCarFig77ActiveStiffensPitchByTheControllersDcGain) {
   EXPECT_NEAR(s.at("ztheta").min, -6582.0 / K, 0.05 * 6582.0 / K);  // squat, ~1/11 of passive
   EXPECT_NEAR(s.at("ztheta").max, 9112.0 / K, 0.05 * 9112.0 / K);   // dive
   EXPECT_LT(std::fabs(s.at("v_forward").final), 1e-3);               // stopped
+  EXPECT_GT(s.at("v_forward").min, -1e-3);  // brakes released at rest: no roll-back
 }
 
 TEST(ShippedScenarios, TrailingArmFig35EachDesignIsPerfectInItsPhase) {
@@ -84,6 +105,72 @@ TEST(ShippedScenarios, TrailingArmRunsEndAtRestOnEveryTyre) {
   EXPECT_NEAR(s.at("v_forward").max, 3000.0 / 0.15 / (1800.0 + 2.0 / 0.0225), 0.02);
   EXPECT_GT(s.at("phi3").max, 0.01);
   EXPECT_LT(s.at("phi3").min, -0.01);
+}
+
+TEST(ShippedScenarios, EveryRunThatBrakesToRestReleasesItsBrakesThereAndDoesNotRollBack) {
+  // (The E.1 full-car runs are checked in the tests above.)
+  // The event {signal: v_forward, below: 0, after: T, stop: [brakes]} of each run: it fires
+  // once, when the car stops, and from then on the car stays at rest (before the events the
+  // brakes' stick compliance let the cars roll back at up to -0.07 m/s).
+  for (const char* f :
+       {"trailing_arm_fig3_2.yaml", "trailing_arm_fig3_2_mf.yaml", "trailing_arm_fig3_2_no_arm.yaml",
+        "trailing_arm_fig3_5.yaml", "trailing_arm_fig3_7.yaml", "trailing_arm_fig9_2.yaml",
+        "trailing_arm_fig9_2_active.yaml", "trailing_arm_fig9_2_rigid.yaml",
+        "trailing_arm_fig9_2_rigid_active.yaml", "trailing_arm_fig9_2_mf.yaml",
+        "trailing_arm_fig9_2_mf_active.yaml"}) {
+    const auto r = run_full(f);
+    ASSERT_FALSE(r.events.empty()) << f;
+    const auto& release = r.events.back();
+    EXPECT_NE(release.what.find("v_forward below 0"), std::string::npos) << f;
+    EXPECT_GT(r.s.at("v_forward").min, -1e-3) << f;       // no roll-back
+    EXPECT_LT(std::fabs(r.s.at("v_forward").final), 1e-3) << f;
+  }
+}
+
+TEST(ShippedScenarios, Fig37CutsTheDriveAt12MetresPerSecond) {
+  // Rigid wheels, no slip: a = (1500 + 750) / 0.15 / 1888.9 kg = 7.941 m/s^2 from 1e-3 m/s, so
+  // 12 m/s at 1.5110 s (the anti-dive geometry's small pitch changes the speed by < 1e-3);
+  // the drive inputs are zero from there on.
+  const auto r = run_full("trailing_arm_fig3_7.yaml");
+  ASSERT_GE(r.events.size(), 2u);
+  EXPECT_EQ(r.events[0].what, "v_forward above 12: stop drive1, drive2");
+  const double a = 2250.0 / 0.15 / (1800.0 + 2.0 / 0.0225);
+  EXPECT_NEAR(r.events[0].time, (12.0 - 1e-3) / a, 2e-3);
+  EXPECT_NEAR(r.s.at("v_forward").max, 12.0, 0.02);
+}
+
+TEST(NoArmModel, SteadyDrivePitchIsTheLoadTransferThroughTheStruts) {
+  // M7.2 (vehicles/models/trailing_arm_no_arm.urdf) under a constant rear drive T = 20 N m:
+  // a = T / (r (M + 2 I / r^2)); whole-car moments about the ground under the CG (no gravity):
+  // L (N1 - N2) + (ms h + 2 m r + 2 I / r) a = 0, N1 + N2 = 0; with no arms the normal-force
+  // changes go through the struts, so the body pitches phi3 = -2 N1 (1/k + 1/kt) / L (nose up).
+  // Small T: the strut tilt's share of the horizontal force (phi3 T / r vs N1) is 0.3 %.
+  const auto sc = scenarios::load_scenario_from_string(R"(name: no_arm_steady
+model: ../../vehicles/models/trailing_arm_no_arm.urdf
+duration: 4
+inputs: {drive2: 20}
+output: {dt: 0.01, signals: [phi3, x_ddot, Fz1, Fz2, D1, D2]}
+solver: {rtol: 1.0e-9, atol: 1.0e-11}
+)",
+                                                       "no_arm.yaml",
+                                                       std::string(VSIM_SOURCE_DIR) +
+                                                           "/scenarios/files");
+  scenarios::RunOptions o;
+  o.out_dir = std::filesystem::temp_directory_path() /
+              ("vsim_no_arm_" + std::to_string(::getpid()));
+  o.quiet = true;
+  const auto r = scenarios::run_scenario(sc, o);
+  std::filesystem::remove_all(o.out_dir);
+  std::map<std::string, scenarios::SignalSummary> s;
+  for (const auto& x : r.signals) s[x.name] = x;
+  const double ms = 1600, m = 100, I = 1, rr = 0.15, h = 0.5, L = 2.6, k = 40e3, kt = 500e3;
+  const double a = 20.0 / (rr * (ms + 2 * m + 2 * I / (rr * rr)));
+  const double N1 = -(ms * h + 2 * m * rr + 2 * I / rr) * a / (2 * L);
+  EXPECT_NEAR(s.at("x_ddot").final, a, 1e-3 * a);
+  EXPECT_NEAR(s.at("Fz1").final - s.at("Fz2").final, 2 * N1, 0.01 * std::fabs(2 * N1));
+  EXPECT_NEAR(s.at("phi3").final, -2 * N1 * (1 / k + 1 / kt) / L, 0.01 * 2 * std::fabs(N1) *
+                                                                   (1 / k + 1 / kt) / L);
+  EXPECT_NEAR(std::fabs(s.at("D1").final), std::fabs(N1) / k, 0.01 * std::fabs(N1) / k);
 }
 
 }  // namespace

@@ -76,6 +76,7 @@ enum class OutputKind {
   PointAcceleration,  ///< acceleration of a point along `direction` (world axes)
   ElementQuantity,    ///< a named quantity of a force element (deflection, force, ...)
   InputValue,         ///< the current value of an input
+  Combination,        ///< sum of weights[j] times the earlier output indices[j]
 };
 
 struct Output {
@@ -83,7 +84,8 @@ struct Output {
   std::string unit;
   OutputKind kind = OutputKind::JointPosition;
   int index = -1;              ///< dof, point, element or input index
-  std::vector<int> indices;    ///< dofs of a JointSum
+  std::vector<int> indices;    ///< dofs of a JointSum, outputs of a Combination
+  std::vector<double> weights; ///< of a Combination
   int quantity = 0;            ///< element quantity index for ElementQuantity
   Vec3 direction = Vec3::UnitZ();
   double gain = 1.0;

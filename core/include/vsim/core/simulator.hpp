@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <exception>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -79,8 +80,31 @@ class Simulator {
   /// (size nv or empty).
   void initialize(double t0, const Eigen::VectorXd& y0, const std::vector<bool>& keep_q = {},
                   const std::vector<bool>& keep_v = {});
-  /// Integrates to t_out >= time(), through any breakpoints in between.
+  /// Integrates to t_out >= time(), through any breakpoints in between. With a root function
+  /// (set_root_function) it stops earlier, exactly at the first root: stopped_at_root() then
+  /// says so and time() is the root's time.
   void advance_to(double t_out);
+
+  // Events (docs/file-formats.md#events). The root function writes n values g(t, y, y'); IDA
+  // locates their sign changes (IDARootInit) to its root tolerance and advance_to() stops there.
+  // y and y' are the full state, also with minimal coordinates.
+  using RootFunction =
+      std::function<void(double t, const double* y, const double* yp, double* g)>;
+  /// Before initialize(). directions: +1 only rising, -1 only falling, 0 either (size n).
+  void set_root_function(int n, RootFunction g, std::vector<int> directions = {});
+  /// True when the last advance_to() stopped at a root.
+  bool stopped_at_root() const { return stopped_at_root_; }
+  /// After a stop at a root: +1 (rising) or -1 (falling) for each component that has a root
+  /// there, 0 for the others (IDAGetRootInfo).
+  const std::vector<int>& roots_found() const { return roots_found_; }
+  /// Replaces input i's signal from the current time on (effective after restart()).
+  void set_input_signal(std::size_t i, PiecewiseLinear s);
+  /// Restarts IDA at the current time and state with consistent rates (IDAReInit), after the
+  /// inputs, the feedback or the root function's definition changed there.
+  void restart();
+  /// The inputs the plant sees at (t, y, y') (full state) with dae().data() evaluated there,
+  /// for an OutputEvaluator: what a root function needs to compute an output.
+  const Eigen::VectorXd& plant_inputs_at(double t, const double* y, const double* yp);
 
   double time() const { return t_; }
   const Eigen::VectorXd& y() const { return y_; }
@@ -111,6 +135,7 @@ class Simulator {
   // Used by the IDA callbacks.
   int residual_callback(double t, const double* y, const double* yp, double* res);
   int jacobian_callback(double t, double cj, const double* y, const double* yp, double* J);
+  int root_callback(double t, const double* y, const double* yp, double* g);
 
  private:
   void start_segment(double t);
@@ -141,6 +166,13 @@ class Simulator {
   const Eigen::VectorXd& min_work_y() const;
   const Eigen::VectorXd& min_work_yp() const;  ///< y_, yp_ to IDA's z, z'
   long reinits_ = 0;
+  // Events.
+  int n_roots_ = 0;
+  RootFunction root_fn_;
+  std::vector<int> root_directions_, roots_found_;
+  bool stopped_at_root_ = false;
+  Eigen::VectorXd u_ev_, u_plant_ev_;
+  void reinit_here();
   SolverStats totals_;
   std::string last_error_;
   // Failure reports (diagnostics.hpp): the first non-finite residual of the current solve, and

@@ -94,6 +94,23 @@ struct MetricsSpec {
   int line = 0;
 };
 
+/// One entry of `when:` (docs/file-formats.md#events): a trigger and what it does. IDA stops
+/// exactly at the trigger (a root function) and restarts there with consistent rates.
+struct EventSpec {
+  int line = 0;
+  std::string signal;              ///< empty: a time trigger (`after:` alone)
+  enum class Kind { Time, Above, Below, Crosses } kind = Kind::Time;
+  double value = 0.0;              ///< the threshold (above, below, crosses)
+  double after = 0.0;              ///< s; the trigger is armed from this time (a time trigger fires)
+  bool repeat = false;             ///< fires again at every later trigger; else once
+  std::vector<std::string> stop;   ///< inputs set to zero from the trigger on
+  std::vector<InputSpec> start;    ///< input profiles with times counted from the trigger
+  std::vector<InputSpec> replace;  ///< input profiles in the run's time, from the trigger on
+  bool end = false;                ///< ends the run at the trigger
+  int controller = -1;             ///< -1: unchanged; 0: off; 1: on
+  int signal_line = 0;
+};
+
 struct Scenario {
   std::filesystem::path file;        ///< the scenario file
   std::filesystem::path model;       ///< resolved model path
@@ -122,6 +139,7 @@ struct Scenario {
   int signals_line = 0, inputs_line = 0, initial_line = 0, model_line = 0;
   RoadSpec road;
   MetricsSpec metrics;
+  std::vector<EventSpec> events;  ///< `when:`, in file order
 };
 
 Scenario load_scenario(const std::filesystem::path& file);
@@ -150,11 +168,20 @@ struct SignalSummary {
   double rms_wk = 0, vdv = 0;
 };
 
+/// An event that fired during a run (summary.json "events").
+struct EventRecord {
+  int index = 0;  ///< position in `when:`
+  double time = 0.0;
+  std::string what;  ///< e.g. "v_forward above 12: stop drive1, drive2"
+};
+
 struct RunResult {
   std::filesystem::path out_dir, timeseries, summary, states;
   std::vector<SignalSummary> signals;
   long rows = 0;
   double wall_time = 0.0;
+  std::vector<EventRecord> events;
+  double end_time = 0.0;  ///< the duration, or the time an `end` event stopped the run
   core::SolverStats stats;
 };
 

@@ -1,0 +1,33 @@
+# Warp: the linear full car (thesis Ch. 7, spec M5) on a diagonal road twist, active (the Ch. 7
+# controller controllers/thesis/full_car.yaml, Fig. 7.4) against passive (the compare run).
+# The road under the front right and rear left wheels (zr1, zr4) rises and under the front
+# left and rear right (zr2, zr3) falls, each ramped by 3 cm over 0.5-1.5 s and then held: the
+# unit warp road zr = [1, -1, -1, 1] of spec scenarios.md section 7 scaled by 3 cm, so the road
+# warp (zr)warp = (tr rho_f - tf rho_r)/(tf + tr) is 3 cm.
+# The Ch. 7.3.3 design goal: the closed-loop warp d.c. gain (zr)warp -> (zu)warp is 1, so at
+# rest the wheels follow the twist (zu_warp -> 3 cm, no tyre-load change: no chassis twist) and
+# the body stays level; the passive car's wheels follow only kt/(ks + kt) = 0.926 of it (warp
+# quarter car, models.md M5), so the tyres of one diagonal unload.
+# Signals: warp (rad), the axles' twist angle, and zu_warp (m), the thesis's (zu)warp, both
+# positive for this road (vehicles/models/full_car.urdf defines them); zphi (rad) the body's
+# roll; D1..D4 the strut deflections.
+name: full_car_warp
+description: Linear full car (Ch. 7), diagonal road twist (warp), active vs passive
+model: ../../vehicles/models/full_car.urdf
+controller: ../../controllers/thesis/full_car.yaml
+compare: {label: passive, controller: none}
+label: active
+duration: 4
+inputs:
+  zr1: {table: [[0.5, 0], [1.5, 0.03]]}
+  zr2: {table: [[0.5, 0], [1.5, -0.03]]}
+  zr3: {table: [[0.5, 0], [1.5, -0.03]]}
+  zr4: {table: [[0.5, 0], [1.5, 0.03]]}
+output:
+  dt: 0.005
+  signals: [warp, zu_warp, zphi, ztheta, zs, D1, D2, D3, D4, zu1, zu2, zu3, zu4, Fr1, Fr2, Fr3, Fr4, u1, u2, u3, u4, zr1, zr2]
+plots:
+  - {file: warp.png, signals: [warp, zu_warp, zphi], title: "Full car on a road twist: axle warp, (zu)warp and body roll, active vs passive"}
+  - {file: struts.png, signals: [D1, D2, D3, D4], title: "Strut deflections"}
+# Seen from behind, the wheels twist with the road while the active body stays level.
+render: {camera: rear, fps: 25, size: 1280x480, exaggerate: 3, signals: [warp, zphi, D1, D2, D3, D4]}

@@ -1,0 +1,69 @@
+// The warp scenarios (scenarios/files/*_warp.yaml, issue 19): a diagonal road twist of
+// amplitude a (zr1 = zr4 = a, zr2 = zr3 = -a, so (zr)warp = a). Ch. 7.3.3 designs the warp loop
+// so that the closed-loop d.c. gain (zr)warp -> (zu)warp is 1: at rest the active car's wheels
+// follow the twist and its body stays level. The passive linear full car's wheels follow
+// kt / (ks + kt) of it (the warp quarter car of spec models.md M5: ks = 2 (kf + kr),
+// kt = 2 (ktf + ktr)), its body level too (equal front and rear roll stiffness).
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "vsim/scenarios/scenario.hpp"
+
+namespace {
+
+using namespace vsim;
+
+std::map<std::string, scenarios::SignalSummary> run(const std::string& file, bool passive) {
+  auto sc = scenarios::load_scenario(std::string(VSIM_SOURCE_DIR) + "/scenarios/files/" + file);
+  if (passive) sc.controller.clear();  // the compare run: controller none
+  scenarios::RunOptions o;
+  o.out_dir = std::filesystem::temp_directory_path() /
+              ("vsim_warp_" + std::to_string(::getpid()) + "_" + sc.name);
+  o.quiet = true;
+  const auto r = scenarios::run_scenario(sc, o);
+  std::filesystem::remove_all(o.out_dir);
+  std::map<std::string, scenarios::SignalSummary> out;
+  for (const auto& s : r.signals) out[s.name] = s;
+  return out;
+}
+
+TEST(Warp, FullCarActiveWarpDcGainIsOneAndTheBodyStaysLevel) {
+  const double a = 0.03, t = 0.75;
+  const auto s = run("full_car_warp.yaml", false);
+  EXPECT_NEAR(s.at("zu_warp").final / a, 1.0, 1e-4);       // Ch. 7.3.3: T(0) = 1
+  EXPECT_NEAR(s.at("warp").final, 2 * a / t, 1e-4 * 2 * a / t);  // the axles twist with the road
+  for (const char* body : {"zphi", "ztheta", "zs"}) {
+    EXPECT_LT(s.at(body).peak_abs, 1e-6) << body;  // level all along
+  }
+  // Wheels on the road: every corner's tyre force back to zero (no diagonal load change).
+  for (const char* f : {"Fr1", "Fr2", "Fr3", "Fr4"}) EXPECT_LT(std::fabs(s.at(f).final), 1.0) << f;
+  // The struts take the twist: D = -zu at each corner with the body level.
+  EXPECT_NEAR(s.at("D1").final, -a, 1e-4 * a);
+  EXPECT_NEAR(s.at("D2").final, a, 1e-4 * a);
+}
+
+TEST(Warp, FullCarPassiveWheelsFollowKtOverKsPlusKt) {
+  const double a = 0.03, ks = 2 * (20e3 + 20e3), kt = 2 * (250e3 + 250e3);
+  const auto s = run("full_car_warp.yaml", true);
+  EXPECT_NEAR(s.at("zu_warp").final / a, kt / (ks + kt), 1e-4);
+  EXPECT_LT(s.at("zphi").peak_abs, 1e-6);
+  // One diagonal unloads: Fr1 = kt (zr1 - zu1) = ktf a ks / (ks + kt) per corner.
+  EXPECT_NEAR(s.at("Fr1").final, 250e3 * a * (1 - kt / (ks + kt)), 1e-3 * 250e3 * a);
+}
+
+TEST(Warp, DoubleWishboneActiveWheelsFollowTheTwist) {
+  // Kwarp = -1 (Ch. 8.2.1) is the d.c. value that makes the closed-loop warp gain 1.
+  const double a = 0.02;
+  const auto active = run("double_wishbone_full_warp.yaml", false);
+  EXPECT_NEAR(active.at("zu_warp").final / a, 1.0, 1e-3);
+  EXPECT_LT(active.at("zphi").peak_abs, 1e-4);
+  const auto passive = run("double_wishbone_full_warp.yaml", true);
+  EXPECT_LT(passive.at("zu_warp").final / a, 1.0 - 1e-3);  // the passive wheels lag the road
+}
+
+}  // namespace
