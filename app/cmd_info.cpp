@@ -25,7 +25,6 @@ const char* output_kind(core::OutputKind k) {
     case OutputKind::JointVelocity: return "joint_velocity";
     case OutputKind::JointAcceleration: return "joint_acceleration";
     case OutputKind::JointSum: return "joint_sum";
-    case OutputKind::Combination: return "combination";
     case OutputKind::PointPosition: return "point_position";
     case OutputKind::PointVelocity: return "point_velocity";
     case OutputKind::PointAcceleration: return "point_acceleration";

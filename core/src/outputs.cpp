@@ -14,21 +14,11 @@ OutputEvaluator::OutputEvaluator(const Model& model, std::vector<int> selection)
       throw Error("output index " + std::to_string(s) + " out of range");
   for (std::size_t p = 0; p < model.points.size(); ++p)
     nominal_points_.push_back(nominal_point_position(model, static_cast<int>(p)));
-  auto note_acceleration = [&](const Output& o) {
+  for (int s : selection_) {
+    const Output& o = model.outputs[static_cast<std::size_t>(s)];
     if (o.kind == OutputKind::PointAcceleration)
       acceleration_bodies_ =
           std::max(acceleration_bodies_, model.points[static_cast<std::size_t>(o.index)].body + 1);
-  };
-  for (int s : selection_) {
-    const Output& o = model.outputs[static_cast<std::size_t>(s)];
-    note_acceleration(o);
-    if (o.kind == OutputKind::Combination)
-      for (int i : o.indices) {
-        const Output& t = model.outputs.at(static_cast<std::size_t>(i));
-        if (t.kind == OutputKind::Combination)
-          throw Error("output '" + o.name + "' combines the combination '" + t.name + "'");
-        note_acceleration(t);
-      }
   }
 }
 
@@ -42,7 +32,8 @@ void OutputEvaluator::evaluate(const Data& data, const double* y, const double* 
   Vec6 acc[kStackBodies];
   const bool one_pass = acceleration_bodies_ > 0 && acceleration_bodies_ <= kStackBodies;
   if (one_pass) body_accelerations(model_, data, qdd, acceleration_bodies_, acc);
-  auto value = [&](const Output& o) {
+  for (std::size_t k = 0; k < selection_.size(); ++k) {
+    const Output& o = model_.outputs[selection_[k]];
     double v = 0.0;
     switch (o.kind) {
       case OutputKind::JointPosition:
@@ -78,20 +69,7 @@ void OutputEvaluator::evaluate(const Data& data, const double* y, const double* 
       case OutputKind::InputValue:
         v = data.u[o.index];
         break;
-      case OutputKind::Combination:  // of outputs that are not combinations (constructor)
-        break;
     }
-    return o.gain * v;
-  };
-  for (std::size_t k = 0; k < selection_.size(); ++k) {
-    const Output& o = model_.outputs[selection_[k]];
-    if (o.kind != OutputKind::Combination) {
-      values[k] = value(o);
-      continue;
-    }
-    double v = 0.0;
-    for (std::size_t j = 0; j < o.indices.size(); ++j)
-      v += o.weights[j] * value(model_.outputs[static_cast<std::size_t>(o.indices[j])]);
     values[k] = o.gain * v;
   }
 }

@@ -5,8 +5,10 @@
 # Kwarp = -1 is chosen (Ch. 8.2.1) so that the closed-loop warp d.c. gain is 1: the wheels
 # follow the twist and the body stays level; passive, the wheels follow k_t/(k_s + k_t) of it
 # up to the wishbones' motion ratio.
-# Signals: warp (rad) and zu_warp (m) as in double_wishbone_full.urdf (positive for this
-# road), zphi the body's ISO roll, D1..D4 the strut deflections.
+# Signals: zu1..zu4, the wheel heights, from which the warp (zu)warp = (tr rho_f - tf rho_r) /
+# (tf + tr), rho_f = (zu1 - zu2)/2, rho_r = (zu3 - zu4)/2 (thesis 7.10, 7.14), positive for this
+# road; zphi the body's roll; D1..D4 the strut deflections. (The models have no warp output
+# yet: tests/scenarios/test_warp.cpp forms it from the corners.)
 name: double_wishbone_full_warp
 description: Double-wishbone full car (Ch. 8.2), diagonal road twist (warp), active vs passive
 model: ../../vehicles/models/double_wishbone_full.urdf
@@ -21,8 +23,8 @@ inputs:
   zr4: {table: [[0.5, 0], [1.5, 0.02]]}
 output:
   dt: 0.005
-  signals: [warp, zu_warp, zphi, ztheta, zs, D1, D2, D3, D4, zu1, zu2, zu3, zu4, Fr1, Fr2, Fr3, Fr4, u1, u2, u3, u4]
+  signals: [zphi, ztheta, zs, D1, D2, D3, D4, zu1, zu2, zu3, zu4, Fr1, Fr2, Fr3, Fr4, u1, u2, u3, u4]
 plots:
-  - {file: warp.png, signals: [warp, zu_warp, zphi], title: "Double-wishbone full car on a road twist: axle warp, (zu)warp and body roll"}
+  - {file: warp.png, signals: [zu1, zu2, zphi], title: "Double-wishbone full car on a road twist: wheel heights (zr1, zr2 sides) and body roll"}
   - {file: struts.png, signals: [D1, D2, D3, D4], title: "Strut deflections"}
-render: {camera: rear, fps: 25, size: 1280x480, exaggerate: 3, signals: [warp, zphi, D1, D2, D3, D4]}
+render: {camera: rear, fps: 25, size: 1280x480, exaggerate: 3, signals: [zphi, zu1, zu2, D1, D2, D3, D4]}

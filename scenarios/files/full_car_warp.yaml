@@ -8,9 +8,10 @@
 # rest the wheels follow the twist (zu_warp -> 3 cm, no tyre-load change: no chassis twist) and
 # the body stays level; the passive car's wheels follow only kt/(ks + kt) = 0.926 of it (warp
 # quarter car, models.md M5), so the tyres of one diagonal unload.
-# Signals: warp (rad), the axles' twist angle, and zu_warp (m), the thesis's (zu)warp, both
-# positive for this road (vehicles/models/full_car.urdf defines them); zphi (rad) the body's
-# roll; D1..D4 the strut deflections.
+# Signals: zu1..zu4, the wheel heights, from which the warp (zu)warp = (tr rho_f - tf rho_r) /
+# (tf + tr), rho_f = (zu1 - zu2)/2, rho_r = (zu3 - zu4)/2 (thesis 7.10, 7.14), positive for this
+# road; zphi the body's roll; D1..D4 the strut deflections. (The models have no warp output
+# yet: tests/scenarios/test_warp.cpp forms it from the corners.)
 name: full_car_warp
 description: Linear full car (Ch. 7), diagonal road twist (warp), active vs passive
 model: ../../vehicles/models/full_car.urdf
@@ -25,9 +26,9 @@ inputs:
   zr4: {table: [[0.5, 0], [1.5, 0.03]]}
 output:
   dt: 0.005
-  signals: [warp, zu_warp, zphi, ztheta, zs, D1, D2, D3, D4, zu1, zu2, zu3, zu4, Fr1, Fr2, Fr3, Fr4, u1, u2, u3, u4, zr1, zr2]
+  signals: [zphi, ztheta, zs, D1, D2, D3, D4, zu1, zu2, zu3, zu4, Fr1, Fr2, Fr3, Fr4, u1, u2, u3, u4, zr1, zr2]
 plots:
-  - {file: warp.png, signals: [warp, zu_warp, zphi], title: "Full car on a road twist: axle warp, (zu)warp and body roll, active vs passive"}
+  - {file: warp.png, signals: [zu1, zu2, zphi], title: "Full car on a road twist: wheel heights (zr1, zr2 sides) and body roll, active vs passive"}
   - {file: struts.png, signals: [D1, D2, D3, D4], title: "Strut deflections"}
 # Seen from behind, the wheels twist with the road while the active body stays level.
-render: {camera: rear, fps: 25, size: 1280x480, exaggerate: 3, signals: [warp, zphi, D1, D2, D3, D4]}
+render: {camera: rear, fps: 25, size: 1280x480, exaggerate: 3, signals: [zphi, zu1, zu2, D1, D2, D3, D4]}

@@ -5,7 +5,8 @@
 # until the car stops: the brakes oppose the spin and fade to zero at rest, which switches them
 # off once the wheels stop as the thesis's table TB does, so the car stays stopped.
 # A = (0.15, 0.5), B = (0.15, -0.5) (parameter set example_3_1, the figure's dashed line); the
-# compare run is the dash-dotted A, B = (0.15, +-0.8). The no-arm variant (M7.2) has no model.
+# compare run is the dash-dotted A, B = (0.15, +-0.8). The solid line, the car without trailing
+# arms (M7.2), is trailing_arm_fig3_2_no_arm.yaml.
 # Speed by hand: 3000 N m s / (0.15 (1800 + 2 / 0.15^2)) = 10.6 m/s at 2 s; braking 2000 / 0.15
 # / 1888.9 = 7.06 m/s^2, stopped near 4.5 s. Initial speed not stated (FLAG S-a): 1e-3 m/s.
 name: trailing_arm_fig3_2

@@ -5,10 +5,9 @@
 # fig3_7_anti_dive_08 (4); others with --params.
 # Tyres not stated (FLAG S-d): rigid wheels, for which the designs are exact.
 # From rest (FLAG S-a: 1e-3 m/s): drive T1 = -1500, T2 = -750 N m (drive1 = 1500, drive2 = 750,
-# reactions on the body) until the forward speed reaches 12 m/s - a gate table of the wheel's
-# forward speed, 1 up to 11.9 m/s and 0 from 12 m/s, in the model would need a per-run table, so
-# the drive is switched by time here at the hand-computed 1.51 s (2250 / 0.15 = 15 kN on 1888.9 kg
-# is 7.94 m/s^2). Braking from 2 s until the car stops, outboard, with the q = 0.4 torques of Fig.
+# reactions on the body) until the forward speed reaches 12 m/s, cut by the event below when
+# v_forward rises through 12 (by hand: 2250 / 0.15 = 15 kN on 1888.9 kg is 7.94 m/s^2, so about
+# 1.511 s). Braking from 2 s until the car stops, outboard, with the q = 0.4 torques of Fig.
 # 3.5 (FLAG S-c): brake1 = 1147, brake2 = 1687 N m. 8 s.
 name: trailing_arm_fig3_7
 description: Trailing arm, rigid wheels, Ch. 3.5 compromise geometries, drive to 12 m/s then outboard braking (Fig. 3.7)

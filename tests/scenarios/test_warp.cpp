@@ -18,6 +18,14 @@ namespace {
 
 using namespace vsim;
 
+// (zu)warp = (tr rho_f - tf rho_r) / (tf + tr), rho_f = (zu1 - zu2) / 2, rho_r = (zu3 - zu4) / 2
+// (thesis 7.10, 7.14), from the corners' final values; tf = tr.
+double zu_warp(const std::map<std::string, scenarios::SignalSummary>& s) {
+  const double rho_f = (s.at("zu1").final - s.at("zu2").final) / 2;
+  const double rho_r = (s.at("zu3").final - s.at("zu4").final) / 2;
+  return (rho_f - rho_r) / 2;
+}
+
 std::map<std::string, scenarios::SignalSummary> run(const std::string& file, bool passive) {
   auto sc = scenarios::load_scenario(std::string(VSIM_SOURCE_DIR) + "/scenarios/files/" + file);
   if (passive) sc.controller.clear();  // the compare run: controller none
@@ -35,8 +43,11 @@ std::map<std::string, scenarios::SignalSummary> run(const std::string& file, boo
 TEST(Warp, FullCarActiveWarpDcGainIsOneAndTheBodyStaysLevel) {
   const double a = 0.03, t = 0.75;
   const auto s = run("full_car_warp.yaml", false);
-  EXPECT_NEAR(s.at("zu_warp").final / a, 1.0, 1e-4);       // Ch. 7.3.3: T(0) = 1
-  EXPECT_NEAR(s.at("warp").final, 2 * a / t, 1e-4 * 2 * a / t);  // the axles twist with the road
+  EXPECT_NEAR(zu_warp(s) / a, 1.0, 1e-4);  // Ch. 7.3.3: T(0) = 1
+  // The axles twist with the road: front minus rear axle roll, 2 a / t.
+  const double warp = (s.at("zu1").final - s.at("zu2").final) / (2 * t) -
+                      (s.at("zu3").final - s.at("zu4").final) / (2 * t);
+  EXPECT_NEAR(warp, 2 * a / t, 1e-4 * 2 * a / t);
   for (const char* body : {"zphi", "ztheta", "zs"}) {
     EXPECT_LT(s.at(body).peak_abs, 1e-6) << body;  // level all along
   }
@@ -50,7 +61,7 @@ TEST(Warp, FullCarActiveWarpDcGainIsOneAndTheBodyStaysLevel) {
 TEST(Warp, FullCarPassiveWheelsFollowKtOverKsPlusKt) {
   const double a = 0.03, ks = 2 * (20e3 + 20e3), kt = 2 * (250e3 + 250e3);
   const auto s = run("full_car_warp.yaml", true);
-  EXPECT_NEAR(s.at("zu_warp").final / a, kt / (ks + kt), 1e-4);
+  EXPECT_NEAR(zu_warp(s) / a, kt / (ks + kt), 1e-4);
   EXPECT_LT(s.at("zphi").peak_abs, 1e-6);
   // One diagonal unloads: Fr1 = kt (zr1 - zu1) = ktf a ks / (ks + kt) per corner.
   EXPECT_NEAR(s.at("Fr1").final, 250e3 * a * (1 - kt / (ks + kt)), 1e-3 * 250e3 * a);
@@ -60,10 +71,10 @@ TEST(Warp, DoubleWishboneActiveWheelsFollowTheTwist) {
   // Kwarp = -1 (Ch. 8.2.1) is the d.c. value that makes the closed-loop warp gain 1.
   const double a = 0.02;
   const auto active = run("double_wishbone_full_warp.yaml", false);
-  EXPECT_NEAR(active.at("zu_warp").final / a, 1.0, 1e-3);
+  EXPECT_NEAR(zu_warp(active) / a, 1.0, 1e-3);
   EXPECT_LT(active.at("zphi").peak_abs, 1e-4);
   const auto passive = run("double_wishbone_full_warp.yaml", true);
-  EXPECT_LT(passive.at("zu_warp").final / a, 1.0 - 1e-3);  // the passive wheels lag the road
+  EXPECT_LT(zu_warp(passive) / a, 1.0 - 1e-3);  // the passive wheels lag the road
 }
 
 }  // namespace

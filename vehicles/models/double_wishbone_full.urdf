@@ -213,13 +213,4 @@
   <vsim:output name="zs_ddot" type="joint_acceleration" joint="zs" unit="m/s^2"/>
   <vsim:output name="ztheta_ddot" type="joint_acceleration" joint="ztheta" unit="rad/s^2"/>
   <vsim:output name="zphi_ddot" type="joint_acceleration" joint="zphi" unit="rad/s^2"/>
-  <!-- Warp (thesis 7.10, 7.14; controllers.md 6.1): the axle roll displacements
-       rho_f = (zu1 - zu2)/2, rho_r = (zu3 - zu4)/2; zu_warp = (tr rho_f - tf rho_r)/(tf + tr) (m),
-       the thesis's (zu)warp, positive for the unit warp road zr = [1, -1, -1, 1]; warp (rad),
-       the axles' twist angle: front axle roll minus rear axle roll, (zu1 - zu2)/(2 tf) -
-       (zu3 - zu4)/(2 tr), right side up positive like zphi (= 2 zu_warp / t when tf = tr = t). -->
-  <vsim:output name="zu_warp" type="combination" outputs="zu1 zu2 zu3 zu4" unit="m"
-               weights="${tr/(2*(tf+tr))} ${-tr/(2*(tf+tr))} ${-tf/(2*(tf+tr))} ${tf/(2*(tf+tr))}"/>
-  <vsim:output name="warp" type="combination" outputs="zu1 zu2 zu3 zu4" unit="rad"
-               weights="${1/(2*tf)} ${-1/(2*tf)} ${-1/(2*tr)} ${1/(2*tr)}"/>
 </robot>

@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include "readers.hpp"
-#include "vsim/files/expression.hpp"
 
 namespace vsim::vehicles {
 
@@ -15,7 +14,7 @@ void read_output(BuildContext& ctx, const XMLElement* e) {
   using core::OutputKind;
   Reader r(ctx.file(), e);
   r.allow({"name", "type", "unit", "gain", "joint", "joints", "point", "direction", "element",
-           "quantity", "input", "outputs", "weights"});
+           "quantity", "input"});
   core::Model& m = ctx.model();
   core::Output o;
   o.name = r.str("name");
@@ -43,8 +42,6 @@ void read_output(BuildContext& ctx, const XMLElement* e) {
     r.allow({"name", "type", "unit", "gain", "element", "quantity"});
   else if (type == "input")
     r.allow({"name", "type", "unit", "gain", "input"});
-  else if (type == "combination")
-    r.allow({"name", "type", "unit", "gain", "outputs", "weights"});
   if (type == "joint_position" || type == "joint_velocity" || type == "joint_acceleration") {
     o.kind = type == "joint_position"   ? OutputKind::JointPosition
              : type == "joint_velocity" ? OutputKind::JointVelocity
@@ -84,34 +81,11 @@ void read_output(BuildContext& ctx, const XMLElement* e) {
     o.kind = OutputKind::InputValue;
     o.index = ctx.input_ref(r, "input");
     if (o.index < 0) r.fail_attr("input", "the name of a declared input");
-  } else if (type == "combination") {
-    // sum_j weights[j] * outputs[j], of outputs declared before (not combinations).
-    o.kind = OutputKind::Combination;
-    std::vector<std::string> known;
-    for (const auto& x : m.outputs)
-      if (x.kind != OutputKind::Combination) known.push_back(x.name);
-    std::istringstream is(r.str("outputs"));
-    for (std::string w; is >> w;) {
-      const int i = m.find_output(w);
-      if (i < 0 || m.outputs[static_cast<std::size_t>(i)].kind == OutputKind::Combination)
-        r.fail_name("outputs", "output declared before (space-separated list, no combinations)",
-                    known);
-      o.indices.push_back(i);
-    }
-    std::istringstream ws(r.str("weights"));
-    for (std::string w; ws >> w;) {
-      const auto x = files::parse_number(w);
-      if (!x) r.fail_attr("weights", "numbers, one per output of 'outputs'");
-      o.weights.push_back(*x);
-    }
-    if (o.weights.size() != o.indices.size())
-      r.fail_attr("weights",
-                  std::to_string(o.indices.size()) + " numbers, one per output of 'outputs'");
   } else {
     r.fail_attr("type",
                 "one of joint_position, joint_velocity, joint_acceleration, joint_sum, "
                 "point_position, "
-                "point_velocity, point_acceleration, element, input, combination");
+                "point_velocity, point_acceleration, element, input");
   }
   m.outputs.push_back(o);
 }

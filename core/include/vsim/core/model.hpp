@@ -76,7 +76,6 @@ enum class OutputKind {
   PointAcceleration,  ///< acceleration of a point along `direction` (world axes)
   ElementQuantity,    ///< a named quantity of a force element (deflection, force, ...)
   InputValue,         ///< the current value of an input
-  Combination,        ///< sum of weights[j] times the earlier output indices[j]
 };
 
 struct Output {
@@ -84,8 +83,7 @@ struct Output {
   std::string unit;
   OutputKind kind = OutputKind::JointPosition;
   int index = -1;              ///< dof, point, element or input index
-  std::vector<int> indices;    ///< dofs of a JointSum, outputs of a Combination
-  std::vector<double> weights; ///< of a Combination
+  std::vector<int> indices;    ///< dofs of a JointSum
   int quantity = 0;            ///< element quantity index for ElementQuantity
   Vec3 direction = Vec3::UnitZ();
   double gain = 1.0;
