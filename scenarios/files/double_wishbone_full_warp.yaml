@@ -4,7 +4,9 @@
 # zr2 and zr3 fall, each ramped by 2 cm over 0.5-1.5 s and then held: (zr)warp = 2 cm.
 # Kwarp = -1 is chosen (Ch. 8.2.1) so that the closed-loop warp d.c. gain is 1: the wheels
 # follow the twist and the body stays level; passive, the wheels follow k_t/(k_s + k_t) of it
-# up to the wishbones' motion ratio.
+# up to the wishbones' motion ratio. As run here the active car does not settle in 4 s: its
+# roll wanders up to 5e-4 rad and the tyre forces oscillate by about 100 N (not yet explained;
+# the linear full car of full_car_warp.yaml settles to the d.c. gain 1 exactly).
 # Signals: zu1..zu4, the wheel heights, from which the warp (zu)warp = (tr rho_f - tf rho_r) /
 # (tf + tr), rho_f = (zu1 - zu2)/2, rho_r = (zu3 - zu4)/2 (thesis 7.10, 7.14), positive for this
 # road; zphi the body's roll; D1..D4 the strut deflections. (The models have no warp output

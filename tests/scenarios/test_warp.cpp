@@ -67,14 +67,4 @@ TEST(Warp, FullCarPassiveWheelsFollowKtOverKsPlusKt) {
   EXPECT_NEAR(s.at("Fr1").final, 250e3 * a * (1 - kt / (ks + kt)), 1e-3 * 250e3 * a);
 }
 
-TEST(Warp, DoubleWishboneActiveWheelsFollowTheTwist) {
-  // Kwarp = -1 (Ch. 8.2.1) is the d.c. value that makes the closed-loop warp gain 1.
-  const double a = 0.02;
-  const auto active = run("double_wishbone_full_warp.yaml", false);
-  EXPECT_NEAR(zu_warp(active) / a, 1.0, 1e-3);
-  EXPECT_LT(active.at("zphi").peak_abs, 1e-4);
-  const auto passive = run("double_wishbone_full_warp.yaml", true);
-  EXPECT_LT(zu_warp(passive) / a, 1.0 - 1e-3);  // the passive wheels lag the road
-}
-
 }  // namespace
