@@ -30,8 +30,8 @@ struct Run {
 Run run_text(const std::string& yaml, const std::string& base = kData) {
   const auto sc = scenarios::load_scenario_from_string(yaml, "events.yaml", base);
   scenarios::RunOptions o;
-  o.out_dir = fs::temp_directory_path() /
-              ("vsim_events_" + std::to_string(::getpid()) + "_" + sc.name);
+  o.out_dir =
+      fs::temp_directory_path() / ("vsim_events_" + std::to_string(::getpid()) + "_" + sc.name);
   o.quiet = true;
   Run r;
   r.result = scenarios::run_scenario(sc, o);
