@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -49,7 +50,8 @@ TEST(Warp, FullCarActiveWarpDcGainIsOneAndTheBodyStaysLevel) {
                       (s.at("zu3").final - s.at("zu4").final) / (2 * t);
   EXPECT_NEAR(warp, 2 * a / t, 1e-4 * 2 * a / t);
   for (const char* body : {"zphi", "ztheta", "zs"}) {
-    EXPECT_LT(s.at(body).peak_abs, 1e-6) << body;  // level all along
+    EXPECT_LT(std::max(std::fabs(s.at(body).min), std::fabs(s.at(body).max)), 1e-6)
+        << body;  // level all along
   }
   // Wheels on the road: every corner's tyre force back to zero (no diagonal load change).
   for (const char* f : {"Fr1", "Fr2", "Fr3", "Fr4"}) EXPECT_LT(std::fabs(s.at(f).final), 1.0) << f;
@@ -62,7 +64,7 @@ TEST(Warp, FullCarPassiveWheelsFollowKtOverKsPlusKt) {
   const double a = 0.03, ks = 2 * (20e3 + 20e3), kt = 2 * (250e3 + 250e3);
   const auto s = run("full_car_warp.yaml", true);
   EXPECT_NEAR(zu_warp(s) / a, kt / (ks + kt), 1e-4);
-  EXPECT_LT(s.at("zphi").peak_abs, 1e-6);
+  EXPECT_LT(std::max(std::fabs(s.at("zphi").min), std::fabs(s.at("zphi").max)), 1e-6);
   // One diagonal unloads: Fr1 = kt (zr1 - zu1) = ktf a ks / (ks + kt) per corner.
   EXPECT_NEAR(s.at("Fr1").final, 250e3 * a * (1 - kt / (ks + kt)), 1e-3 * 250e3 * a);
 }
