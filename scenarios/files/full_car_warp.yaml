@@ -1,7 +1,7 @@
 # Warp: the linear full car (thesis Ch. 7, spec M5) on a diagonal road twist, active (the Ch. 7
 # controller controllers/thesis/full_car.yaml, Fig. 7.4) against passive (the compare run).
 # The road under the front right and rear left wheels (zr1, zr4) rises and under the front
-# left and rear right (zr2, zr3) falls, each ramped by 3 cm over 0.5-1.5 s and then held: the
+# left and rear right (zr2, zr3) falls, each ramped by 3 cm over 0.25-1.25 s and then held: the
 # unit warp road zr = [1, -1, -1, 1] of spec scenarios.md section 7 scaled by 3 cm, so the road
 # warp (zr)warp = (tr rho_f - tf rho_r)/(tf + tr) is 3 cm.
 # The Ch. 7.3.3 design goal: the closed-loop warp d.c. gain (zr)warp -> (zu)warp is 1, so at
@@ -20,10 +20,10 @@ compare: {label: passive, controller: none}
 label: active
 duration: 4
 inputs:
-  zr1: {table: [[0.5, 0], [1.5, 0.03]]}
-  zr2: {table: [[0.5, 0], [1.5, -0.03]]}
-  zr3: {table: [[0.5, 0], [1.5, -0.03]]}
-  zr4: {table: [[0.5, 0], [1.5, 0.03]]}
+  zr1: {table: [[0.25, 0], [1.25, 0.03]]}
+  zr2: {table: [[0.25, 0], [1.25, -0.03]]}
+  zr3: {table: [[0.25, 0], [1.25, -0.03]]}
+  zr4: {table: [[0.25, 0], [1.25, 0.03]]}
 output:
   dt: 0.005
   signals: [zphi, ztheta, zs, D1, D2, D3, D4, zu1, zu2, zu3, zu4, Fr1, Fr2, Fr3, Fr4, u1, u2, u3, u4, zr1, zr2]

@@ -149,7 +149,7 @@ TEST(ShippedScenarios, Fig37CutsTheDriveAt12MetresPerSecond) {
 TEST(NoArmModel, SteadyDrivePitchIsTheLoadTransferThroughTheStruts) {
   // M7.2 (vehicles/models/trailing_arm_no_arm.urdf) under a constant rear drive T = 20 N m:
   // a = T / (r (M + 2 I / r^2)); whole-car moments about the ground under the CG (no gravity):
-  // L (N1 - N2) + (ms h + 2 m r + 2 I / r) a = 0, N1 + N2 = 0; with no arms the normal-force
+  // (L / 2)(N1 - N2) + (ms h + 2 m r + 2 I / r) a = 0, N1 + N2 = 0; with no arms the normal-force
   // changes go through the struts, so the body pitches phi3 = -2 N1 (1/k + 1/kt) / L (nose up).
   // Small T: the strut tilt's share of the horizontal force (phi3 T / r vs N1) is 0.3 %.
   const auto sc = scenarios::load_scenario_from_string(R"(name: no_arm_steady
@@ -172,7 +172,7 @@ solver: {rtol: 1.0e-9, atol: 1.0e-11}
   for (const auto& x : r.signals) s[x.name] = x;
   const double ms = 1600, m = 100, I = 1, rr = 0.15, h = 0.5, L = 2.6, k = 40e3, kt = 500e3;
   const double a = 20.0 / (rr * (ms + 2 * m + 2 * I / (rr * rr)));
-  const double N1 = -(ms * h + 2 * m * rr + 2 * I / rr) * a / (2 * L);
+  const double N1 = -(ms * h + 2 * m * rr + 2 * I / rr) * a / L;
   EXPECT_NEAR(s.at("x_ddot").final, a, 1e-3 * a);
   EXPECT_NEAR(s.at("Fz1").final - s.at("Fz2").final, 2 * N1, 0.01 * std::fabs(2 * N1));
   EXPECT_NEAR(s.at("phi3").final, -2 * N1 * (1 / k + 1 / kt) / L, 0.01 * 2 * std::fabs(N1) *
