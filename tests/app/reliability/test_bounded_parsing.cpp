@@ -103,7 +103,7 @@ TEST(BoundedParsing, ControlCharactersInKeysAreEscaped) {
   EXPECT_EQ(scenario_error("model: m.urdf\nduration: 1\n\"dur\\nation\\x01\": 2\n"),
             "sc.yaml:3: key 'dur\\nation\\x01': unknown key; expected one of: allow_other_model, "
             "compare, controller, description, duration, initial, inputs, label, metrics, model, "
-            "name, output, parameter_set, parameters, plots, render, road, solver");
+            "name, output, parameter_set, parameters, plots, render, road, solver, when");
 }
 
 std::string controller_error(const std::string& yaml) {
