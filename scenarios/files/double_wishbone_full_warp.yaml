@@ -1,0 +1,32 @@
+# Warp: the double-wishbone full car (thesis Ch. 8.2, App. F.2, spec M9) on a diagonal road
+# twist, active (controllers/thesis/double_wishbone_full.yaml: Kbp, Kroll and Kwarp = -1 of
+# Ch. 8.2.1) against passive (the compare run). zr1 and zr4 (front right, rear left) rise,
+# zr2 and zr3 fall, each ramped by 2 cm over 0.25-1.25 s and then held: (zr)warp = 2 cm.
+# Kwarp = -1 is chosen (Ch. 8.2.1) so that the closed-loop warp d.c. gain is 1: the wheels
+# follow the twist and the body stays level; passive, the wheels follow k_t/(k_s + k_t) of it
+# up to the wishbones' motion ratio. As run here the active car does not settle in 4 s: its
+# roll wanders up to 5e-4 rad and the tyre forces oscillate by about 100 N (not yet explained;
+# the linear full car of full_car_warp.yaml settles to the d.c. gain 1 exactly).
+# Signals: zu1..zu4, the wheel heights, from which the warp (zu)warp = (tr rho_f - tf rho_r) /
+# (tf + tr), rho_f = (zu1 - zu2)/2, rho_r = (zu3 - zu4)/2 (thesis 7.10, 7.14), positive for this
+# road; zphi the body's roll; D1..D4 the strut deflections. (The models have no warp output
+# yet: tests/scenarios/test_warp.cpp forms it from the corners.)
+name: double_wishbone_full_warp
+description: Double-wishbone full car (Ch. 8.2), diagonal road twist (warp), active vs passive
+model: ../../vehicles/models/double_wishbone_full.urdf
+controller: ../../controllers/thesis/double_wishbone_full.yaml
+compare: {label: passive, controller: none}
+label: active
+duration: 4
+inputs:
+  zr1: {table: [[0.25, 0], [1.25, 0.02]]}
+  zr2: {table: [[0.25, 0], [1.25, -0.02]]}
+  zr3: {table: [[0.25, 0], [1.25, -0.02]]}
+  zr4: {table: [[0.25, 0], [1.25, 0.02]]}
+output:
+  dt: 0.005
+  signals: [zphi, ztheta, zs, D1, D2, D3, D4, zu1, zu2, zu3, zu4, Fr1, Fr2, Fr3, Fr4, u1, u2, u3, u4]
+plots:
+  - {file: warp.png, signals: [zu1, zu2, zphi], title: "Double-wishbone full car on a road twist: wheel heights (zr1, zr2 sides) and body roll"}
+  - {file: struts.png, signals: [D1, D2, D3, D4], title: "Strut deflections"}
+render: {camera: rear, fps: 25, size: 1280x480, exaggerate: 3, signals: [zphi, zu1, zu2, D1, D2, D3, D4]}
