@@ -22,9 +22,11 @@ build: configure
 
 run: build
 	@$(BUILD)/bin/vsim run $(DEFAULT_SCENARIO) --out $(RUN_DIR)
+	@$(BUILD)/bin/vsim report $(RUN_DIR)
 	@echo "Results in $(RUN_DIR)/: timeseries.csv, states.csv, summary.json (passive car; active/ holds"
 	@echo "  the same for the active car), pitch_heave.png, speed.png, actuators.png (passive solid,"
-	@echo "  active dashed), video.mp4 (passive left | active right, motion x5, camera following)"
+	@echo "  active dashed), video.mp4 (passive left | active right, motion x5, camera following),"
+	@echo "  report.html (all of it on one self-contained page: open it in a browser)"
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

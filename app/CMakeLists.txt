@@ -13,9 +13,9 @@ target_link_libraries(vsim_app_common PUBLIC vsim::analysis_linear vsim::plot vs
 
 add_executable(vsim main.cpp module.cpp run_common.cpp cmd_info.cpp cmd_run.cpp cmd_linearise.cpp
                     cmd_modes.cpp cmd_freqresp.cpp cmd_ride.cpp cmd_equilibrium.cpp cmd_tyre.cpp
-                    cmd_controllers.cpp cmd_sweep.cpp)
+                    cmd_controllers.cpp cmd_sweep.cpp cmd_report.cpp)
 target_compile_definitions(vsim PRIVATE VSIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vsim PRIVATE vsim_app_common vsim::sweep vsim::plot vsim::tyres vsim::scenarios
+target_link_libraries(vsim PRIVATE vsim_app_common vsim::sweep vsim::report vsim::plot vsim::tyres vsim::scenarios
                       vsim::controllers vsim::vehicles vsim::core CLI11::CLI11 vsim_yaml
                       nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} vsim_warnings)
 

@@ -78,6 +78,7 @@ inline const char* plot_command_description() {
 }
 void add_render_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 void add_tyre_command(CLI::App& app);
 void add_design_command(CLI::App& app);
 void add_geometry_command(CLI::App& app);

@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
   vsim::app::add_freqresp_command(app);
   vsim::app::add_ride_command(app);
   vsim::app::add_equilibrium_command(app);
+  vsim::app::add_report_command(app);
   // Listed for --help; `vsim render ...` and `vsim plot ...` never get here (see above).
   app.add_subcommand("render", vsim::app::render_command_description())->allow_extras();
   app.add_subcommand("plot", vsim::app::plot_command_description())->allow_extras();

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "vsim/render/run_dir.hpp"
+
 namespace vsim::app {
 
 namespace fs = std::filesystem;
@@ -16,47 +18,19 @@ render::RunView LoadedRun::view() const {
   v.signals = &signals;
   v.units = units;
   v.label = label;
+  v.road_speed = road_speed;
   return v;
 }
 
-namespace {
-
-nlohmann::json read_summary(const fs::path& dir) {
-  if (!fs::is_directory(dir))
-    throw std::runtime_error(dir.string() + ": expected a run directory written by vsim run "
-                             "(with summary.json, timeseries.csv and states.csv)");
-  const fs::path f = dir / "summary.json";
-  std::ifstream in(f);
-  if (!in) throw std::runtime_error(f.string() + ": cannot open (expected the summary.json of a run)");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(f.string() + ": malformed JSON: " + e.what());
-  }
-}
-
-void read_units(const nlohmann::json& j, std::map<std::string, std::string>& units) {
-  if (!j.contains("signals") || !j["signals"].is_object()) return;
-  for (const auto& [name, s] : j["signals"].items())
-    if (s.is_object() && s.contains("unit") && s["unit"].is_string()) units[name] = s["unit"];
-}
-
-std::string label_of(const nlohmann::json& j, const fs::path& dir) {
-  if (j.contains("label") && j["label"].is_string()) return j["label"];
-  const fs::path d = dir.has_filename() ? dir : dir.parent_path();
-  return d.filename().string();
-}
-
-}  // namespace
-
 render::PlotRun plot_run(const fs::path& dir, std::map<std::string, std::string>* units) {
-  const nlohmann::json j = read_summary(dir);
-  if (units) read_units(j, *units);
-  return {dir / "timeseries.csv", label_of(j, dir)};
+  render::RunSummary s = render::read_run_summary(dir);
+  if (units) units->insert(s.units.begin(), s.units.end());
+  return {dir / "timeseries.csv", s.label};
 }
 
 LoadedRun load_run(const fs::path& dir) {
-  const nlohmann::json j = read_summary(dir);
+  render::RunSummary summary = render::read_run_summary(dir);
+  const auto& j = summary.json;
   const std::string sf = (dir / "summary.json").string();
   LoadedRun run;
   run.dir = dir;
@@ -84,8 +58,24 @@ LoadedRun load_run(const fs::path& dir) {
   run.scene = std::make_unique<render::Scene>(*run.vehicle.model, run.vehicle.visuals, so);
   run.signals = render::read_table(dir / "timeseries.csv");
   run.states = render::read_table(dir / "states.csv");
-  read_units(j, run.units);
-  run.label = label_of(j, dir);
+  // The road surface: the heights the wheels saw, for a run with a road: section (scrolling
+  // at its speed under a model without a forward coordinate) or of a model that drives; else
+  // a pad under each tyre (a four-post rig: the road inputs are per-wheel tables).
+  if (j.contains("road") && j["road"].is_object()) {
+    const auto& sp = j["road"].contains("speed") ? j["road"]["speed"] : nlohmann::ordered_json();
+    if (sp.is_number()) {
+      run.road_speed = {{0.0, sp.get<double>()}};
+    } else if (sp.is_object() && sp.contains("table") && sp["table"].is_array()) {
+      for (const auto& r : sp["table"])
+        if (r.is_array() && r.size() == 2 && r[0].is_number() && r[1].is_number())
+          run.road_speed.emplace_back(r[0].get<double>(), r[1].get<double>());
+    }
+    run.scene->set_road(run.scene->road_from_states(run.states, run.road_speed));
+  } else if (!run.scene->travel_dofs().empty()) {
+    run.scene->set_road(run.scene->road_from_states(run.states, {}));
+  }
+  run.units = summary.units;
+  run.label = summary.label;
   return run;
 }
 

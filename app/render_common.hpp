@@ -26,6 +26,7 @@ struct LoadedRun {
   render::Table states, signals;
   std::map<std::string, std::string> units;  ///< signal -> unit, from summary.json
   std::string label;                         ///< summary.json "label", else the directory name
+  std::vector<std::pair<double, double>> road_speed;  ///< the road: section's speed (t, v)
   render::RunView view() const;
 };
 

@@ -1000,6 +1000,54 @@ int main(int argc, char** argv) {
     table.push_back(r);
   }
 
+  if (selected("render")) {
+    // Issue 19 item 4: the render time per frame of `make run`'s video (the E.1 full car,
+    // passive | active side by side, 1280x480, follow camera, motion x5): the scenario is run
+    // once without its plots and video, then `vsim render` draws both runs at 5 fps (76
+    // frames of the 15 s; 3 s of them with --quick), timed as a process (ffmpeg included).
+    Row r = make_row("render", "render: side-by-side 1280x480 frame (E.1 car)");
+    try {
+      std::ifstream in(kSource / "scenarios/files/full_car_accel_brake.yaml");
+      std::ostringstream text;
+      std::string line;
+      bool in_plots = false;
+      while (std::getline(in, line)) {
+        if (line.rfind("plots:", 0) == 0) {
+          in_plots = true;
+          continue;
+        }
+        if (in_plots && line.rfind("  -", 0) == 0) continue;
+        in_plots = false;
+        if (line.rfind("render:", 0) == 0) continue;
+        if (opt.quick && line.rfind("duration:", 0) == 0) line = "duration: 3";
+        for (std::size_t at; (at = line.find("../../")) != std::string::npos;)
+          line.replace(at, 6, kSource.string() + "/");
+        text << line << "\n";
+      }
+      const fs::path scen = opt.out / "render_accel_brake.yaml", dir = opt.out / "render_run";
+      std::ofstream(scen) << text.str();
+      run_process({VSIM_EXE, "run", scen.string(), "--out", dir.string()});
+      const double duration = opt.quick ? 3.0 : 15.0;
+      const int fps = 5, frames = static_cast<int>(duration * fps) + 1;
+      const auto p = run_process({VSIM_EXE, "render", dir.string(), (dir / "active").string(),
+                                  "--camera", "follow", "--exaggerate", "5", "--size", "1280x480",
+                                  "--fps", std::to_string(fps), "-o",
+                                  (opt.out / "render_bench.mp4").string()});
+      const double per_frame = p.wall / frames;
+      r.cost = time_text(per_frame) + "/frame";
+      // The 15 s video at the scenario's 25 fps is 376 frames.
+      r.value = per_frame * 376;
+      r.value_text = fmt("%.1f s / 15 s video", r.value);
+      r.target = 60.0;
+      r.target_text = "< 60 s";
+      r.check = fmt("info: %d frames", frames) + " in " + time_text(p.wall) + " (cpu " +
+                time_text(p.cpu) + ")";
+    } catch (const std::exception& ex) {
+      r.check = std::string("error: ") + ex.what();
+    }
+    table.push_back(r);
+  }
+
   print_table();
   std::printf("bench_vsim: %.1f s\n", seconds_since(bench_start));
   bool failed = false;

@@ -1,5 +1,6 @@
 #include "vsim/render/movie.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -45,15 +46,17 @@ std::string format_value(double v) {
   return buf;
 }
 
-void annotate(Image& img, const RunView& run, const MovieOptions& opt, double t, bool labelled) {
-  const int scale = std::max(1, (img.height + 120) / 240);
+void annotate(Image& img, const Font& font, const RunView& run, const MovieOptions& opt,
+              double t, bool labelled) {
   std::vector<std::string> lines;
   if (labelled) lines.push_back(run.label);
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "T = %.2f S", t);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "t = %.2f s", t);
   lines.emplace_back(buf);
-  std::snprintf(buf, sizeof buf, "MOTION X%g", opt.view.exaggeration);
-  lines.emplace_back(buf);
+  if (opt.view.exaggeration != 1.0) {
+    std::snprintf(buf, sizeof buf, "motion \u00d7 %g (drawn exaggerated)", opt.view.exaggeration);
+    lines.emplace_back(buf);
+  }
   for (const auto& s : opt.overlay_signals) {
     if (!run.signals) break;
     const int c = run.signals->find(s);
@@ -63,11 +66,11 @@ void annotate(Image& img, const RunView& run, const MovieOptions& opt, double t,
                     (u != run.units.end() && !u->second.empty() ? " " + u->second : ""));
   }
   int w = 0;
-  for (const auto& l : lines) w = std::max(w, text_width(l, scale));
-  const int pad = 4 * scale;
-  shade_rect(img, 0, 0, w + 2 * pad, static_cast<int>(lines.size()) * line_height(scale) + 2 * pad);
+  for (const auto& l : lines) w = std::max(w, font.width(l));
+  const int pad = std::max(4, font.pixel_size() / 3);
+  shade_rect(img, 0, 0, w + 2 * pad, static_cast<int>(lines.size()) * font.line_height() + 2 * pad);
   for (std::size_t i = 0; i < lines.size(); ++i)
-    draw_text(img, pad, pad + static_cast<int>(i) * line_height(scale), lines[i], scale,
+    font.draw(img, pad, pad + static_cast<int>(i) * font.line_height(), lines[i],
               i == 0 && labelled ? Rgb{255, 220, 90} : Rgb{255, 255, 255});
 }
 
@@ -108,6 +111,7 @@ int make_movie(const std::vector<RunView>& runs, const MovieOptions& opt) {
     if (ec) throw RenderError(opt.frames_dir.string() + ": cannot create the frame directory: " + ec.message());
   }
   Renderer renderer(panel_w, opt.height);
+  const Font font(default_font_file(), std::clamp(opt.height / 26, 10, 48));
   Eigen::VectorXd q, u;
   for (int k = 0; k < frames; ++k) {
     const double t = static_cast<double>(k) / opt.fps;
@@ -115,8 +119,8 @@ int make_movie(const std::vector<RunView>& runs, const MovieOptions& opt) {
     for (int i = 0; i < n; ++i) {
       const RunView& run = runs[static_cast<std::size_t>(i)];
       state_at(run, t, q, u);
-      Image panel = renderer.render(*run.scene, q, u, opt.view);
-      annotate(panel, run, opt, t, n > 1 || !run.label.empty());
+      Image panel = renderer.render(*run.scene, q, u, opt.view, road_travel(run.road_speed, t));
+      annotate(panel, font, run, opt, t, n > 1 || !run.label.empty());
       frame.blit(panel, i * panel_w, 0);
     }
     if (n > 1)  // a divider between the panels

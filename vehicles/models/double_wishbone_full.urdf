@@ -39,12 +39,20 @@
   <vsim:parameter name="wn" value="100" unit="rad/s" min="0" doc="actuator natural frequency"/>
   <vsim:parameter name="delta" value="0.707" min="0" doc="actuator damping ratio"/>
 
+  <vsim:parameter name="r" value="0.15" unit="m" min="0" doc="wheel radius, drawn only: the wheel centre P_i is 0.15 m above the tyre spring point T_i"/>
+
   <link name="world"/>
   <link name="heave"/>
   <link name="pitch"/>
   <link name="body">
     <inertial><mass value="${ms}"/>
       <inertia ixx="${Iphi}" ixy="0" ixz="0" iyy="${Itheta}" iyz="0" izz="${Itheta+Iphi}"/></inertial>
+    <!-- Drawn only (docs/file-formats.md, "Visuals"): the car-body shell of scripts/make_car_body.py,
+         wheelbase plus 1.6 m long, 2.3 m wide (the wishbones' inner pivots inside), its sills 0.15 m above the ground; translucent,
+         so the suspension inside stays visible. -->
+    <visual><origin xyz="${(lf-lr)/2} 0 -0.36"/>
+      <geometry><mesh filename="meshes/car_body.obj" scale="${lf+lr+1.6} 2.3 1.1"/></geometry>
+      <material name="body_blue"><color rgba="0.16 0.32 0.78 0.55"/></material></visual>
   </link>
   <joint name="zs" type="prismatic">
     <parent link="world"/><child link="heave"/>

@@ -33,10 +33,18 @@
     <vsim:set name="kt1" value="250e3"/><vsim:set name="kt2" value="250e3"/>
   </vsim:parameter_set>
 
+  <vsim:parameter name="r" value="0.15" unit="m" min="0" doc="wheel radius, drawn only: the wheel centre P_i is 0.15 m above the tyre spring point T_i"/>
+
   <link name="world"/>
   <link name="body">
     <inertial><mass value="${ms}"/>
       <inertia ixx="${Ipsi}" ixy="0" ixz="0" iyy="${Ipsi}" iyz="0" izz="${Ipsi}"/></inertial>
+    <!-- Drawn only (docs/file-formats.md, "Visuals"): the car-body shell of scripts/make_car_body.py,
+         4.2 m long with this axle as its front axle, 2.3 m wide, its sills 0.15 m above the ground; translucent,
+         so the suspension inside stays visible. -->
+    <visual><origin xyz="-1.3 0 -0.36"/>
+      <geometry><mesh filename="meshes/car_body.obj" scale="4.2 2.3 1.1"/></geometry>
+      <material name="body_blue"><color rgba="0.16 0.32 0.78 0.55"/></material></visual>
   </link>
   <!-- body.t1: lateral Y, body.t2: vertical Z, body.r: roll about +X. -->
   <joint name="body" type="planar">

@@ -40,6 +40,12 @@
   <link name="sprung">
     <inertial><mass value="${ms}"/>
       <inertia ixx="${Ipsi/2}" ixy="0" ixz="0" iyy="${Ipsi}" iyz="0" izz="${Ipsi/2}"/></inertial>
+    <!-- Drawn only (docs/file-formats.md, "Visuals"): the car-body shell of scripts/make_car_body.py,
+         wheelbase plus 1.7 m long, 1.75 m wide, its sills 0.17 m above the ground; translucent,
+         so the suspension inside stays visible. -->
+    <visual><origin xyz="${(l1-l2)/2} 0 ${0.04-2*r}"/>
+      <geometry><mesh filename="meshes/car_body.obj" scale="${l1+l2+1.7} 1.75 1.3"/></geometry>
+      <material name="body_blue"><color rgba="0.16 0.32 0.78 0.55"/></material></visual>
   </link>
   <link name="unsprung1">
     <inertial><mass value="${m1}"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>

@@ -118,6 +118,12 @@
   <link name="body">
     <inertial><mass value="${ms}"/>
       <inertia ixx="${Is/2}" ixy="0" ixz="0" iyy="${Is}" iyz="0" izz="${Is/2}"/></inertial>
+    <!-- Drawn only (docs/file-formats.md, "Visuals"): the car-body shell of scripts/make_car_body.py,
+         wheelbase plus 1.5 m long, 1.75 m wide, its sills 0.2 m above the ground; translucent,
+         so the suspension inside stays visible. -->
+    <visual><origin xyz="${(C1_x+C2_x)/2} 0 ${0.08-h}"/>
+      <geometry><mesh filename="meshes/car_body.obj" scale="${C1_x-C2_x+1.5} 1.75 1.2"/></geometry>
+      <material name="body_blue"><color rgba="0.16 0.32 0.78 0.55"/></material></visual>
   </link>
   <link name="lead"/>
   <link name="tail"/>

@@ -20,6 +20,9 @@ struct RunView {
   const Table* signals = nullptr;  ///< timeseries.csv, for the overlay values (may be null)
   std::map<std::string, std::string> units;  ///< signal units for the overlay
   std::string label;
+  /// The road: section's speed (t, v) for a model without a forward coordinate: the road
+  /// scrolls back by its integral (road_travel). Empty: the road does not move.
+  std::vector<std::pair<double, double>> road_speed;
 };
 
 struct MovieOptions {
