@@ -817,7 +817,7 @@ Image Renderer::render(const Scene& scene, const Eigen::VectorXd& q, const Eigen
       glBegin(GL_QUAD_STRIP);
       for (int i = 0; i <= nx; ++i) {
         const double x = x0 + (x1 - x0) * i / nx;
-        for (const double y : {ya, yb}) {
+        for (const double y : {yb, ya}) {  // counter-clockwise seen from above: front faces up
           const double h = 0.02;
           const double zx = road_z(x + h, y) - road_z(x - h, y),
                        zy = road_z(x, y + h) - road_z(x, y - h);
@@ -839,8 +839,8 @@ Image Renderer::render(const Scene& scene, const Eigen::VectorXd& q, const Eigen
       glNormal3d(0, 0, 1);
       for (int i = 0; i <= n; ++i) {
         const double x = xa + (xb - xa) * i / n;
-        glVertex3d(x, y - 0.5 * w, road_z(x, y - 0.5 * w) + 0.002);
         glVertex3d(x, y + 0.5 * w, road_z(x, y + 0.5 * w) + 0.002);
+        glVertex3d(x, y - 0.5 * w, road_z(x, y - 0.5 * w) + 0.002);
       }
       glEnd();
     };

@@ -187,11 +187,11 @@ ReportResult write_report(const ReportOptions& opt) {
   // Summary table: the main run's signals, each run's figures side by side.
   std::vector<std::string> signals;
   if (main.contains("signals") && main["signals"].is_object())
-    for (const auto& [name, e] : main["signals"].items()) signals.push_back(name);
+    for (const auto& it : main["signals"].items()) signals.push_back(it.key());
   bool weighted = false;
   for (const auto& r : runs)
     if (r.json.contains("signals") && r.json["signals"].is_object())
-      for (const auto& [name, e] : r.json["signals"].items())
+      for (const auto& e : r.json["signals"])
         weighted = weighted || (e.is_object() && e.contains("rms_wk"));
   std::vector<std::string> cols = {"min", "max", "final", "rms"};
   if (weighted) cols.insert(cols.end(), {"rms_wk", "vdv"});

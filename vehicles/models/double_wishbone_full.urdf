@@ -52,7 +52,7 @@
          so the suspension inside stays visible. -->
     <visual><origin xyz="${(lf-lr)/2} 0 -0.36"/>
       <geometry><mesh filename="meshes/car_body.obj" scale="${lf+lr+1.6} 2.3 1.1"/></geometry>
-      <material name="body_blue"><color rgba="0.16 0.32 0.78 0.55"/></material></visual>
+      <material name="body_blue"><color rgba="0.20 0.38 0.85 0.38"/></material></visual>
   </link>
   <joint name="zs" type="prismatic">
     <parent link="world"/><child link="heave"/>

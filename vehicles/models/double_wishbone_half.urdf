@@ -44,7 +44,7 @@
          so the suspension inside stays visible. -->
     <visual><origin xyz="-1.3 0 -0.36"/>
       <geometry><mesh filename="meshes/car_body.obj" scale="4.2 2.3 1.1"/></geometry>
-      <material name="body_blue"><color rgba="0.16 0.32 0.78 0.55"/></material></visual>
+      <material name="body_blue"><color rgba="0.20 0.38 0.85 0.38"/></material></visual>
   </link>
   <!-- body.t1: lateral Y, body.t2: vertical Z, body.r: roll about +X. -->
   <joint name="body" type="planar">

@@ -70,7 +70,7 @@
          so the suspension inside stays visible. -->
     <visual><origin xyz="${(Lf-Lr)/2} 0 ${0.155-rw-0.7}"/>
       <geometry><mesh filename="meshes/car_body.obj" scale="${Lf+Lr+1.7} ${2*tf+0.25} 1.45"/></geometry>
-      <material name="body_blue"><color rgba="0.16 0.32 0.78 0.55"/></material></visual>
+      <material name="body_blue"><color rgba="0.20 0.38 0.85 0.38"/></material></visual>
   </link>
   <link name="unsprung1">
     <inertial><mass value="${mu}"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>

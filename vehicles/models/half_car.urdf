@@ -45,7 +45,7 @@
          so the suspension inside stays visible. -->
     <visual><origin xyz="${(l1-l2)/2} 0 ${0.04-2*r}"/>
       <geometry><mesh filename="meshes/car_body.obj" scale="${l1+l2+1.7} 1.75 1.3"/></geometry>
-      <material name="body_blue"><color rgba="0.16 0.32 0.78 0.55"/></material></visual>
+      <material name="body_blue"><color rgba="0.20 0.38 0.85 0.38"/></material></visual>
   </link>
   <link name="unsprung1">
     <inertial><mass value="${m1}"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>

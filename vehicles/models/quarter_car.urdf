@@ -31,7 +31,7 @@
     <inertial><mass value="${ms}"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>
     <!-- Drawn only: a quarter of a car body, a block over the wheel. -->
     <visual><origin xyz="0 0 0.2"/><geometry><box size="1.0 0.7 0.4"/></geometry>
-      <material name="body_blue"><color rgba="0.16 0.32 0.78 0.55"/></material></visual>
+      <material name="body_blue"><color rgba="0.20 0.38 0.85 0.38"/></material></visual>
   </link>
   <link name="unsprung">
     <inertial><mass value="${mu}"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>

@@ -125,7 +125,7 @@
          so the suspension inside stays visible. -->
     <visual><origin xyz="${(C1_x+C2_x)/2} 0 ${0.08-h}"/>
       <geometry><mesh filename="meshes/car_body.obj" scale="${C1_x-C2_x+1.5} 1.75 1.2"/></geometry>
-      <material name="body_blue"><color rgba="0.16 0.32 0.78 0.55"/></material></visual>
+      <material name="body_blue"><color rgba="0.20 0.38 0.85 0.38"/></material></visual>
   </link>
   <link name="lead"/>
   <link name="tail"/>
