@@ -289,7 +289,7 @@ Camera Scene::camera(const Eigen::VectorXd& q, const View& view, double aspect) 
     case CameraPreset::Rear:  // rear three-quarter: behind (-x), a little right and above, for
       // roll and warp (all four wheels and the road twist in view); the right side on the right
       dir = Vec3(-1, -0.42, 0.38);
-      dist = distance(0.5 * (half.y() + half.x()) + 0.3, half.z() + 0.3, 0.5 * half.x());
+      dist = distance(half.y() + 0.3, half.z() + 0.2, half.x());
       break;
     case CameraPreset::ThreeQuarter:
       dir = Vec3(-0.75, -0.65, 0.45);
@@ -319,6 +319,22 @@ Camera Scene::camera(const Eigen::VectorXd& q, const View& view, double aspect) 
   }
   cam.target = target;
   cam.eye = target + dist * dir.normalized();
+  if (view.camera == CameraPreset::Rear) {
+    // Seen obliquely, the near end of the car is much larger than the far one: move back until
+    // the corners of the nominal extent fit in the frame (92 % of the width, 90 % of the height).
+    for (int i = 0; i < 60; ++i) {
+      bool fits = true;
+      for (int k = 0; k < 8 && fits; ++k) {
+        const Vec3 p(k & 1 ? d.hi.x() : d.lo.x(), k & 2 ? d.hi.y() : d.lo.y(),
+                     k & 4 ? d.hi.z() : d.lo.z());
+        const Eigen::Vector4d h = cam.projection(aspect) * cam.view() * p.homogeneous();
+        fits = h.w() > 0 && std::fabs(h.x() / h.w()) < 0.92 && std::fabs(h.y() / h.w()) < 0.9;
+      }
+      if (fits) break;
+      dist *= 1.06;
+      cam.eye = target + dist * dir.normalized();
+    }
+  }
   return cam;
 }
 
