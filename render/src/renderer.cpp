@@ -222,6 +222,18 @@ Scene::Scene(const core::Model& model, std::vector<vehicles::Visual> visuals, Sc
           data, sprung_,
           Vec3(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(), c & 4 ? hi.z() : lo.z())));
   }
+  // Visuals (the car-body shell) count as drawn extent.
+  for (std::size_t i = 0; i < d.visuals.size(); ++i) {
+    const auto& v = d.visuals[i];
+    const core::Transform X =
+        v.body >= 0 ? data.pose[static_cast<std::size_t>(v.body)] * v.origin : v.origin;
+    for (const auto& tri : d.meshes[i])
+      for (const auto& p : tri.p) grow(X.apply(p));
+    if (v.shape == vehicles::Visual::Shape::Box)
+      for (int c = 0; c < 8; ++c)
+        grow(X.apply(0.5 * Vec3(c & 1 ? v.size.x() : -v.size.x(), c & 2 ? v.size.y() : -v.size.y(),
+                                c & 4 ? v.size.z() : -v.size.z())));
+  }
   if (first) grow(Vec3::Zero());
   d.ground_z = d.lo.z();
   if (!d.tyres.empty()) {
