@@ -462,9 +462,7 @@ std::vector<LinkSegment> Scene::link_segments(const Eigen::VectorXd& qr) const {
   std::vector<LinkSegment> out;
   for (std::size_t b = 0; b < m.bodies.size(); ++b) {
     const int bi = static_cast<int>(b);
-    if (d.ancestor_of_sprung[b] || d.has_visual[b] ||
-        std::find(wheels_.begin(), wheels_.end(), bi) != wheels_.end())
-      continue;
+    if (d.ancestor_of_sprung[b] || d.has_visual[b]) continue;
     const auto& body = m.bodies[b];
     const core::Transform& X = data.pose[b];
     // Pivots in body coordinates: the joint at the body's origin; a revolute joint's pin.
@@ -477,8 +475,12 @@ std::vector<LinkSegment> Scene::link_segments(const Eigen::VectorXd& qr) const {
       pivots = {Vec3::Zero()};
     }
     std::vector<Vec3> ends;
-    for (const auto& p : m.points)
-      if (p.body == bi) ends.push_back(p.position);
+    // The tyres' points (a contact on the road, a wheel centre inside the tyre) are not ends.
+    for (std::size_t p = 0; p < m.points.size(); ++p)
+      if (m.points[p].body == bi &&
+          std::none_of(d.tyres.begin(), d.tyres.end(),
+                       [&](const Impl::Tyre& t) { return t.point == static_cast<int>(p); }))
+        ends.push_back(m.points[p].position);
     for (const auto& c : m.bodies)
       if (c.parent == bi) ends.push_back(c.X_tree.p);
     for (const Vec3& e : ends)

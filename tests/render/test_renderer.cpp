@@ -119,10 +119,24 @@ TEST_F(RenderBody, ExaggerationScalesTheTilt) {
   EXPECT_NEAR(a5 / a1, 5.0, 0.5);
 }
 
-TEST_F(RenderBody, RearViewSeesTheBodyCentred) {
+TEST_F(RenderBody, RearViewIsTheRearThreeQuarterViewWithTheBodyInFrame) {
+  // The rear preset looks from behind, a little to the right and above (roll and warp), at
+  // the centre of the nominal extent, which is the image centre.
+  const Camera cam = scene_.camera(Eigen::VectorXd::Zero(2), {CameraPreset::Rear, 1}, 480.0 / 320);
+  const core::Vec3 d = cam.eye - cam.target;
+  EXPECT_LT(d.x(), 0);        // behind
+  EXPECT_LT(d.y(), 0);        // to the right
+  EXPECT_GT(d.z(), 0);        // above
+  EXPECT_GT(-d.x(), -d.y());  // more behind than beside
+  const Eigen::Vector2d c = cam.project(cam.target, 480, 320);
+  EXPECT_NEAR(c.x(), 240, 1e-9);
+  EXPECT_NEAR(c.y(), 160, 1e-9);
   const Blob b = body_pixels(render(0, 1, CameraPreset::Rear));
   ASSERT_GT(b.n, 1000);
-  EXPECT_NEAR(b.cx, 240, 10);
+  EXPECT_GT(b.x0, 0);
+  EXPECT_LT(b.x1, 479);
+  EXPECT_GT(b.y0, 0);
+  EXPECT_LT(b.y1, 319);
 }
 
 TEST(Camera, UnknownPresetIsAClearError) {

@@ -68,11 +68,13 @@ TEST(SceneGeometry, WishboneAndUprightLinksEndAtThePivotsOfForwardKinematics) {
   // Lower wishbone: to the lower ball joint D1 (its point D1_lower).
   EXPECT_TRUE(has_segment(segs, lower, Xl.p + pin_l, point("D1_lower")));
   EXPECT_TRUE(has_segment(segs, lower, Xl.p - pin_l, point("D1_lower")));
-  // Upright: from the upper ball joint to the strut mount, hub, tyre point and lower ball joint.
-  for (const char* p : {"S1", "P1", "T1", "D1_upright"})
+  // Upright: from the upper ball joint to the strut mount, the hub and the lower ball joint (the
+  // tyre spring's point T1 is not a part).
+  for (const char* p : {"S1", "P1", "D1_upright"})
     EXPECT_TRUE(has_segment(segs, upright, ball_upper, point(p))) << p;
-  // Four corners, each 2 + 2 + 4 pieces; nothing for the body, heave or pitch links.
-  EXPECT_EQ(segs.size(), 32u);
+  EXPECT_FALSE(has_segment(segs, upright, ball_upper, point("T1")));
+  // Four corners, each 2 + 2 + 3 pieces; nothing for the body, heave or pitch links.
+  EXPECT_EQ(segs.size(), 28u);
   for (const auto& s : segs) EXPECT_NE(s.body, body("body"));
 }
 
@@ -119,8 +121,9 @@ TEST(SceneGeometry, TreadBlocksTurnByTheWheelSpinAngle) {
   }
   // Neighbouring blocks are 2 pi / tread_blocks apart.
   const Vec3 d0 = before[0] - c, d1 = before[1] - c;
-  EXPECT_NEAR(std::atan2(d0.cross(d1).norm(), d0.x() * d1.x() + d0.z() * d1.z()),
-              2 * M_PI / Scene::tread_blocks, 1e-9);
+  EXPECT_NEAR(
+      std::fabs(std::atan2(d0.z() * d1.x() - d0.x() * d1.z(), d0.x() * d1.x() + d0.z() * d1.z())),
+      2 * M_PI / Scene::tread_blocks, 1e-9);
 }
 
 TEST(RoadSurface, LinearAlongTracksAndBetweenThem) {
