@@ -1029,10 +1029,10 @@ int main(int argc, char** argv) {
       run_process({VSIM_EXE, "run", scen.string(), "--out", dir.string()});
       const double duration = opt.quick ? 3.0 : 15.0;
       const int fps = 5, frames = static_cast<int>(duration * fps) + 1;
-      const auto p = run_process({VSIM_EXE, "render", dir.string(), (dir / "active").string(),
-                                  "--camera", "follow", "--exaggerate", "5", "--size", "1280x480",
-                                  "--fps", std::to_string(fps), "-o",
-                                  (opt.out / "render_bench.mp4").string()});
+      const auto p =
+          run_process({VSIM_EXE, "render", dir.string(), (dir / "active").string(), "--camera",
+                       "follow", "--exaggerate", "5", "--size", "1280x480", "--fps",
+                       std::to_string(fps), "-o", (opt.out / "render_bench.mp4").string()});
       const double per_frame = p.wall / frames;
       r.cost = time_text(per_frame) + "/frame";
       // The 15 s video at the scenario's 25 fps is 376 frames.
@@ -1040,7 +1040,7 @@ int main(int argc, char** argv) {
       r.value_text = fmt("%.1f s / 15 s video", r.value);
       r.target = 60.0;
       r.target_text = "< 60 s";
-      r.check = fmt("info: %d frames", frames) + " in " + time_text(p.wall) + " (cpu " +
+      r.check = "info: " + std::to_string(frames) + " frames in " + time_text(p.wall) + " (cpu " +
                 time_text(p.cpu) + ")";
     } catch (const std::exception& ex) {
       r.check = std::string("error: ") + ex.what();

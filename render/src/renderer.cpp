@@ -371,7 +371,9 @@ double RoadSurface::height(double s, double y) const {
   return along(tracks.back());
 }
 
-void Scene::set_road(RoadSurface road) { impl_->road = std::move(road); }
+void Scene::set_road(RoadSurface road) {
+  impl_->road = std::move(road);
+}
 
 double road_travel(const std::vector<std::pair<double, double>>& v, double t) {
   if (v.empty()) return 0.0;
@@ -413,9 +415,10 @@ RoadSurface Scene::road_from_states(const Table& states,
   std::vector<int> track_of;
   std::vector<int> input_col;
   for (const auto& t : d.tyres) {
-    input_col.push_back(t.road_input >= 0
-                            ? states.find("u:" + m.inputs[static_cast<std::size_t>(t.road_input)].name)
-                            : -1);
+    input_col.push_back(
+        t.road_input >= 0
+            ? states.find("u:" + m.inputs[static_cast<std::size_t>(t.road_input)].name)
+            : -1);
     const double y = contact(t).y();
     int k = -1;
     for (std::size_t i = 0; i < road.tracks.size(); ++i)
@@ -428,7 +431,8 @@ RoadSurface Scene::road_from_states(const Table& states,
   }
   std::vector<std::vector<std::pair<double, double>>> samples(road.tracks.size());
   for (const auto& row : states.rows) {
-    for (int k = 0; k < m.nq(); ++k) q[k] = row[static_cast<std::size_t>(qc[static_cast<std::size_t>(k)])];
+    for (int k = 0; k < m.nq(); ++k)
+      q[k] = row[static_cast<std::size_t>(qc[static_cast<std::size_t>(k)])];
     core::forward_kinematics(m, data, q, Eigen::VectorXd::Zero(m.nv()));
     const double travel = road_travel(speed, row[0]);
     for (std::size_t i = 0; i < d.tyres.size(); ++i) {
@@ -452,7 +456,9 @@ RoadSurface Scene::road_from_states(const Table& states,
   return road;
 }
 
-int Scene::tyre_count() const { return static_cast<int>(impl_->tyres.size()); }
+int Scene::tyre_count() const {
+  return static_cast<int>(impl_->tyres.size());
+}
 
 std::vector<LinkSegment> Scene::link_segments(const Eigen::VectorXd& qr) const {
   const core::Model& m = *model_;
@@ -521,9 +527,9 @@ std::vector<Vec3> Scene::tread_marks(const Eigen::VectorXd& qr, int i) const {
   core::Data data(*model_);
   core::forward_kinematics(*model_, data, qr, Eigen::VectorXd::Zero(model_->nv()));
   const int body = model_->points[static_cast<std::size_t>(t.point)].body;
-  const core::Transform F = tyre_frame(*model_, body >= 0 ? data.pose[static_cast<std::size_t>(body)]
-                                                          : core::Transform(),
-                                       t.up, t.point, t.radius, t.point_is_centre);
+  const core::Transform F =
+      tyre_frame(*model_, body >= 0 ? data.pose[static_cast<std::size_t>(body)] : core::Transform(),
+                 t.up, t.point, t.radius, t.point_is_centre);
   std::vector<Vec3> out;
   for (int k = 0; k < tread_blocks; ++k)
     out.push_back(F.apply(tread_block_centre(k, t.radius, d.options.tyre_width)));
@@ -621,7 +627,8 @@ void strut(const Vec3& a, const Vec3& b, double scale) {
   const double len = (b - a).norm();
   if (len < 1e-9) return;
   push(frame_along(a, b));
-  const double dark[3] = {0.22, 0.22, 0.24}, rod[3] = {0.82, 0.82, 0.85}, coil[3] = {0.95, 0.5, 0.08};
+  const double dark[3] = {0.22, 0.22, 0.24}, rod[3] = {0.82, 0.82, 0.85},
+               coil[3] = {0.95, 0.5, 0.08};
   color(dark);
   tube(0.03 * scale, 0, 0, 0.55 * len, 16);
   color(rod);
@@ -685,8 +692,14 @@ void revolve(const std::vector<std::pair<double, double>>& prof, int segments) {
 void tyre_shape(double r, double w, bool shadow) {
   const double rr = 0.64 * r, h = 0.5 * w;
   if (!shadow) glColor3d(0.10, 0.10, 0.11);
-  revolve({{rr, -0.42 * h}, {0.80 * r, -h}, {0.95 * r, -0.92 * h}, {r, -0.75 * h}, {r, 0.75 * h},
-           {0.95 * r, 0.92 * h}, {0.80 * r, h}, {rr, 0.42 * h}},
+  revolve({{rr, -0.42 * h},
+           {0.80 * r, -h},
+           {0.95 * r, -0.92 * h},
+           {r, -0.75 * h},
+           {r, 0.75 * h},
+           {0.95 * r, 0.92 * h},
+           {0.80 * r, h},
+           {rr, 0.42 * h}},
           48);
   if (!shadow) glColor3d(0.24, 0.24, 0.25);
   for (int k = 0; k < Scene::tread_blocks; ++k) {
@@ -800,9 +813,9 @@ Image Renderer::render(const Scene& scene, const Eigen::VectorXd& q, const Eigen
   glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
   const GLfloat ambient[4] = {0.34f, 0.34f, 0.36f, 1}, diffuse[4] = {0.72f, 0.71f, 0.68f, 1},
-               fill[4] = {0.22f, 0.23f, 0.26f, 1}, zero[4] = {0, 0, 0, 1},
-               key_dir[4] = {float(key.x()), float(key.y()), float(key.z()), 0},
-               fill_dir[4] = {-0.5f, 0.8f, 0.3f, 0};
+                fill[4] = {0.22f, 0.23f, 0.26f, 1}, zero[4] = {0, 0, 0, 1},
+                key_dir[4] = {float(key.x()), float(key.y()), float(key.z()), 0},
+                fill_dir[4] = {-0.5f, 0.8f, 0.3f, 0};
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
   glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
   glLightfv(GL_LIGHT0, GL_SPECULAR, zero);
@@ -831,7 +844,8 @@ Image Renderer::render(const Scene& scene, const Eigen::VectorXd& q, const Eigen
     glColor3d(0.55, 0.62, 0.47);  // verges
     glBegin(GL_QUADS);
     glNormal3d(0, 0, 1);
-    for (const auto& [ya, yb] : {std::pair{c.y() - ext, yc - lane}, std::pair{yc + lane, c.y() + ext}}) {
+    for (const auto& [ya, yb] :
+         {std::pair{c.y() - ext, yc - lane}, std::pair{yc + lane, c.y() + ext}}) {
       glVertex3d(x0, ya, gz - 0.002);
       glVertex3d(x1, ya, gz - 0.002);
       glVertex3d(x1, yb, gz - 0.002);
@@ -936,8 +950,8 @@ Image Renderer::render(const Scene& scene, const Eigen::VectorXd& q, const Eigen
     for (const auto& t : d.tyres) {  // default tyres, about the body's lateral axis
       const auto& pt = model.points[static_cast<std::size_t>(t.point)];
       if (pt.body < 0 || d.has_visual[static_cast<std::size_t>(pt.body)]) continue;
-      push(tyre_frame(model, data.pose[static_cast<std::size_t>(pt.body)], t.up, t.point,
-                      t.radius, t.point_is_centre));
+      push(tyre_frame(model, data.pose[static_cast<std::size_t>(pt.body)], t.up, t.point, t.radius,
+                      t.point_is_centre));
       tyre_shape(t.radius, w, shadow);
       glPopMatrix();
     }

@@ -102,8 +102,8 @@ class Scene {
   Eigen::VectorXd rendered_q(const Eigen::VectorXd& q, double exaggeration) const;
   /// The suspension links as drawn for the rendered configuration q_r: every body that is
   /// neither the sprung body nor an ancestor of it, and has no visual: straight pieces from its
-  /// pivot to each of its points (but the tyres' points) and to each child body's joint. An arm pinned
-  /// to the sprung body by a revolute joint (a wishbone, a trailing arm) pivots on a pin of
+  /// pivot to each of its points (but the tyres' points) and to each child body's joint. An arm
+  /// pinned to the sprung body by a revolute joint (a wishbone, a trailing arm) pivots on a pin of
   /// +-pin_half_length along its axis (its two inner bushes); other joints are one point.
   std::vector<LinkSegment> link_segments(const Eigen::VectorXd& q_rendered) const;
   static constexpr double pin_half_length = 0.12;
