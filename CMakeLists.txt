@@ -22,6 +22,16 @@ option(VSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # (libFuzzer targets, clang, build-fuzz/).
 option(VSIM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VSIM_FUZZ "Build the libFuzzer targets of fuzz/ (clang; implies the sanitizers)" OFF)
+# `make test-tsan` (build-tsan/): ThreadSanitizer, for the sweep's concurrent cases
+# (docs/sweeps.md, "Re-entrancy").
+option(VSIM_TSAN "Build everything with ThreadSanitizer" OFF)
+if(VSIM_TSAN)
+  if(VSIM_SANITIZE OR VSIM_FUZZ)
+    message(FATAL_ERROR "VSIM_TSAN cannot be combined with VSIM_SANITIZE or VSIM_FUZZ")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
 if(VSIM_SANITIZE OR VSIM_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)

@@ -6,7 +6,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 DEFAULT_SCENARIO ?= scenarios/files/full_car_accel_brake.yaml
 RUN_DIR ?= runs/full_car_accel_brake
 
-.PHONY: all deps configure build run test bench format clean test-sanitize fuzz
+.PHONY: all deps configure build run test bench format clean test-sanitize test-tsan fuzz
 
 all: build
 
@@ -32,8 +32,10 @@ test: build
 # The benchmark table of issue 12 (bench/README.md); BENCH_ARGS e.g. "--repeats 5" or "--quick".
 # The older Google-Benchmark programs remain: build/bin/bench_full_car, bench_double_wishbone.
 BENCH_ARGS ?=
+# Then the parameter-study benchmark of issue 15 (bench_sweep: vsim sweep against a loop of
+# vsim run, 2 threads, 2 MPI ranks, the 64-rank estimate; docs/sweeps.md).
 bench: build
-	@$(BUILD)/bin/bench_vsim $(BENCH_ARGS)
+	@$(BUILD)/bin/bench_vsim $(BENCH_ARGS); s=$$?; $(BUILD)/bin/bench_sweep $(filter --quick,$(BENCH_ARGS)) && exit $$s
 
 # docs/reliability.md. The whole suite built with AddressSanitizer and UndefinedBehaviorSanitizer
 # in its own folder (LeakSanitizer on; scripts/lsan.supp lists the leaks of system libraries).
@@ -46,6 +48,18 @@ test-sanitize: deps
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp:print_suppressions=0 \
 	  ctest --output-on-failure -j $(JOBS) --timeout 600
+
+# docs/sweeps.md: the sweep tests (cases run concurrently on threads, and through MPI ranks)
+# built with ThreadSanitizer in their own folder; TSAN_TESTS is the ctest -R pattern. The
+# other libraries the sweep calls (SUNDIALS, yaml-cpp, urdfdom, Open MPI) are not instrumented.
+TSAN_BUILD ?= build-tsan
+TSAN_TESTS ?= Sweep|Pareto
+test-tsan: deps
+	@cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVSIM_TSAN=ON \
+	  -DVSIM_BUILD_BENCH=OFF > $(TSAN_BUILD).configure.log 2>&1 || (cat $(TSAN_BUILD).configure.log; exit 1)
+	@cmake --build $(TSAN_BUILD) -j $(JOBS) --target vsim test_scenarios test_app
+	@cd $(TSAN_BUILD) && TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+	  ctest --output-on-failure -j $(JOBS) --timeout 600 -R '$(TSAN_TESTS)'
 
 # libFuzzer targets (fuzz/), FUZZ_TIME seconds each (default 60), seeded from the shipped files.
 # A crash fails with its reproducer in $(FUZZ_BUILD)/findings/.

@@ -10,12 +10,12 @@
 find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
 find_package(LAPACK REQUIRED)
 
-add_library(vsim_analysis_linear src/linear_problem.cpp src/linear_export.cpp)
+add_library(vsim_analysis_linear src/linear_problem.cpp src/linear_export.cpp src/ride_linear.cpp)
 add_library(vsim::analysis_linear ALIAS vsim_analysis_linear)
 target_include_directories(vsim_analysis_linear PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(vsim_analysis_linear PRIVATE VSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vsim_analysis_linear
-  PUBLIC vsim::controllers vsim::vehicles vsim::core vsim::lti
+  PUBLIC vsim::scenarios vsim::controllers vsim::vehicles vsim::core vsim::lti
   PRIVATE vsim_yaml nlohmann_json::nlohmann_json vsim_warnings)
 
 add_library(vsim_analysis src/design.cpp src/design_file.cpp src/passivity.cpp src/anti_squat.cpp

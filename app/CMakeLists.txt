@@ -40,3 +40,22 @@ target_link_libraries(vsim_render_module PRIVATE vsim::render vsim::scenarios vs
 
 # `vsim design ...`, `vsim render ...` need the helper and the module: build them with vsim.
 add_dependencies(vsim vsim_analysis_program vsim_render_module)
+
+# lib/vsim-mpi.so: the MPI calls of a distributed `vsim sweep` (mpi_module_abi.h), built when
+# Open MPI (or another MPI) is installed. vsim loads it only when an MPI launcher started it,
+# so the program itself neither links nor loads libmpi (docs/sweeps.md, "MPI").
+option(VSIM_MPI "Build the MPI module of vsim sweep when an MPI library is found" ON)
+if(VSIM_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
+if(VSIM_MPI AND MPI_C_FOUND)
+  add_library(vsim_mpi_module MODULE mpi_module.cpp)
+  set_target_properties(vsim_mpi_module PROPERTIES PREFIX "" OUTPUT_NAME vsim-mpi
+                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_link_options(vsim_mpi_module PRIVATE -Wl,--no-undefined)
+  target_link_libraries(vsim_mpi_module PRIVATE MPI::MPI_C vsim_warnings)
+  add_dependencies(vsim vsim_mpi_module)
+  message(STATUS "vsim: MPI module for vsim sweep: ${MPI_C_LIBRARIES}")
+else()
+  message(STATUS "vsim: no MPI found; vsim sweep runs on threads only")
+endif()

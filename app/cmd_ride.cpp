@@ -6,11 +6,13 @@
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "linear_common.hpp"
+#include "vsim/analysis/ride_linear.hpp"
 #include "vsim/scenarios/ride_frequency.hpp"
 #include "vsim/scenarios/road_input.hpp"
 
@@ -19,16 +21,11 @@ namespace vsim::app {
 namespace {
 
 scenarios::Iso8608 parse_road(const std::string& text) {
-  const std::string prefix = "iso8608:";
-  if (text.rfind(prefix, 0) != 0 || text.size() != prefix.size() + 1 || text.back() < 'A' ||
-      text.back() > 'H')
-    throw CLI::ValidationError("--road " + text +
-                               ": expected iso8608:CLASS with CLASS A to H, "
-                               "e.g. iso8608:C");
-  scenarios::Iso8608 r;
-  r.road_class = text.back();
-  r.gd0 = scenarios::iso8608_gd0(r.road_class);
-  return r;
+  try {
+    return analysis::parse_iso8608_road(text);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError(std::string("--road ") + e.what());
+  }
 }
 
 }  // namespace
@@ -65,24 +62,12 @@ void add_ride_command(CLI::App& app) {
       throw CLI::ValidationError("--n-min, --n-max: expected 0 <= n_min < n_max");
     road.n_min = opt->n_min;
     road.n_max = opt->n_max;
-    // The road inputs of the model, with their contact points; linearise from them.
-    vehicles::LoadOptions lo;
-    lo.parameter_set = opt->params;
-    lo.overrides = parse_sets(opt->sets);
-    const vehicles::Vehicle v = vehicles::load_vehicle(opt->model, lo);
-    const auto wheels = scenarios::road_wheels(*v.model, {}, opt->model, opt->model);
-    analysis::LinearProblemSpec spec = linear_spec(*opt);
-    for (const auto& w : wheels) spec.inputs.push_back(w.input);
-    const LinearProblem p = analysis::prepare_linear_problem(spec);
-    const lti::StateSpace L = analysis::linearise(p);
-    std::vector<std::string> units;
-    for (const auto& o : L.outputs) {
-      const int k = p.vehicle.model->find_output(o);
-      units.push_back(k >= 0 ? p.vehicle.model->outputs[static_cast<std::size_t>(k)].unit : "");
-    }
     scenarios::RideSpectrum spectrum;
-    const auto figures = scenarios::ride_figures(L, units, wheels, road, opt->speed,
-                                                 opt->plot.empty() ? nullptr : &spectrum);
+    const analysis::RideLinear ride = analysis::ride_linear(
+        linear_spec(*opt), road, opt->speed, opt->plot.empty() ? nullptr : &spectrum);
+    const LinearProblem& p = ride.problem;
+    const auto& wheels = ride.wheels;
+    const auto& figures = ride.figures;
 
     std::printf(
         "%s on ISO 8608 class %c (Gd(n0) = %g m^3, n = %g .. %g cycles/m) at %g m/s%s\n",

@@ -67,3 +67,11 @@ if(TARGET GTest::gtest_main)
                         vsim::core GTest::gtest_main vsim_warnings)
   gtest_discover_tests(test_handcoded_dw_full)
 endif()
+
+# The parameter-study benchmark (issue 15): vsim sweep against a loop of vsim run, 2 threads,
+# 2 MPI ranks and the 64-rank estimate; run by `make bench` after bench_vsim.
+add_executable(bench_sweep bench_sweep.cpp)
+target_compile_definitions(bench_sweep PRIVATE VSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           VSIM_EXE="$<TARGET_FILE:vsim>")
+target_link_libraries(bench_sweep PRIVATE vsim::sweep nlohmann_json::nlohmann_json vsim_warnings)
+add_dependencies(bench_sweep vsim)

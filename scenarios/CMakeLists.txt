@@ -9,10 +9,10 @@ target_link_libraries(vsim_scenarios
 
 # Parameter studies (vsim sweep): scenario and linearise cases, so above vsim::analysis_linear.
 find_package(Threads REQUIRED)
-add_library(vsim_sweep src/sweep_file.cpp src/sweep_run.cpp)
+add_library(vsim_sweep src/sweep_file.cpp src/sweep_run.cpp src/sweep_plot.cpp)
 add_library(vsim::sweep ALIAS vsim_sweep)
 target_include_directories(vsim_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vsim_sweep
   PUBLIC vsim::scenarios vsim::files
-  PRIVATE vsim::analysis_linear vsim::lti Threads::Threads vsim_yaml
+  PRIVATE vsim::analysis_linear vsim::plot vsim::lti Threads::Threads vsim_yaml
           nlohmann_json::nlohmann_json vsim_warnings)

@@ -39,6 +39,10 @@ vsim_test_folder(app vsim::scenarios vsim::analysis_linear vsim::vehicles vsim::
                  nlohmann_json::nlohmann_json)
 if(TARGET test_app)
   add_dependencies(test_app vsim)
+  # The MPI sweep test (mpirun -np 3) where vsim has its MPI module (app/CMakeLists.txt).
+  if(TARGET vsim_mpi_module AND MPIEXEC_EXECUTABLE)
+    target_compile_definitions(test_app PRIVATE VSIM_TEST_MPIRUN="${MPIEXEC_EXECUTABLE}")
+  endif()
 endif()
 vsim_test_folder(controllers vsim::controllers vsim::vehicles vsim::core)
 vsim_test_folder(render vsim::render vsim::vehicles vsim::core)

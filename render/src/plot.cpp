@@ -35,6 +35,24 @@ std::string list(const std::vector<std::string>& v) {
 
 }  // namespace
 
+void write_gnuplot_png(const fs::path& file, int width, int height, const std::string& commands) {
+  files::AtomicFile out(file, false);  // gnuplot writes out.partial()
+  const fs::path& partial = out.partial();
+  const std::string script = "set terminal pngcairo size " + std::to_string(width) + "," +
+                             std::to_string(height) + " noenhanced font 'DejaVu Sans,10'\n" +
+                             "set output " + quote(partial.string()) + "\n" + commands +
+                             "\nset output\n";
+  try {
+    detail::PipedProcess gnuplot({"gnuplot"}, "gnuplot-nox");
+    gnuplot.write(script.data(), script.size());
+    gnuplot.finish();
+  } catch (const RenderError& e) {
+    throw RenderError(file.string() + ": " + e.what());
+  }
+  if (!fs::exists(partial)) throw RenderError(file.string() + ": gnuplot wrote no image");
+  out.commit();
+}
+
 void write_plot(const std::vector<PlotRun>& runs, const PlotOptions& opt) {
   if (runs.empty()) throw RenderError(opt.file.string() + ": no runs to plot");
   if (opt.signals.empty()) throw RenderError(opt.file.string() + ": no signals to plot");

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <set>
 
+#include "vsim/analysis/ride_linear.hpp"
 #include "vsim/files/yaml_reader.hpp"
 #include "vsim/scenarios/sweep.hpp"
 
@@ -253,6 +254,126 @@ LineariseCase read_linearise(const Reader& r, const YAML::Node& n, const fs::pat
   return l;
 }
 
+RideCase read_ride(const Reader& r, const YAML::Node& n, const fs::path& base) {
+  r.mapping(n, "ride",
+            {"model", "road", "speed", "parameter_set", "at", "input_values", "outputs",
+             "controller", "n_min", "n_max"},
+            {"model", "road", "speed"});
+  RideCase c;
+  const auto resolve = [&](const std::string& f) { return (base / f).lexically_normal().string(); };
+  c.model = resolve(r.string(n["model"], "ride.model"));
+  c.road = r.string(n["road"], "ride.road");
+  try {
+    (void)analysis::parse_iso8608_road(c.road);
+  } catch (const std::invalid_argument&) {
+    r.expected(n["road"], "ride.road", "iso8608:CLASS with CLASS A to H, e.g. iso8608:C");
+  }
+  c.speed = r.positive(n["speed"], "ride.speed");
+  if (n["parameter_set"]) c.parameter_set = r.string(n["parameter_set"], "ride.parameter_set");
+  if (n["at"]) {
+    c.at = r.string(n["at"], "ride.at");
+    if (c.at != "equilibrium" && c.at != "nominal") c.at = resolve(c.at);
+  }
+  if (const auto iv = n["input_values"]) {
+    if (!iv.IsMap()) r.expected(iv, "ride.input_values", "a mapping {input: value}");
+    r.unique_keys(iv, "ride.input_values");
+    for (const auto& kv : iv) {
+      const std::string name = kv.first.Scalar();
+      c.operating_inputs.push_back(name + "=" +
+                                   format_value(r.number(kv.second, "ride.input_values." + name)));
+    }
+  }
+  if (n["outputs"]) c.outputs = string_list(r, n["outputs"], "ride.outputs");
+  if (n["controller"]) {
+    const std::string k = r.string(n["controller"], "ride.controller");
+    if (k != "none") c.controller = resolve(k);
+  }
+  if (n["n_min"]) c.n_min = r.nonnegative(n["n_min"], "ride.n_min");
+  if (const auto nm = n["n_max"]) {
+    // inf (or YAML's .inf): no upper band limit, a white road-velocity spectrum (vsim ride).
+    c.n_max = nm.IsScalar() && (nm.Scalar() == "inf" || nm.Scalar() == ".inf")
+                  ? std::numeric_limits<double>::infinity()
+                  : r.positive(nm, "ride.n_max");
+    if (!(c.n_max > c.n_min)) r.expected(n["n_max"], "ride.n_max", "a number above n_min");
+  }
+  return c;
+}
+
+bool flag(const Reader& r, const YAML::Node& n, const std::string& key) {
+  if (!n.IsScalar() || (n.Scalar() != "true" && n.Scalar() != "false"))
+    r.expected(n, key, "true or false");
+  return n.Scalar() == "true";
+}
+
+// plots: a list of {kind: lines|tradeoff|carpet, file, x, y, lines, ...}; the names are
+// checked against the parameters here and against the metrics when the plot is drawn.
+std::vector<SweepPlot> read_plots(const Reader& r, const YAML::Node& n, const Sweep& s) {
+  if (!n.IsSequence() || n.size() == 0) r.expected(n, "plots", "a list of plots");
+  std::vector<SweepPlot> out;
+  std::set<std::string> files;
+  std::set<std::string> params;
+  for (const auto& p : s.parameters) params.insert(p.name);
+  std::string param_list;
+  for (const auto& p : s.parameters) param_list += (param_list.empty() ? "" : ", ") + p.name;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node e = n[i];
+    const std::string k = "plots[" + std::to_string(i) + "]";
+    if (!e.IsMap()) r.expected(e, k, "a mapping {kind, file, x, y, ...}");
+    SweepPlot p;
+    p.line = Reader::line_of(e);
+    const std::string kind = e["kind"] ? r.string(e["kind"], k + ".kind") : "lines";
+    if (kind == "lines") {
+      p.kind = SweepPlot::Kind::Lines;
+      r.mapping(e, k, {"kind", "file", "title", "x", "y", "lines", "log_x", "log_y"},
+                {"file", "x", "y"});
+    } else if (kind == "tradeoff") {
+      p.kind = SweepPlot::Kind::Tradeoff;
+      r.mapping(e, k, {"kind", "file", "title", "x", "y", "lines", "maximise", "log_x", "log_y"},
+                {"file", "x", "y"});
+    } else if (kind == "carpet") {
+      p.kind = SweepPlot::Kind::Carpet;
+      r.mapping(e, k, {"kind", "file", "title", "x", "y", "lines", "log_y"},
+                {"file", "x", "y", "lines"});
+    } else {
+      r.expected(e["kind"], k + ".kind", "lines, tradeoff or carpet");
+    }
+    p.file = r.string(e["file"], k + ".file");
+    if (fs::path(p.file).extension() != ".png")
+      r.expected(e["file"], k + ".file", "a .png file name");
+    if (!files.insert(p.file).second)
+      r.fail(e["file"], k + ".file", "'" + p.file + "' is drawn by an earlier plot too");
+    if (e["title"]) p.title = r.string(e["title"], k + ".title");
+    p.x = r.string(e["x"], k + ".x");
+    p.y = r.string(e["y"], k + ".y");
+    if (e["lines"]) p.lines = r.string(e["lines"], k + ".lines");
+    if (e["log_x"]) p.log_x = flag(r, e["log_x"], k + ".log_x");
+    if (e["log_y"]) p.log_y = flag(r, e["log_y"], k + ".log_y");
+    const auto need_param = [&](const std::string& name, const std::string& key,
+                                bool controller_ok) {
+      if (params.count(name) || (controller_ok && name == "controller" && !s.controllers.empty()))
+        return;
+      r.expected(e[key], k + "." + key,
+                 "a parameter of this sweep (" + param_list +
+                     (controller_ok && !s.controllers.empty() ? ", or controller" : "") + ")");
+    };
+    if (p.kind != SweepPlot::Kind::Tradeoff) need_param(p.x, "x", false);
+    if (!p.lines.empty()) need_param(p.lines, "lines", p.kind != SweepPlot::Kind::Carpet);
+    if (p.kind == SweepPlot::Kind::Carpet) {
+      if (p.lines == p.x) r.fail(e["lines"], k + ".lines", "expected a parameter other than x");
+      if (s.combine != Sweep::Combine::Grid)
+        r.fail(e, k, "a carpet plot needs combine: grid (one case per pair of values)");
+    }
+    if (const auto m = e["maximise"]) {
+      p.maximise = string_list(r, m, k + ".maximise");
+      for (const auto& name : p.maximise)
+        if (name != p.x && name != p.y)
+          r.expected(m, k + ".maximise", "x or y's metric (" + p.x + ", " + p.y + ")");
+    }
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
 }  // namespace
 
 Sweep load_sweep_from_string(const std::string& yaml, const std::string& display_name,
@@ -265,34 +386,31 @@ Sweep load_sweep_from_string(const std::string& yaml, const std::string& display
     throw SweepError(display_name, e.mark.line + 1, "", "malformed YAML: " + e.msg);
   }
   if (!root.IsMap()) r.expected(root, "", "a mapping (a sweep file)");
-  // Strict keys: an unknown one is an error, and so is a section for what is not built yet.
-  for (const auto& kv : root) {
-    const std::string k = kv.first.Scalar();
-    if (k == "ride")
-      r.fail(kv.first, "ride",
-             "ride: cases need the `vsim ride` figures, which this build does not have yet; "
-             "use scenario: or linearise:");
-    if (k == "plots") r.fail(kv.first, "plots", "sweep plots are not available in this build");
-  }
   r.mapping(root, "",
-            {"name", "description", "scenario", "linearise", "parameters", "combine", "samples",
-             "seed", "controllers", "metrics", "keep_runs"},
+            {"name", "description", "scenario", "linearise", "ride", "parameters", "combine",
+             "samples", "seed", "controllers", "metrics", "keep_runs", "plots"},
             {"parameters"});
   Sweep s;
   s.file = display_name;
   s.name = root["name"] ? r.string(root["name"], "name") : fs::path(display_name).stem().string();
   if (root["description"]) s.description = r.string(root["description"], "description");
 
-  if (root["scenario"] && root["linearise"])
-    r.fail(root["linearise"], "linearise", "give one of scenario: and linearise:, not both");
-  if (root["scenario"]) {
+  if ((root["scenario"] ? 1 : 0) + (root["linearise"] ? 1 : 0) + (root["ride"] ? 1 : 0) > 1)
+    r.fail(root["ride"] ? root["ride"] : root["linearise"], root["ride"] ? "ride" : "linearise",
+           "give one of scenario:, linearise: and ride:, not more");
+  if (root["ride"]) {
+    s.kind = Sweep::CaseKind::Ride;
+    s.ride = read_ride(r, root["ride"], base_dir);
+  } else if (root["scenario"]) {
     s.kind = Sweep::CaseKind::Scenario;
     s.scenario = (base_dir / r.string(root["scenario"], "scenario")).lexically_normal();
   } else if (root["linearise"]) {
     s.kind = Sweep::CaseKind::Linearise;
     s.linearise = read_linearise(r, root["linearise"], base_dir);
   } else {
-    r.fail(root, "", "missing what one case is: scenario: FILE or linearise: {model, ...}");
+    r.fail(root, "",
+           "missing what one case is: scenario: FILE, linearise: {model, ...} or "
+           "ride: {model, road, speed, ...}");
   }
 
   const YAML::Node params = root["parameters"];
@@ -359,6 +477,8 @@ Sweep load_sweep_from_string(const std::string& yaml, const std::string& display
                                                   : (base_dir / name).lexically_normal().string());
     if (s.kind == Sweep::CaseKind::Linearise && root["linearise"]["controller"])
       r.fail(c, "controllers", "give the controller in linearise: or controllers:, not both");
+    if (s.kind == Sweep::CaseKind::Ride && root["ride"]["controller"])
+      r.fail(c, "controllers", "give the controller in ride: or controllers:, not both");
   }
   if (const auto m = root["metrics"]) {
     s.metrics = string_list(r, m, "metrics");
@@ -372,6 +492,7 @@ Sweep load_sweep_from_string(const std::string& yaml, const std::string& display
       r.expected(k, "keep_runs", "true or false");
     s.keep_runs = k.Scalar() == "true";
   }
+  if (const auto p = root["plots"]) s.plots = read_plots(r, p, s);
   return s;
 }
 

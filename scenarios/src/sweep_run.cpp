@@ -3,7 +3,10 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
+#include <cstring>
+#include <deque>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -13,7 +16,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sweep_csv.hpp"
 #include "vsim/analysis/linear_problem.hpp"
+#include "vsim/analysis/ride_linear.hpp"
 #include "vsim/files/atomic_file.hpp"
 #include "vsim/lti/response.hpp"
 #include "vsim/scenarios/scenario.hpp"
@@ -82,6 +87,33 @@ std::vector<std::pair<std::string, double>> linear_metrics(const Sweep& s, const
   return m;
 }
 
+// The `vsim ride` figures of the case: OUTPUT.rms, and OUTPUT.rms_wk for accelerations.
+std::vector<std::pair<std::string, double>> ride_metrics(const Sweep& s, const SweepCase& c) {
+  const auto& rc = s.ride;
+  analysis::LinearProblemSpec spec;
+  spec.model = rc.model;
+  spec.parameter_set = rc.parameter_set;
+  spec.at = rc.at;
+  spec.operating_inputs = rc.operating_inputs;
+  spec.outputs = rc.outputs;
+  spec.controller = c.controller >= 0 ? s.controller_files[static_cast<std::size_t>(c.controller)]
+                                      : rc.controller;
+  for (std::size_t i = 0; i < s.parameters.size(); ++i)
+    spec.sets.push_back({s.parameters[i].name, format_value(c.values[i]),
+                         s.file.string() + ":" + std::to_string(s.parameters[i].line) +
+                             ": key 'parameters." + s.parameters[i].name + "'"});
+  scenarios::Iso8608 road = analysis::parse_iso8608_road(rc.road);
+  road.n_min = rc.n_min;
+  road.n_max = rc.n_max;
+  const auto ride = analysis::ride_linear(spec, road, rc.speed);
+  std::vector<std::pair<std::string, double>> m;
+  for (const auto& f : ride.figures) {
+    m.emplace_back(f.name + ".rms", f.rms);
+    if (f.weighted) m.emplace_back(f.name + ".rms_wk", f.rms_wk);
+  }
+  return m;
+}
+
 // Keeps the requested metrics, in the order asked; a name the case does not give is an error.
 std::vector<std::pair<std::string, double>> select(
     const std::vector<std::string>& wanted, std::vector<std::pair<std::string, double>> all) {
@@ -115,39 +147,202 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
-std::vector<std::string> csv_split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string f;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char ch = line[i];
-    if (quoted) {
-      if (ch == '"' && i + 1 < line.size() && line[i + 1] == '"')
-        f += '"', ++i;
-      else if (ch == '"')
-        quoted = false;
-      else
-        f += ch;
-    } else if (ch == '"') {
-      quoted = true;
-    } else if (ch == ',') {
-      out.push_back(f);
-      f.clear();
-    } else {
-      f += ch;
-    }
-  }
-  out.push_back(f);
-  return out;
-}
-
 // One row of results.csv, as fields.
 struct Row {
   int id = 0;
   std::vector<std::string> fields;  // every column, header order
 };
 
+// The messages of a distributed sweep. A rank asks for `want` cases (kWant, once), then sends
+// each result (kResult), which also asks for one more; rank 0 answers every request with a
+// case id (kCase) or kStop. A rank whose cases are done and whose every request was answered
+// says kBye.
+enum Tag : int { kWant = 1, kCase = 2, kStop = 3, kResult = 4, kBye = 5 };
+
+void put_bytes(std::string& out, const void* p, std::size_t n) {
+  out.append(static_cast<const char*>(p), n);
+}
+template <class T>
+void put(std::string& out, T v) {
+  put_bytes(out, &v, sizeof v);
+}
+void put_string(std::string& out, const std::string& v) {
+  put<std::uint32_t>(out, static_cast<std::uint32_t>(v.size()));
+  out += v;
+}
+
+class MessageReader {
+ public:
+  explicit MessageReader(const std::string& b) : b_(b) {}
+  template <class T>
+  T get() {
+    T v;
+    need(sizeof v);
+    std::memcpy(&v, b_.data() + at_, sizeof v);
+    at_ += sizeof v;
+    return v;
+  }
+  std::string get_string() {
+    const auto n = get<std::uint32_t>();
+    need(n);
+    std::string v = b_.substr(at_, n);
+    at_ += n;
+    return v;
+  }
+
+ private:
+  void need(std::size_t n) const {
+    if (at_ + n > b_.size()) throw std::runtime_error("sweep: a truncated message between ranks");
+  }
+  const std::string& b_;
+  std::size_t at_ = 0;
+};
+
+std::string encode_int(int v) {
+  std::string b;
+  put<std::int32_t>(b, v);
+  return b;
+}
+int decode_int(const std::string& b) {
+  return MessageReader(b).get<std::int32_t>();
+}
+
+std::string case_dir_name(int id) {
+  char name[32];
+  std::snprintf(name, sizeof name, "case-%04d", id);
+  return name;
+}
+
+// The messages of a rank other than 0: ask for `threads` cases, hand each case rank 0 sends to
+// the threads, send each result back (asking for the next), until rank 0 has answered every
+// request and no case is running.
+void exchange(SweepTransport& t, SweepSummary& sum, const std::vector<SweepCase>& cases,
+              std::mutex& mutex, std::condition_variable& cv, std::deque<const SweepCase*>& queue,
+              std::deque<CaseResult>& results) {
+  t.send(0, kWant, encode_int(sum.threads));
+  long awaiting = sum.threads;  // requests rank 0 has not answered
+  long running = 0;             // cases given to the threads, results not sent
+  while (awaiting > 0 || running > 0) {
+    if (awaiting > 0) {
+      int from = 0, tag = 0;
+      const std::string m = t.receive(from, tag);
+      --awaiting;
+      if (tag == kCase) {
+        const int id = decode_int(m);
+        if (id < 1 || id > sum.cases)
+          throw std::runtime_error("sweep: rank 0 sent case " + std::to_string(id) +
+                                   ", which this sweep does not have");
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          queue.push_back(&cases[static_cast<std::size_t>(id - 1)]);
+        }
+        ++running;
+        cv.notify_all();
+      }
+      continue;
+    }
+    CaseResult r;
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      cv.wait(lock, [&] { return !results.empty(); });
+      r = std::move(results.front());
+      results.pop_front();
+    }
+    --running;
+    ++sum.run;
+    sum.failed += !r.ok;
+    t.send(0, kResult, encode_case_result(r));
+    ++awaiting;
+  }
+}
+
+// A rank other than 0: runs the cases rank 0 gives it on `threads` threads; its calling thread
+// does the messages.
+SweepSummary serve_cases(const Sweep& s, const SweepRunOptions& opt) {
+  const auto start = Clock::now();
+  SweepTransport& t = *opt.transport;
+  const auto cases = expand_cases(s);
+  SweepSummary sum;
+  sum.cases = static_cast<long>(cases.size());
+  sum.ranks = t.size();
+  sum.threads = opt.threads > 0
+                    ? opt.threads
+                    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::deque<const SweepCase*> queue;
+  std::deque<CaseResult> results;
+  bool stop = false;
+  const auto worker = [&] {
+    for (;;) {
+      const SweepCase* c = nullptr;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        cv.wait(lock, [&] { return stop || !queue.empty(); });
+        if (queue.empty()) return;
+        c = queue.front();
+        queue.pop_front();
+      }
+      CaseResult r = run_case(s, *c, opt.out_dir / "runs" / case_dir_name(c->id));
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        results.push_back(std::move(r));
+      }
+      cv.notify_all();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int k = 0; k < sum.threads; ++k) pool.emplace_back(worker);
+  const auto stop_threads = [&] {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      stop = true;
+    }
+    cv.notify_all();
+    for (auto& th : pool) th.join();
+  };
+  try {
+    exchange(t, sum, cases, mutex, cv, queue, results);
+  } catch (...) {
+    stop_threads();
+    throw;
+  }
+  stop_threads();
+  t.send(0, kBye, {});
+  sum.wall_time = std::chrono::duration<double>(Clock::now() - start).count();
+  return sum;
+}
+
 }  // namespace
+
+std::string encode_case_result(const CaseResult& r) {
+  std::string b;
+  put<std::int32_t>(b, r.id);
+  put<std::uint8_t>(b, r.ok ? 1 : 0);
+  put<double>(b, r.wall_time);
+  put_string(b, r.error);
+  put<std::uint32_t>(b, static_cast<std::uint32_t>(r.metrics.size()));
+  for (const auto& [name, v] : r.metrics) {
+    put_string(b, name);
+    put<double>(b, v);
+  }
+  return b;
+}
+
+CaseResult decode_case_result(const std::string& bytes) {
+  MessageReader in(bytes);
+  CaseResult r;
+  r.id = in.get<std::int32_t>();
+  r.ok = in.get<std::uint8_t>() != 0;
+  r.wall_time = in.get<double>();
+  r.error = in.get_string();
+  const auto n = in.get<std::uint32_t>();
+  for (std::uint32_t k = 0; k < n; ++k) {
+    std::string name = in.get_string();
+    r.metrics.emplace_back(std::move(name), in.get<double>());
+  }
+  return r;
+}
 
 CaseResult run_case(const Sweep& s, const SweepCase& c, const fs::path& run_dir) {
   CaseResult r;
@@ -156,6 +351,8 @@ CaseResult run_case(const Sweep& s, const SweepCase& c, const fs::path& run_dir)
   try {
     if (s.kind == Sweep::CaseKind::Linearise) {
       r.metrics = select(s.metrics, linear_metrics(s, c));
+    } else if (s.kind == Sweep::CaseKind::Ride) {
+      r.metrics = select(s.metrics, ride_metrics(s, c));
     } else {
       Scenario sc = load_scenario(s.scenario);
       if (c.controller >= 0)
@@ -188,9 +385,13 @@ SweepSummary run_sweep(const Sweep& s, const SweepRunOptions& opt) {
   const auto start = Clock::now();
   // A scenario that cannot be read would fail every case: say so once, before any runs.
   if (s.kind == Sweep::CaseKind::Scenario) (void)load_scenario(s.scenario);
+  SweepTransport* const transport =
+      opt.transport && opt.transport->size() > 1 ? opt.transport : nullptr;
+  if (transport && transport->rank() != 0) return serve_cases(s, opt);
   const auto cases = expand_cases(s);
   SweepSummary sum;
   sum.cases = static_cast<long>(cases.size());
+  sum.ranks = transport ? transport->size() : 1;
   sum.threads = opt.threads > 0
                     ? opt.threads
                     : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -221,7 +422,7 @@ SweepSummary run_sweep(const Sweep& s, const SweepRunOptions& opt) {
     while (std::getline(in, line)) {
       ++n;
       if (in.eof()) break;  // a last line without its newline was cut by a kill: redo that case
-      const auto f = csv_split(line);
+      const auto f = detail::csv_split(line);
       if (n == 1) {
         header = f;
         if (header.size() < fixed.size() || !std::equal(fixed.begin(), fixed.end(), header.begin()))
@@ -319,34 +520,73 @@ SweepSummary run_sweep(const Sweep& s, const SweepRunOptions& opt) {
   std::atomic<long> done{0}, failed{0};
   std::vector<double> case_wall(cases.size(), 0.0);
   std::exception_ptr fatal;
+  // After a case, on whichever thread ran it or received its result: its row, its time, the
+  // progress. False when the row cannot be written (the sweep stops).
+  const auto complete = [&](const SweepCase& c, const CaseResult& r) {
+    try {
+      finish_row(c, r);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!fatal) fatal = std::current_exception();
+      next = todo.size();
+      return false;
+    }
+    case_wall[static_cast<std::size_t>(c.id - 1)] = r.wall_time;
+    if (!r.ok) ++failed;
+    const long d = ++done;
+    if (opt.progress) {
+      std::lock_guard<std::mutex> lock(mutex);
+      opt.progress(d, static_cast<long>(todo.size()), failed.load());
+    }
+    return true;
+  };
   const auto worker = [&] {
     for (;;) {
       const std::size_t k = next.fetch_add(1);
       if (k >= todo.size()) return;
       const SweepCase& c = *todo[k];
-      char name[32];
-      std::snprintf(name, sizeof name, "case-%04d", c.id);
-      const CaseResult r = run_case(s, c, opt.out_dir / "runs" / name);
-      try {
-        finish_row(c, r);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!fatal) fatal = std::current_exception();
-        next = todo.size();
-        return;
-      }
-      case_wall[static_cast<std::size_t>(c.id - 1)] = r.wall_time;
-      if (!r.ok) ++failed;
-      const long d = ++done;
-      if (opt.progress) {
-        std::lock_guard<std::mutex> lock(mutex);
-        opt.progress(d, static_cast<long>(todo.size()), failed.load());
-      }
+      if (!complete(c, run_case(s, c, opt.out_dir / "runs" / case_dir_name(c.id)))) return;
     }
   };
   std::vector<std::thread> pool;
   const int nthreads = std::min<int>(sum.threads, std::max<int>(1, static_cast<int>(todo.size())));
   for (int t = 0; t < nthreads; ++t) pool.emplace_back(worker);
+  if (transport) {
+    // Rank 0's calling thread serves the other ranks from the same counter as its own threads:
+    // a rank gets its next case only when it has sent the last one's result.
+    const auto answer = [&](int to) {
+      const std::size_t k = next.fetch_add(1);
+      if (k < todo.size())
+        transport->send(to, kCase, encode_int(todo[k]->id));
+      else
+        transport->send(to, kStop, {});
+    };
+    const auto serve_ranks = [&](const auto& reply) {
+      for (int byes = 0; byes < transport->size() - 1;) {
+        int from = 0, tag = 0;
+        const std::string m = transport->receive(from, tag);
+        if (tag == kWant) {
+          for (int n = decode_int(m); n > 0; --n) reply(from);
+        } else if (tag == kResult) {
+          const CaseResult r = decode_case_result(m);
+          if (r.id < 1 || r.id > sum.cases)
+            throw std::runtime_error("sweep: rank " + std::to_string(from) + " sent case " +
+                                     std::to_string(r.id) + ", which this sweep does not have");
+          complete(cases[static_cast<std::size_t>(r.id - 1)], r);
+          reply(from);
+        } else if (tag == kBye) {
+          ++byes;
+        }
+      }
+    };
+    try {
+      serve_ranks(answer);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!fatal) fatal = std::current_exception();
+      next = todo.size();
+    }
+  }
   for (auto& t : pool) t.join();
   std::fclose(journal);
   if (fatal) std::rethrow_exception(fatal);
@@ -372,11 +612,17 @@ SweepSummary run_sweep(const Sweep& s, const SweepRunOptions& opt) {
   j["sweep_file"] = s.file.string();
   j["name"] = s.name;
   j["description"] = s.description;
-  j["kind"] = s.kind == Sweep::CaseKind::Scenario ? "scenario" : "linearise";
-  if (s.kind == Sweep::CaseKind::Scenario)
+  const char* kinds[] = {"scenario", "linearise", "ride"};
+  j["kind"] = kinds[static_cast<int>(s.kind)];
+  if (s.kind == Sweep::CaseKind::Scenario) {
     j["scenario"] = s.scenario.string();
-  else
+  } else if (s.kind == Sweep::CaseKind::Linearise) {
     j["model"] = s.linearise.model;
+  } else {
+    j["model"] = s.ride.model;
+    j["road"] = s.ride.road;
+    j["speed"] = s.ride.speed;
+  }
   const char* combine[] = {"grid", "zip", "random", "latin_hypercube"};
   j["combine"] = combine[static_cast<int>(s.combine)];
   if (s.combine == Sweep::Combine::Random || s.combine == Sweep::Combine::LatinHypercube) {
@@ -403,6 +649,7 @@ SweepSummary run_sweep(const Sweep& s, const SweepRunOptions& opt) {
   j["cases_skipped"] = sum.skipped;
   j["failures"] = sum.failed;
   j["threads"] = nthreads;
+  j["mpi_ranks"] = sum.ranks;
   j["wall_time_s"] = sum.wall_time;
   double total = 0.0, worst = 0.0;
   for (double w : case_wall) total += w, worst = std::max(worst, w);
@@ -410,6 +657,7 @@ SweepSummary run_sweep(const Sweep& s, const SweepRunOptions& opt) {
                            {"mean", sum.run ? total / static_cast<double>(sum.run) : 0.0},
                            {"max", worst}};
   files::AtomicFile::write(sum.sweep_json, j.dump(2) + "\n");
+  sum.plots = write_sweep_plots(s, opt.out_dir);
   return sum;
 }
 

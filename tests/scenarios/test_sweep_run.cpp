@@ -4,9 +4,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -195,6 +197,50 @@ TEST_F(SweepRun, AnUnknownMetricFailsEachCaseWithTheFiguresItHas) {
   EXPECT_EQ(rows[0], "case,ks,cs,status,error,zs.max,zs.peak");
   EXPECT_THAT(rows[1], HasSubstr("metric 'zs.peak' is not a summary figure of this case; it has: "
                                  "zs.min, zs.t_min"));
+}
+
+}  // namespace
+
+namespace {
+
+// ride: cases against the closed-form variances of the quarter car on a white road-velocity
+// input (as tests/app/test_ride_cli.cpp derives them), for every ks x cs of the grid.
+TEST_F(SweepRun, RideCasesGiveTheClosedFormQuarterCarVariances) {
+  const Sweep s = load_sweep_from_string(
+      "ride: {model: " + (models_dir() / "quarter_car.urdf").string() +
+          ", road: 'iso8608:C', speed: 20, n_min: 0, n_max: inf, outputs: [zs_ddot, D, Fr]}\n"
+          "parameters:\n  ks: {values: [1.0e4, 2.5e4]}\n  cs: {values: [2.0e3, 6.0e3]}\n",
+      "ride.yaml", dir_);
+  SweepRunOptions o;
+  o.out_dir = dir_ / "ride";
+  o.threads = 2;
+  const auto r = run_sweep(s, o);
+  ASSERT_EQ(r.failed, 0) << read(r.results);
+  const auto rows = lines(read(r.results));
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0], "case,ks,cs,status,error,zs_ddot.rms,zs_ddot.rms_wk,D.rms,Fr.rms");
+  const double v = 20.0, gd0 = 256e-6, n0 = 0.1, ms = 250, mu = 35, kt = 150e3, M = ms + mu;
+  const double q = 2 * std::numbers::pi * std::numbers::pi * gd0 * n0 * n0 * v;  // G0 / 2
+  for (const auto& c : expand_cases(s)) {
+    const double k = c.values[0], cs = c.values[1];
+    const auto row = rows[static_cast<std::size_t>(c.id)];
+    std::vector<double> f;
+    std::size_t a = row.find(",ok,,") + 5;
+    for (std::size_t b; a != std::string::npos; a = b == std::string::npos ? b : b + 1) {
+      b = row.find(',', a);
+      f.push_back(std::stod(row.substr(a, b - a)));
+    }
+    ASSERT_EQ(f.size(), 4u) << row;
+    EXPECT_NEAR(f[0] * f[0] / (q * (cs * cs * kt + k * k * M) / (2 * cs * ms * ms)), 1.0, 1e-6);
+    EXPECT_NEAR(f[2] * f[2] / (q * M / (2 * cs)), 1.0, 1e-6);
+    EXPECT_NEAR(f[3] * f[3] /
+                    (q *
+                     (cs * cs * kt * M * M + k * k * M * M * M - 2 * k * kt * ms * mu * M +
+                      kt * kt * ms * ms * mu) /
+                     (2 * cs * ms * ms)),
+                1.0, 1e-6);
+    EXPECT_LT(f[1], f[0]);  // the weighting lowers the figure (Wk < 1 away from 4-8 Hz)
+  }
 }
 
 }  // namespace

@@ -30,6 +30,12 @@ struct PlotOptions {
 /// Line colours of the runs, in order (also what the tests look for).
 const std::vector<std::array<unsigned char, 3>>& plot_colors();
 
+/// Runs gnuplot on `commands` with the PNG terminal set up (`width` x `height`, pngcairo) and
+/// its output going to FILE.partial, renamed to FILE once gnuplot has written it. Throws
+/// RenderError with gnuplot's message.
+void write_gnuplot_png(const std::filesystem::path& file, int width, int height,
+                       const std::string& commands);
+
 /// Throws RenderError naming the CSV and the missing signal, or gnuplot's message.
 void write_plot(const std::vector<PlotRun>& runs, const PlotOptions& options);
 
