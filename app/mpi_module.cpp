@@ -1,5 +1,9 @@
 // lib/vsim-mpi.so: the MPI calls of a distributed sweep (mpi_module_abi.h), loaded by
 // `vsim sweep` only when an MPI launcher started it (docs/sweeps.md, "MPI").
+// The C API only: Open MPI's and MPICH's mpi.h otherwise bring the deprecated C++ bindings,
+// which need libmpi_cxx.
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
 #include <mpi.h>
 
 #include <cstdio>

@@ -40,8 +40,10 @@ vsim_test_folder(app vsim::scenarios vsim::analysis_linear vsim::vehicles vsim::
 if(TARGET test_app)
   add_dependencies(test_app vsim)
   # The MPI sweep test (mpirun -np 3) where vsim has its MPI module (app/CMakeLists.txt).
+  # (On that file only, so the other test_app objects keep their compile line.)
   if(TARGET vsim_mpi_module AND MPIEXEC_EXECUTABLE)
-    target_compile_definitions(test_app PRIVATE VSIM_TEST_MPIRUN="${MPIEXEC_EXECUTABLE}")
+    set_source_files_properties(app/test_sweep_cli.cpp PROPERTIES
+                                COMPILE_DEFINITIONS VSIM_TEST_MPIRUN="${MPIEXEC_EXECUTABLE}")
   endif()
 endif()
 vsim_test_folder(controllers vsim::controllers vsim::vehicles vsim::core)

@@ -92,7 +92,10 @@ std::string num(double v) {
 
 std::string short_num(double v) {
   char b[40];
-  std::snprintf(b, sizeof b, "%.4g", v);
+  if (std::fabs(v) >= 1000 && std::fabs(v) < 1e7)
+    std::snprintf(b, sizeof b, "%.0f", v);
+  else
+    std::snprintf(b, sizeof b, "%.4g", v);
   return b;
 }
 
@@ -187,9 +190,11 @@ struct Drawer {
       by.push_back(lc);
       ex.insert(lc);
     }
-    for (int c : other_inputs(ex)) by.push_back(c);
     const bool sampled =
         s.combine == Sweep::Combine::Random || s.combine == Sweep::Combine::LatinHypercube;
+    // A grid's other parameters split the lines; random samples are one cloud of points.
+    if (!sampled)
+      for (int c : other_inputs(ex)) by.push_back(c);
     std::string data, cmd = "plot ";
     const auto g = groups(by);
     for (std::size_t k = 0; k < g.size(); ++k) {
@@ -312,10 +317,10 @@ struct Drawer {
         for (std::size_t j = 0; j < nj; ++j)
           if (!std::isnan(y[i * nj + j])) data += num(X(i, j)) + " " + num(y[i * nj + j]) + "\n";
         data += "\n";
-        for (std::size_t j = 0; j < nj; ++j)
+        for (std::size_t j = nj; j-- > 0;)
           if (!std::isnan(y[i * nj + j])) {
             labels += "set label " + quote(p.x + " = " + short_num(xs[i])) + " at " + num(X(i, j)) +
-                      "," + num(y[i * nj + j]) + " offset 0,-1.2 center tc rgb '" + color(0) +
+                      "," + num(y[i * nj + j]) + " offset 0,1.2 center tc rgb '" + color(0) +
                       "'\n";
             break;
           }
