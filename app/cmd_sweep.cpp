@@ -122,12 +122,14 @@ void add_sweep_command(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
       "sweep",
-      "Parameter study (docs/sweeps.md): the cases of SWEEP.yaml (a scenario: or a linearise: "
-      "case; parameters: values/range/log_range/random; combine: grid, zip, random or "
-      "latin_hypercube; controllers: alternatives, none included) run on worker threads in this "
-      "process. Writes DIR/results.csv (one row per case: case, parameters, status, error, "
-      "metrics; appended as cases finish) and DIR/sweep.json (the expanded cases, timings, "
-      "failures). A failing case is recorded and the sweep goes on");
+      "Parameter study (docs/sweeps.md): the cases of SWEEP.yaml (a scenario:, linearise: or "
+      "ride: case; parameters: values/range/log_range/random; combine: grid, zip, random or "
+      "latin_hypercube; controllers: alternatives, none included; plots: lines, tradeoff with "
+      "the Pareto front, carpet) run on worker threads in this process, or spread over the "
+      "ranks when started by mpirun or srun (rank 0 hands out the cases). Writes "
+      "DIR/results.csv (one row per case: case, parameters, status, error, metrics; appended "
+      "as cases finish), DIR/sweep.json (the expanded cases, timings, failures) and the plots. "
+      "A failing case is recorded and the sweep goes on");
   cmd->add_option("SWEEP", opt->file, "sweep file (.yaml)")->required();
   cmd->add_option("--out,-o", opt->out, "output directory (default: runs/<sweep name>)");
   cmd->add_option("-j,--jobs", opt->threads,

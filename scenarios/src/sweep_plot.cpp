@@ -103,9 +103,11 @@ struct Drawer {
   const Sweep& s;
   const Results& res;
   const SweepPlot& p;
+  std::size_t index;
 
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw SweepError(s.file.string(), p.line, "plots (" + p.file + ")." + key, what);
+    throw SweepError(s.file.string(), p.line,
+                     "key 'plots[" + std::to_string(index) + "]." + key + "'", what);
   }
 
   // A column: a metric (the results' columns after "error") or a parameter.
@@ -320,8 +322,7 @@ struct Drawer {
         for (std::size_t j = nj; j-- > 0;)
           if (!std::isnan(y[i * nj + j])) {
             labels += "set label " + quote(p.x + " = " + short_num(xs[i])) + " at " + num(X(i, j)) +
-                      "," + num(y[i * nj + j]) + " offset 0,1.2 center tc rgb '" + color(0) +
-                      "'\n";
+                      "," + num(y[i * nj + j]) + " offset 0,1.2 center tc rgb '" + color(0) + "'\n";
             break;
           }
       }
@@ -345,8 +346,9 @@ std::vector<fs::path> write_sweep_plots(const Sweep& s, const fs::path& out_dir)
   std::vector<fs::path> written;
   if (s.plots.empty()) return written;
   const Results res = read_results(out_dir / "results.csv");
-  for (const auto& p : s.plots) {
-    const Drawer d{s, res, p};
+  for (std::size_t k = 0; k < s.plots.size(); ++k) {
+    const SweepPlot& p = s.plots[k];
+    const Drawer d{s, res, p, k};
     if (res.rows.empty())
       d.fail("y", "no case of the sweep succeeded: nothing to plot (results.csv has the errors)");
     std::string script;

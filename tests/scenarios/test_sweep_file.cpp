@@ -192,9 +192,25 @@ TEST(SweepFileErrors, NameTheLineTheKeyAndWhatWasExpected) {
   EXPECT_THAT(error_of(kHead + "combine: spiral\nparameters: {a: {values: [1]}}\n"),
               StartsWith("s.yaml:2: key 'combine': expected grid, zip, random or latin_hypercube"));
   EXPECT_THAT(error_of("parameters: {a: {values: [1]}}\n"),
-              HasSubstr("missing what one case is: scenario: FILE or linearise:"));
+              HasSubstr("missing what one case is: scenario: FILE, linearise: {model, ...} or "
+                        "ride: {model, road, speed, ...}"));
   EXPECT_THAT(error_of(kHead + "parameters: {a: {values: [1]}}\nride: {model: m}\n"),
-              AllOf(StartsWith("s.yaml:3: key 'ride'"), HasSubstr("vsim ride")));
+              AllOf(StartsWith("s.yaml:3: key 'ride'"), HasSubstr("not more")));
+  EXPECT_THAT(error_of("ride: {model: m.urdf, road: 'iso8608:Z', speed: 20}\n"
+                       "parameters: {a: {values: [1]}}\n"),
+              StartsWith("s.yaml:1: key 'ride.road': expected iso8608:CLASS with CLASS A to H"));
+  EXPECT_THAT(error_of("parameters: {a: {values: [1]}}\nride:\n  model: m.urdf\n"
+                       "  road: iso8608:C\n"),
+              StartsWith("s.yaml:3: key 'ride': missing required key 'speed'"));
+  EXPECT_THAT(error_of("ride: {model: m.urdf, road: 'iso8608:C', speed: -3}\n"
+                       "parameters: {a: {values: [1]}}\n"),
+              StartsWith("s.yaml:1: key 'ride.speed': expected a positive number"));
+  EXPECT_THAT(
+      error_of(kHead + "parameters: {a: {values: [1]}}\nplots: [{file: a.svg, x: a, y: m}]\n"),
+      StartsWith("s.yaml:3: key 'plots[0].file': expected a .png file name"));
+  EXPECT_THAT(error_of(kHead + "combine: zip\nparameters: {a: {values: [1]}, b: {values: [2]}}\n"
+                               "plots: [{kind: carpet, file: c.png, x: a, lines: b, y: m}]\n"),
+              StartsWith("s.yaml:4: key 'plots[0]': a carpet plot needs combine: grid"));
   EXPECT_THAT(error_of(kHead + "parameters: {a: {values: [1]}}\nmetrics: [x, y, x]\n"),
               StartsWith("s.yaml:3: key 'metrics': 'x' is listed twice"));
   EXPECT_THAT(error_of(kHead + "parameters: {a: {values: [1]}}\nkeep_runs: yes please\n"),

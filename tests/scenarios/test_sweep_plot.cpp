@@ -118,14 +118,14 @@ TEST_F(SweepPlots, AnUnknownMetricOrParameterIsAnErrorWithTheLine) {
     (void)sweep("plots:\n  - {file: a.png, x: cs, y: dc_gain.zs.Fs}\n");
     ADD_FAILURE();
   } catch (const SweepError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("p.yaml:6: key 'plots[0].x': expected a parameter of this "
+    EXPECT_THAT(e.what(), HasSubstr("p.yaml:7: key 'plots[0].x': expected a parameter of this "
                                     "sweep (ks, kt), found \"cs\""));
   }
   try {
     (void)sweep("plots:\n  - {kind: pie, file: a.png, x: ks, y: q}\n");
     ADD_FAILURE();
   } catch (const SweepError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("p.yaml:6: key 'plots[0].kind': expected lines, tradeoff or "
+    EXPECT_THAT(e.what(), HasSubstr("p.yaml:7: key 'plots[0].kind': expected lines, tradeoff or "
                                     "carpet, found \"pie\""));
   }
   const Sweep s = sweep("plots:\n  - {file: a.png, x: ks, y: dc_gain.zs.Fr}\n");
@@ -136,7 +136,7 @@ TEST_F(SweepPlots, AnUnknownMetricOrParameterIsAnErrorWithTheLine) {
     run_sweep(s, o);
     ADD_FAILURE();
   } catch (const SweepError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("p.yaml:6: key 'plots (a.png).y': expected a metric of "
+    EXPECT_THAT(e.what(), HasSubstr("p.yaml:7: key 'plots[0].y': expected a metric of "
                                     "results.csv (dc_gain.zs.Fs, dc_gain.zu.Fs, mode1.wn), found "
                                     "\"dc_gain.zs.Fr\""));
   }

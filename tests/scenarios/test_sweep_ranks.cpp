@@ -120,7 +120,7 @@ TEST_F(SweepRanks, ThreeRanksGiveTheResultsOfOneThreadByteForByte) {
   one.threads = 1;
   const auto serial = run_sweep(s, one);
   ASSERT_EQ(serial.cases, 30);
-  EXPECT_EQ(serial.failed, 10);  // mu = -1
+  EXPECT_EQ(serial.failed, 15);  // mu = -1: 5 ks x 3 ms
   for (const auto& [ranks, threads] : {std::pair{3, 1}, std::pair{2, 2}, std::pair{4, 1}}) {
     const fs::path out = dir / ("r" + std::to_string(ranks) + "t" + std::to_string(threads));
     const auto sums = run_ranks(s, out, ranks, threads);
@@ -130,7 +130,7 @@ TEST_F(SweepRanks, ThreeRanksGiveTheResultsOfOneThreadByteForByte) {
     for (std::size_t r = 1; r < sums.size(); ++r) by_others += sums[r].run;
     EXPECT_EQ(run, 30);
     EXPECT_GT(by_others, 0) << "the other ranks ran no case";
-    EXPECT_EQ(sums[0].failed, 10);
+    EXPECT_EQ(sums[0].failed, 15);
     EXPECT_FALSE(fs::exists(sums.size() > 1 ? sums[1].results : fs::path("/nonexistent")));
   }
 }
