@@ -165,10 +165,10 @@ struct Drawer {
   std::vector<std::pair<std::string, std::vector<std::size_t>>> groups(
       const std::vector<int>& cols) const {
     std::vector<std::pair<std::string, std::vector<std::size_t>>> g;
-    std::map<std::string, std::size_t> index;
+    std::map<std::string, std::size_t> group_of;
     for (std::size_t i = 0; i < res.rows.size(); ++i) {
       const std::string l = label_of(res.rows[i], cols);
-      auto [it, added] = index.emplace(l, g.size());
+      auto [it, added] = group_of.emplace(l, g.size());
       if (added) g.push_back({l, {}});
       g[it->second].second.push_back(i);
     }
