@@ -109,13 +109,13 @@ int main(int argc, char** argv) {
                           "c1=" + format_value(c)});
     loop.push_back(sum);
   }
-  const auto timed_sweep = [&](std::vector<std::string> argv, const std::string& out,
-                               double* inside, double* case_mean) {
+  const auto timed_sweep = [&](std::vector<std::string> cmd, const std::string& out, double* inside,
+                               double* case_mean) {
     std::vector<double> w, in, cm;
-    argv.insert(argv.end(), {"--out", (dir / out).string()});
+    cmd.insert(cmd.end(), {"--out", (dir / out).string()});
     for (int r = 0; r < repeats; ++r) {
       fs::remove_all(dir / out);
-      w.push_back(wall_of(argv));
+      w.push_back(wall_of(cmd));
       const auto j = nlohmann::json::parse(read(dir / out / "sweep.json"));
       in.push_back(j["wall_time_s"].get<double>());
       cm.push_back(j["case_wall_time_s"]["mean"].get<double>());
