@@ -6,7 +6,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 DEFAULT_SCENARIO ?= scenarios/files/full_car_accel_brake.yaml
 RUN_DIR ?= runs/full_car_accel_brake
 
-.PHONY: all deps configure build run test bench format clean test-sanitize fuzz
+.PHONY: all deps configure build run test bench bench-memory format clean test-sanitize fuzz
 
 all: build
 
@@ -34,6 +34,12 @@ test: build
 BENCH_ARGS ?=
 bench: build
 	@$(BUILD)/bin/bench_vsim $(BENCH_ARGS)
+	@./bench/memory.sh $(BUILD)/bin/vsim
+
+# Max RSS of one shipped scenario of every kind at 1x and LONG x its duration (default 10):
+# memory stays flat (docs/reliability.md). Also the last part of `make bench`.
+bench-memory: build
+	@./bench/memory.sh $(BUILD)/bin/vsim
 
 # docs/reliability.md. The whole suite built with AddressSanitizer and UndefinedBehaviorSanitizer
 # in its own folder (LeakSanitizer on; scripts/lsan.supp lists the leaks of system libraries).

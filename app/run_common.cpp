@@ -24,10 +24,13 @@ std::vector<fs::path> run_with_compare(const scenarios::Scenario& sc,
   if (sc.compare.present) {
     scenarios::Scenario c = sc;
     c.label = sc.compare.label;
-    if (!sc.compare.parameter_set.empty())
+    if (!sc.compare.parameter_set.empty()) {
       c.parameter_set = sc.compare.parameter_set;
-    else if (!ro.parameter_set.empty())
+      c.parameter_set_origin = sc.compare.parameter_set_origin;
+    } else if (!ro.parameter_set.empty()) {
       c.parameter_set = ro.parameter_set;
+      c.parameter_set_origin = "--params " + ro.parameter_set;
+    }
     c.parameters.insert(c.parameters.end(), sc.compare.parameters.begin(),
                         sc.compare.parameters.end());
     c.parameter_lines.insert(c.parameter_lines.end(), sc.compare.parameter_lines.begin(),

@@ -91,17 +91,21 @@ PassivityResult passivity_test(const lti::StateSpace& hard, const lti::StateSpac
 PassivitySpec read_passivity_spec(const std::string& file) {
   const files::YamlReader<> r(file);
   const YAML::Node root = r.load_file(file, "passivity spec");
-  r.mapping(root, "",
-            {"name", "description", "model", "hard", "soft", "load_ports", "road_ports",
-             "frequency"},
-            {"model", "hard", "soft", "load_ports", "road_ports"});
+  r.mapping(
+      root, "",
+      {"name", "description", "model", "hard", "soft", "load_ports", "road_ports", "frequency"},
+      {"model", "hard", "soft", "load_ports", "road_ports"});
   PassivitySpec s;
   s.name = root["name"] ? r.string(root["name"], "name") : fs::path(file).stem().string();
   const fs::path model = r.string(root["model"], "model");
   s.model = (model.is_absolute() ? model : fs::path(file).parent_path() / model).string();
   s.hard = r.string(root["hard"], "hard");
   s.soft = r.string(root["soft"], "soft");
-  auto ports = [&](const char* key, const char* a, const char* b) {
+  s.file = file;
+  s.model_line = r.line_of(root["model"]);
+  s.hard_line = r.line_of(root["hard"]);
+  s.soft_line = r.line_of(root["soft"]);
+  auto ports = [&](const char* key, const char* a, const char* b, std::vector<int>& lines) {
     const YAML::Node n = root[key];
     if (!n.IsSequence())
       r.expected(n, key, std::string("a list of {") + a + ": NAME, " + b + ": NAME}");
@@ -109,12 +113,14 @@ PassivitySpec read_passivity_spec(const std::string& file) {
     for (std::size_t i = 0; i < n.size(); ++i) {
       const std::string k = std::string(key) + "[" + std::to_string(i) + "]";
       r.mapping(n[i], k, {a, b}, {a, b});
+      lines.push_back(r.line_of(n[i]));
       v.emplace_back(r.string(n[i][a], k + "." + a), r.string(n[i][b], k + "." + b));
     }
     return v;
   };
-  for (auto& [f, z] : ports("load_ports", "force", "displacement")) s.loads.push_back({f, z});
-  for (auto& [f, z] : ports("road_ports", "force", "road")) s.roads.push_back({f, z});
+  for (auto& [f, z] : ports("load_ports", "force", "displacement", s.load_lines))
+    s.loads.push_back({f, z});
+  for (auto& [f, z] : ports("road_ports", "force", "road", s.road_lines)) s.roads.push_back({f, z});
   if (const YAML::Node fq = root["frequency"]) {
     r.mapping(fq, "frequency", {"from", "to", "points"});
     if (fq["from"]) s.from = r.positive(fq["from"], "frequency.from");
@@ -132,21 +138,73 @@ PassivitySpec read_passivity_spec(const std::string& file) {
 }
 
 lti::StateSpace passivity_model(const PassivitySpec& s, const std::string& set) {
-  const auto v = vehicles::load_vehicle(s.model, {set, {}});
+  // Errors name the spec's key that chose the model, the set or the port (issue 18).
+  const auto at = [&](int line, const std::string& key) {
+    return files::FileError::format(s.file.empty() ? s.name : s.file, line, "key '" + key + "'",
+                                    "");
+  };
+  const auto spec_error = [&](int line, const std::string& key, const std::string& message) {
+    return files::FileError(s.file.empty() ? s.name : s.file, line, "key '" + key + "'", message);
+  };
+  if (!fs::exists(s.model))
+    throw spec_error(
+        s.model_line, "model",
+        "the file '" + s.model + "' does not exist (paths are relative to the spec file)");
+  const bool hard = set == s.hard;
+  std::string origin = at(hard ? s.hard_line : s.soft_line, hard ? "hard" : "soft");
+  origin.resize(origin.size() - 2);  // without the trailing ": "
+  vehicles::LoadOptions lo{set, {}};
+  lo.parameter_set_origin = origin;
+  const auto v = vehicles::load_vehicle(s.model, lo);
   const core::Model& m = *v.model;
+  const auto names = [](const auto& items) {
+    std::string list;
+    for (const auto& i : items) list += (list.empty() ? "" : ", ") + i.name;
+    return list.empty() ? std::string("none") : list;
+  };
+  const auto line = [](const std::vector<int>& lines, std::size_t i) {
+    return i < lines.size() ? lines[i] : 0;
+  };
   std::vector<int> in, out;
-  for (const auto& n : passivity_inputs(s.loads, s.roads)) {
+  const auto input = [&](const std::string& n, int l, const std::string& key) {
     const int i = m.find_input(n);
-    if (i < 0) throw std::runtime_error("passivity spec " + s.name + ": model '" + m.name + "' has no input '" + n + "'");
+    if (i < 0)
+      throw spec_error(l, key,
+                       "model '" + m.name + "' (" + s.model + ") has no input '" + n +
+                           "'; it has: " + names(m.inputs));
     in.push_back(i);
-  }
-  for (const auto& n : passivity_outputs(s.loads, s.roads)) {
+  };
+  const auto output = [&](const std::string& n, int l, const std::string& key) {
     const int o = m.find_output(n);
-    if (o < 0) throw std::runtime_error("passivity spec " + s.name + ": model '" + m.name + "' has no output '" + n + "'");
+    if (o < 0)
+      throw spec_error(l, key,
+                       "model '" + m.name + "' (" + s.model + ") has no output '" + n +
+                           "'; it has: " + names(m.outputs));
     out.push_back(o);
-  }
+  };
+  // The order of passivity_inputs / passivity_outputs: load ports, then road ports.
+  for (std::size_t k = 0; k < s.loads.size(); ++k)
+    input(s.loads[k].force_input, line(s.load_lines, k),
+          "load_ports[" + std::to_string(k) + "].force");
+  for (std::size_t k = 0; k < s.roads.size(); ++k)
+    input(s.roads[k].road_input, line(s.road_lines, k),
+          "road_ports[" + std::to_string(k) + "].road");
+  for (std::size_t k = 0; k < s.loads.size(); ++k)
+    output(s.loads[k].displacement_output, line(s.load_lines, k),
+           "load_ports[" + std::to_string(k) + "].displacement");
+  for (std::size_t k = 0; k < s.roads.size(); ++k)
+    output(s.roads[k].force_output, line(s.road_lines, k),
+           "road_ports[" + std::to_string(k) + "].force");
   const Eigen::VectorXd u = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m.inputs.size()));
-  return core::linearise(m, core::static_equilibrium(m, core::nominal_point(m, u)), in, out);
+  try {
+    return core::linearise(m, core::static_equilibrium(m, core::nominal_point(m, u)), in, out);
+  } catch (const files::FileError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // Equilibrium or linearisation failed: say for which set of the spec.
+    throw std::runtime_error(origin + ": parameter set '" + set + "' of model " + s.model + ": " +
+                             e.what());
+  }
 }
 
 PassivityResult passivity_test(const PassivitySpec& s) {

@@ -22,6 +22,10 @@ namespace {
 
 // How deeply blocks may nest in a controller file.
 constexpr int kMaxBlockDepth = 256;
+// A controller's states join the DAE, whose Newton matrix is dense in them: a run's cost grows
+// with their cube (a 400th-order transfer function takes 0.65 s per simulated second, a 1999th
+// 48 s). The shipped controllers have at most 20 (docs/reliability.md).
+constexpr int kMaxControllerStates = 500;
 
 const std::set<std::string> kBlockKinds = {"gain",     "tf",         "zpk",    "ss",
                                            "series",   "parallel",   "diag",   "stack",
@@ -184,9 +188,18 @@ class Reader : public files::YamlReader<ControllerError> {
     const std::string w = where + " (" + kind + ")";
     try {
       if (kind == "gain") return std::make_shared<LtiController>(gain(v, w));
-      if (kind == "tf") return std::make_shared<LtiController>(lti::realise(tf_matrix(v, w)));
-      if (kind == "zpk") return std::make_shared<LtiController>(lti::realise(zpk(v, w)));
-      if (kind == "ss") return std::make_shared<LtiController>(ss(v, w));
+      // The order of a block is bounded: see kMaxControllerStates.
+      const auto bounded = [&](std::shared_ptr<Controller> c) {
+        if (c->num_states() > kMaxControllerStates)
+          fail(v, w,
+               "has " + std::to_string(c->num_states()) + " states; a controller may have at most " +
+                   std::to_string(kMaxControllerStates));
+        return c;
+      };
+      if (kind == "tf")
+        return bounded(std::make_shared<LtiController>(lti::realise(tf_matrix(v, w))));
+      if (kind == "zpk") return bounded(std::make_shared<LtiController>(lti::realise(zpk(v, w))));
+      if (kind == "ss") return bounded(std::make_shared<LtiController>(ss(v, w)));
       if (kind == "plugin") return plugin(v, w);
       if (kind == "registered") return registered(v, w);
       if (kind == "linearised") return linearised(v, w);
@@ -195,7 +208,8 @@ class Reader : public files::YamlReader<ControllerError> {
         const auto g = block(v["forward"], w + " forward"), h = block(v["back"], w + " back");
         if (!g->linear() || !h->linear())
           fail(v, w, "feedback needs linear (LTI) forward and back blocks");
-        return std::make_shared<LtiController>(lti::feedback(*g->linear(), *h->linear()));
+        return bounded(
+            std::make_shared<LtiController>(lti::feedback(*g->linear(), *h->linear())));
       }
       // compositions
       if (!v.IsSequence() || v.size() == 0) expected(v, w, "a non-empty list of blocks");
@@ -209,7 +223,7 @@ class Reader : public files::YamlReader<ControllerError> {
                             : kind == "parallel" ? Composition::Parallel
                             : kind == "diag"     ? Composition::Diag
                                                  : Composition::Stack;
-      return compose(c, parts, names);
+      return bounded(compose(c, parts, names));
     } catch (const ControllerError& e) {
       const std::string msg = e.what();
       if (msg.rfind(file() + ":", 0) == 0) throw;

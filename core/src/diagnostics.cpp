@@ -96,6 +96,49 @@ std::string first_non_finite(MultibodyDae& dae, double t, const Eigen::VectorXd&
   return "the residual row of " + component_name(dae, row);
 }
 
+std::string largest_drivers(MultibodyDae& dae, double t, const Eigen::VectorXd& y,
+                            const Eigen::VectorXd& yp, const Eigen::VectorXd& u) {
+  const Model& m = dae.model();
+  if (!y.allFinite() || !yp.allFinite()) return "";
+  Eigen::VectorXd up = u;
+  if (dae.feedback()) {
+    try {
+      dae.set_time(t);
+      dae.closed_loop_inputs(y.data(), yp.data(), u, up);
+    } catch (...) {
+      up = u;
+    }
+  }
+  std::string s;
+  Eigen::Index i = 0;
+  if (up.size() > 0 && up.size() <= static_cast<Eigen::Index>(m.inputs.size()) &&
+      up.cwiseAbs().maxCoeff(&i) > 0.0) {
+    const bool command = dae.feedback() && i < u.size() && up[i] != u[i];
+    s = std::string(command ? "largest controller command '" : "largest input '") +
+        m.inputs[static_cast<std::size_t>(i)].name + "' = " + num(up[i]);
+  }
+  try {
+    dae.evaluate(y.data(), up);
+  } catch (...) {
+    return s;
+  }
+  const auto& values = dae.data().element_values;
+  double best = 0.0;
+  std::string element;
+  for (std::size_t e = 0; e < m.elements.size() && e < values.size(); ++e) {
+    const auto names = m.elements[e]->quantity_names();
+    for (std::size_t q = 0; q < values[e].size(); ++q)
+      if (std::fabs(values[e][q]) > best) {  // NaN compares false: skipped
+        best = std::fabs(values[e][q]);
+        element = "'" + m.elements[e]->name() + "' (" + std::string(m.elements[e]->type()) + ") " +
+                  (q < names.size() ? names[q] : "value " + std::to_string(q)) + " = " +
+                  num(values[e][q]);
+      }
+  }
+  if (!element.empty()) s += (s.empty() ? "" : "; ") + ("largest element value: " + element);
+  return s;
+}
+
 std::string largest(const Eigen::VectorXd& weighted, const std::vector<std::string>& names,
                     int count) {
   std::vector<int> idx(static_cast<std::size_t>(weighted.size()));

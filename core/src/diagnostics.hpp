@@ -22,6 +22,12 @@ std::string component_name(MultibodyDae& dae, int i);
 std::string first_non_finite(MultibodyDae& dae, double t, const Eigen::VectorXd& y,
                              const Eigen::VectorXd& yp, const Eigen::VectorXd& u, int row);
 
+/// What drove a failed run, at the last state IDA reached: the input (or the controller's
+/// command) and the element value largest in magnitude ("largest input 'Fs' = 1e+18; largest
+/// element value: 'tyre1' (magic_formula_tyre) fz = 3.2e+09"). Empty when nothing is known.
+std::string largest_drivers(MultibodyDae& dae, double t, const Eigen::VectorXd& y,
+                            const Eigen::VectorXd& yp, const Eigen::VectorXd& u);
+
 /// "'speed of zs' (0.83), ..." for the `count` entries of `weighted` with the largest
 /// magnitude; `names[i]` names entry i.
 std::string largest(const Eigen::VectorXd& weighted, const std::vector<std::string>& names,

@@ -608,6 +608,20 @@ std::string Simulator::failure_report() {
     os << "; step size " << h
        << " s; largest weighted local errors: " << diagnostics::largest(we, names);
   }
+  // The input and the element value that drove it (the last state IDA reached).
+  try {
+    double tr = t_;
+    IDAGetCurrentTime(ida_->mem, &tr);
+    const Eigen::VectorXd yy =
+        minimal_ ? min_->yw : Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(ida_->y), n);
+    const Eigen::VectorXd yyp =
+        minimal_ ? min_->ypw : Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(ida_->yp), n);
+    schedule_.values(tr, u_cb_);
+    if (const std::string d = diagnostics::largest_drivers(dae_, tr, yy, yyp, u_cb_); !d.empty())
+      os << "; " << d;
+  } catch (...) {
+    // the report stays without them
+  }
   if (w) N_VDestroy(w);
   if (e) N_VDestroy(e);
   return os.str();

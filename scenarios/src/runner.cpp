@@ -58,6 +58,8 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
 
   vehicles::LoadOptions lo;
   lo.parameter_set = opt.parameter_set.empty() ? sc.parameter_set : opt.parameter_set;
+  lo.parameter_set_origin = opt.parameter_set.empty() ? sc.parameter_set_origin
+                                                      : "--params " + opt.parameter_set;
   for (std::size_t i = 0; i < sc.parameters.size(); ++i) {
     const int line = i < sc.parameter_lines.size() ? sc.parameter_lines[i] : 0;
     lo.overrides.push_back(

@@ -150,7 +150,11 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
   const std::filesystem::path model = r.string(root["model"], "model");
   s.model_line = root["model"].Mark().line + 1;
   s.model = model.is_absolute() ? model : base_dir / model;
-  if (root["parameter_set"]) s.parameter_set = r.string(root["parameter_set"], "parameter_set");
+  if (root["parameter_set"]) {
+    s.parameter_set = r.string(root["parameter_set"], "parameter_set");
+    s.parameter_set_origin = r.file() + ":" + std::to_string(r.line_of(root["parameter_set"])) +
+                             ": key 'parameter_set'";
+  }
   if (auto p = root["parameters"]) read_parameters(r, p, "parameters", s.parameters, s.parameter_lines);
   s.label = root["label"] ? r.string(root["label"], "label")
                           : (s.parameter_set.empty() ? "default" : s.parameter_set);
@@ -162,8 +166,11 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
     const auto& l = s.compare.label;
     if (l == "." || l == ".." || l.find_first_of("/\\") != std::string::npos)
       r.expected(c["label"], "compare.label", "a name usable as a directory name");
-    if (c["parameter_set"])
+    if (c["parameter_set"]) {
       s.compare.parameter_set = r.string(c["parameter_set"], "compare.parameter_set");
+      s.compare.parameter_set_origin = r.file() + ":" + std::to_string(r.line_of(c["parameter_set"])) +
+                                       ": key 'compare.parameter_set'";
+    }
     if (auto p = c["parameters"])
       read_parameters(r, p, "compare.parameters", s.compare.parameters, s.compare.parameter_lines);
     if (c["controller"]) {

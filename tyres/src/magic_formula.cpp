@@ -468,7 +468,7 @@ MagicFormulaTyre::MagicFormulaTyre(const TirFile& file, const TyreOptions& optio
       version_note_ = "no FITTYP; the file has PAC2002 / MF 5.2 coefficients and is read as MF 5.2";
       warnings_.push_back(file.path + ": warning: " + version_note_);
     } else {
-      error((model ? at(model->line) : file.path + ": ") +
+      error(at(model ? model->line : std::max(1, file.lines)) +
             "missing key 'FITTYP' in [MODEL]: expected 5, 6, 21 or 52 (MF 5.2 / PAC2002), 61 "
             "(MF 6.1) or 62 (MF 6.2)");
     }
@@ -566,7 +566,7 @@ MagicFormulaTyre::MagicFormulaTyre(const TirFile& file, const TyreOptions& optio
     if (!applies(k.versions, version_)) continue;
     if (k.need == kRequired || (k.need == kRequired6 && v6)) {
       const TirSection* s = file.section(k.section);
-      error((s ? at(s->line) : file.path + ": ") + "missing key '" + k.name + "' in [" + k.section +
+      error(at(s ? s->line : std::max(1, file.lines)) + "missing key '" + k.name + "' in [" + k.section +
             "] (required by MF " + version_name(version_) + ")" +
             (s ? "" : "; the file has no such section"));
     }
@@ -577,7 +577,7 @@ MagicFormulaTyre::MagicFormulaTyre(const TirFile& file, const TyreOptions& optio
     for (Key k : group)
       if (any && !given_[k]) {
         const TirSection* s = file.section(kKeys[k].section);
-        error((s ? at(s->line) : file.path + ": ") + "missing key '" + kKeys[k].name + "' in [" +
+        error(at(s ? s->line : std::max(1, file.lines)) + "missing key '" + kKeys[k].name + "' in [" +
               kKeys[k].section + "] (combined-slip coefficients are given)");
       }
   };

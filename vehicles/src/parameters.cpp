@@ -108,8 +108,11 @@ void read_parameters(BuildContext& ctx, const XMLElement* robot) {
     if (!set) {
       std::string list;
       for (auto& s : ctx.vehicle.parameter_sets) list += (list.empty() ? "" : ", ") + s.name;
-      throw LoadError(ctx.file() + ": unknown parameter set '" + ctx.options().parameter_set +
-                      "'; this model has: " + (list.empty() ? "none" : list));
+      const std::string& origin = ctx.options().parameter_set_origin;
+      throw LoadError((origin.empty() ? ctx.file() : origin) + ": unknown parameter set '" +
+                      ctx.options().parameter_set + "'" +
+                      (origin.empty() ? "" : " of model " + ctx.file()) +
+                      "; this model has: " + (list.empty() ? "none" : list));
     }
     for (auto& [n, v] : set->values)
       chosen[n] = {v, "set " + set->name, set_lines[set->name + "/" + n]};

@@ -60,6 +60,11 @@ struct PassivitySpec {
   std::vector<RoadPort> roads;
   double from = 1e-2, to = 1e3;
   int points = 100;
+  /// Where each value was read, for the errors of passivity_model: the spec file as given,
+  /// the lines of model, hard and soft, and of each port's entry (load_ports[i], road_ports[i]).
+  std::string file;
+  int model_line = 0, hard_line = 0, soft_line = 0;
+  std::vector<int> load_lines, road_lines;
 };
 
 /// Reads a passivity spec; errors (std::runtime_error) name the file, the line and the key.

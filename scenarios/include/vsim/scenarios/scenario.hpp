@@ -59,6 +59,7 @@ struct CompareSpec {
   bool present = false;
   std::string label;                 ///< also the subdirectory of the run directory
   std::string parameter_set;
+  std::string parameter_set_origin;  ///< "file:line: key 'compare.parameter_set'"
   std::vector<std::pair<std::string, std::string>> parameters;
   std::vector<int> parameter_lines;
   /// `controller:` in the compare section: replaces the main run's controller (an empty path
@@ -99,6 +100,8 @@ struct Scenario {
   std::filesystem::path model;       ///< resolved model path
   std::string name, description;
   std::string parameter_set;
+  /// "file:line: key 'parameter_set'": where an unknown parameter set is reported.
+  std::string parameter_set_origin;
   std::vector<std::pair<std::string, std::string>> parameters;  ///< overrides, in file order
   std::vector<int> parameter_lines;  ///< line of each entry of `parameters`
   double duration = 0.0;

@@ -71,6 +71,9 @@ struct LoadOptions {
   std::vector<Override> overrides;
   /// A program's own elements, after the built-in ones (docs/extending.md); a tag must be new.
   std::vector<ElementKind> elements{};
+  /// Where parameter_set was chosen ("sc.yaml:4: key 'parameter_set'"): an unknown set is
+  /// reported there, naming the model file; empty: reported against the model file.
+  std::string parameter_set_origin{};
 };
 
 /// A URDF <visual> of a link: what the renderer draws for it (not used by the dynamics).
