@@ -389,6 +389,14 @@ MagicFormulaTyre::MagicFormulaTyre(const TirFile& file, const TyreOptions& optio
     : source_(file.path), c_(kKeyCount, 0.0), given_(kKeyCount, false) {
   std::vector<std::string> errors = file.errors;
   const auto at = [&](int line) { return file.where(line); };
+  // A key missing with its whole section is reported at the file's last line with content
+  // (where the section would be added).
+  int last_line = 1;
+  for (const TirSection& sec : file.sections) {
+    last_line = std::max(last_line, sec.line);
+    for (const TirEntry& e : sec.entries) last_line = std::max(last_line, e.line);
+    for (const TirRow& row : sec.rows) last_line = std::max(last_line, row.line);
+  }
   const auto error = [&](const std::string& e) { errors.push_back(e); };
 
   // Options.
@@ -468,7 +476,7 @@ MagicFormulaTyre::MagicFormulaTyre(const TirFile& file, const TyreOptions& optio
       version_note_ = "no FITTYP; the file has PAC2002 / MF 5.2 coefficients and is read as MF 5.2";
       warnings_.push_back(file.path + ": warning: " + version_note_);
     } else {
-      error(at(model ? model->line : std::max(1, file.lines)) +
+      error(at(model ? model->line : last_line) +
             "missing key 'FITTYP' in [MODEL]: expected 5, 6, 21 or 52 (MF 5.2 / PAC2002), 61 "
             "(MF 6.1) or 62 (MF 6.2)");
     }
@@ -566,7 +574,7 @@ MagicFormulaTyre::MagicFormulaTyre(const TirFile& file, const TyreOptions& optio
     if (!applies(k.versions, version_)) continue;
     if (k.need == kRequired || (k.need == kRequired6 && v6)) {
       const TirSection* s = file.section(k.section);
-      error(at(s ? s->line : std::max(1, file.lines)) + "missing key '" + k.name + "' in [" + k.section +
+      error(at(s ? s->line : last_line) + "missing key '" + k.name + "' in [" + k.section +
             "] (required by MF " + version_name(version_) + ")" +
             (s ? "" : "; the file has no such section"));
     }
@@ -577,7 +585,7 @@ MagicFormulaTyre::MagicFormulaTyre(const TirFile& file, const TyreOptions& optio
     for (Key k : group)
       if (any && !given_[k]) {
         const TirSection* s = file.section(kKeys[k].section);
-        error(at(s ? s->line : std::max(1, file.lines)) + "missing key '" + kKeys[k].name + "' in [" +
+        error(at(s ? s->line : last_line) + "missing key '" + kKeys[k].name + "' in [" +
               kKeys[k].section + "] (combined-slip coefficients are given)");
       }
   };

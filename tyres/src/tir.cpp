@@ -221,9 +221,6 @@ TirFile parse_tir(std::string_view text, const std::string& path) {
     }
     current->entries.push_back(std::move(e));
   }
-  // The last line (a final newline ends it, it does not start one): where a missing section's
-  // keys are reported.
-  f.lines = std::max(1, !text.empty() && text.back() == '\n' ? lineno - 1 : lineno);
   return f;
 }
 

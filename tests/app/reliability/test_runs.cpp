@@ -129,5 +129,34 @@ TEST(BoundedRuns, AssemblyFromAFarInitialPositionGivesUp) {
   EXPECT_FALSE(fs::exists(t / "out"));
 }
 
+TEST(BoundedRuns, ControllerOrderIsBounded) {
+  // The fuzzer's 1999th-order transfer function took 48 s per simulated second (the Newton
+  // matrix is dense in the controller's states): refused with the limit named. 100 first-order
+  // blocks in series are 100 states, well inside it.
+  TempDir t;
+  std::string den = "1";
+  for (int i = 0; i < 1999; ++i) den += ", 1";
+  write_file(t / "k.yaml",
+             "vsim_controller: 1\nname: k\nmodel: quarter_car\ninputs: [D]\noutputs: [u]\n"
+             "controller: {tf: {num: [1], den: [" + den + "]}}\n");
+  write_file(t / "s.yaml", quarter_scenario("controller: k.yaml\n"));
+  auto r = vsim("run s.yaml --out out", t.path);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "vsim: error: k.yaml:6: key 'controller' (tf): has 1999 states; a controller "
+                   "may have at most 500\n");
+  EXPECT_FALSE(fs::exists(t / "out"));
+
+  std::string blocks, names;
+  for (int i = 0; i < 100; ++i) {
+    blocks += "  b" + std::to_string(i) + ": {tf: {num: [1], den: [0.001, 1]}}\n";
+    names += (i ? ", b" : "b") + std::to_string(i);
+  }
+  write_file(t / "k.yaml",
+             "vsim_controller: 1\nname: k\nmodel: quarter_car\ninputs: [D]\noutputs: [u]\n"
+             "blocks:\n" + blocks + "controller: {series: [" + names + "]}\n");
+  r = vsim("run s.yaml --out out", t.path);
+  EXPECT_EQ(r.status, 0) << r.err;
+}
+
 }  // namespace
 }  // namespace vsim::reliability

@@ -50,9 +50,6 @@ struct TirFile {
   /// Syntax problems, each "path:line: what" (parsing goes on past them, so that all of a
   /// file's problems are reported in one run).
   std::vector<std::string> errors;
-  /// Number of lines of the text: a key missing with its whole section is reported at the
-  /// last line (where the section would be added).
-  int lines = 0;
   const TirSection* section(std::string_view name) const;
 
   /// "path:line: " for messages.
