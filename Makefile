@@ -36,7 +36,7 @@ bench: build
 	@$(BUILD)/bin/bench_vsim $(BENCH_ARGS)
 	@./bench/memory.sh $(BUILD)/bin/vsim
 
-# Max RSS of one shipped scenario of every kind at 1x and LONG x its duration (default 10):
+# Max RSS of one shipped scenario of every kind at 1x and LONG x its duration (default 4):
 # memory stays flat (docs/reliability.md). Also the last part of `make bench`.
 bench-memory: build
 	@./bench/memory.sh $(BUILD)/bin/vsim

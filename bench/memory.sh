@@ -4,7 +4,8 @@
 # For one shipped scenario of every kind (passive, LTI controller, C plug-in with its compare
 # twin, sampled plug-in, ISO 8608 road with ride metrics, road event, full car with tyres, loop
 # closures, Magic Formula tyre) runs `vsim run` at the scenario's own duration and at LONG times
-# it (default 10), everything else as shipped but the video (render: left out), and reads the
+# it (default 4: at 10 the 300 s road run takes more than solver.max_steps), everything else
+# as shipped but the video (render: left out), and reads the
 # maximum resident set size of each run (GNU time, %M). Memory is flat when the long run's is
 # within max(10 %, 4 MB) of the short run's; exit status 1 when it is not.
 #
@@ -12,7 +13,7 @@
 set -eu
 cd "$(dirname "$0")/.."
 VSIM=${1:-build/bin/vsim}
-LONG=${LONG:-10}
+LONG=${LONG:-4}
 KINDS="passive_quarter_car:quarter_car_load_step
 LTI_controller:quarter_car_hinf_load_step
 C_plug-in_and_compare_twin:quarter_car_plugin
