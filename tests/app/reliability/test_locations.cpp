@@ -147,18 +147,20 @@ TEST(ErrorLocations, CompareUnknownParameterSetIsTheComparesKey) {
 }
 
 // A solver failure names the input and the element value that drove it: the fuzzer's input of
-// 1e18 N on the quarter car.
+// 1e18 N on the quarter car, with a step budget that stops the run at once.
 TEST(ErrorLocations, SolverFailureNamesTheInputThatDroveIt) {
   TempDir t;
   write_file(t / "s.yaml", "name: q\nmodel: " + kQuarter +
-                               "\nduration: 1\ninputs: {Fs: {step: {time: 0.1, value: 1e18}}}\n"
-                               "solver: {max_steps: 3000}\n");
+                               "\nduration: 1\ninputs: {Fs: {step: {time: 0, value: 1e18}}}\n"
+                               "solver: {max_steps: 40}\n");
   const auto r = vsim("run s.yaml --out out", t.path);
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(
-      r.err.rfind("vsim: error: scenario 'q' (s.yaml): solver failure in IDASolve at t = ", 0), 0u)
+  EXPECT_EQ(r.err.rfind("vsim: error: scenario 'q' (s.yaml): solver failure in IDASolve at t = ", 0),
+            0u)
       << r.err;
-  EXPECT_NE(r.err.find("; largest input 'Fs' = 1e+18; largest element value: '"), std::string::npos)
+  EXPECT_NE(r.err.find("; largest input 'Fs' = 1e+18; largest element value: 'load' (line_force) "
+                       "force = 1e+18\n"),
+            std::string::npos)
       << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line";
   EXPECT_FALSE(fs::exists(t / "out"));

@@ -64,7 +64,8 @@ TEST(BoundedRuns, MaxStepsStopsTheRunWithTheStiffestComponents) {
   const std::regex expected(
       "vsim: error: scenario 'q' \\(s.yaml\\): solver failure in IDASolve at t = [0-9.e-]+ s: "
       "the run took solver.max_steps = 40 steps; step size [0-9.e-]+ s; largest weighted local "
-      "errors: [^;]+ \\([-0-9.e]+\\), [^;]+ \\([-0-9.e]+\\), [^;]+ \\([-0-9.e]+\\)\n");
+      "errors: [^;]+ \\([-0-9.e]+\\), [^;]+ \\([-0-9.e]+\\), [^;]+ \\([-0-9.e]+\\); "
+      "largest input 'Fs' = [-0-9.e+]+; largest element value: [^\n]+\n");
   EXPECT_TRUE(std::regex_match(r.err, expected)) << r.err;
   EXPECT_FALSE(fs::exists(t / "out"));
 }
