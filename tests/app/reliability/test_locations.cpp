@@ -13,10 +13,11 @@ namespace {
 
 const std::string kQuarter = source("vehicles/models/quarter_car.urdf");
 
-std::string without_line(std::string text, const std::string& line) {
-  const auto at = text.find(line + "\n");
-  EXPECT_NE(at, std::string::npos) << line;
-  if (at != std::string::npos) text.erase(at, line.size() + 1);
+// The text without its first line that starts with `key`.
+std::string without_line(std::string text, const std::string& key) {
+  const auto at = text.find("\n" + key);
+  EXPECT_NE(at, std::string::npos) << key;
+  if (at != std::string::npos) text.erase(at + 1, text.find('\n', at + 1) - at);
   return text;
 }
 
@@ -44,7 +45,7 @@ TEST(ErrorLocations, TirKeyMissingInItsSectionGivesTheSectionLine) {
   // The fuzzer's deletion of one line of a shipped file.
   TempDir t;
   const std::string tir = slurp(source("tyres/data/example_205_60R15.tir"));
-  const std::string cut = without_line(tir, "FNOMIN                   = 4000");
+  const std::string cut = without_line(tir, "FNOMIN");
   write_file(t / "t.tir", cut);
   const auto r = vsim("tyre t.tir --fz 4000 --slip 0", t.path);
   EXPECT_EQ(r.status, 1);
@@ -155,8 +156,8 @@ TEST(ErrorLocations, SolverFailureNamesTheInputThatDroveIt) {
                                "solver: {max_steps: 40}\n");
   const auto r = vsim("run s.yaml --out out", t.path);
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(r.err.rfind("vsim: error: scenario 'q' (s.yaml): solver failure in IDASolve at t = ", 0),
-            0u)
+  EXPECT_EQ(
+      r.err.rfind("vsim: error: scenario 'q' (s.yaml): solver failure in IDASolve at t = ", 0), 0u)
       << r.err;
   EXPECT_NE(r.err.find("; largest input 'Fs' = 1e+18; largest element value: 'load' (line_force) "
                        "force = 1e+18\n"),

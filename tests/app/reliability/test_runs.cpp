@@ -139,12 +139,14 @@ TEST(BoundedRuns, ControllerOrderIsBounded) {
   for (int i = 0; i < 1999; ++i) den += ", 1";
   write_file(t / "k.yaml",
              "vsim_controller: 1\nname: k\nmodel: quarter_car\ninputs: [D]\noutputs: [u]\n"
-             "controller: {tf: {num: [1], den: [" + den + "]}}\n");
+             "controller: {tf: {num: [1], den: [" +
+                 den + "]}}\n");
   write_file(t / "s.yaml", quarter_scenario("controller: k.yaml\n"));
   auto r = vsim("run s.yaml --out out", t.path);
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(r.err, "vsim: error: k.yaml:6: key 'controller' (tf): has 1999 states; a controller "
-                   "may have at most 500\n");
+  EXPECT_EQ(r.err,
+            "vsim: error: k.yaml:6: key 'controller' (tf): has 1999 states; a controller "
+            "may have at most 500\n");
   EXPECT_FALSE(fs::exists(t / "out"));
 
   std::string blocks, names;
@@ -154,7 +156,8 @@ TEST(BoundedRuns, ControllerOrderIsBounded) {
   }
   write_file(t / "k.yaml",
              "vsim_controller: 1\nname: k\nmodel: quarter_car\ninputs: [D]\noutputs: [u]\n"
-             "blocks:\n" + blocks + "controller: {series: [" + names + "]}\n");
+             "blocks:\n" +
+                 blocks + "controller: {series: [" + names + "]}\n");
   r = vsim("run s.yaml --out out", t.path);
   EXPECT_EQ(r.status, 0) << r.err;
 }
