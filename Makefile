@@ -6,7 +6,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 DEFAULT_SCENARIO ?= scenarios/files/full_car_accel_brake.yaml
 RUN_DIR ?= runs/full_car_accel_brake
 
-.PHONY: all deps configure build run test bench format clean test-sanitize test-tsan fuzz
+.PHONY: all deps configure build run test bench bench-memory format clean test-sanitize test-tsan fuzz
 
 all: build
 
@@ -37,7 +37,12 @@ BENCH_ARGS ?=
 # Then the parameter-study benchmark of issue 15 (bench_sweep: vsim sweep against a loop of
 # vsim run, 2 threads, 2 MPI ranks, the 64-rank estimate; docs/sweeps.md).
 bench: build
-	@$(BUILD)/bin/bench_vsim $(BENCH_ARGS); s=$$?; $(BUILD)/bin/bench_sweep $(filter --quick,$(BENCH_ARGS)) && exit $$s
+	@$(BUILD)/bin/bench_vsim $(BENCH_ARGS); s=$$?; $(BUILD)/bin/bench_sweep $(filter --quick,$(BENCH_ARGS)) && ./bench/memory.sh $(BUILD)/bin/vsim && exit $$s
+
+# Max RSS of one shipped scenario of every kind at 1x and LONG x its duration (default 4):
+# memory stays flat (docs/reliability.md). Also the last part of `make bench`.
+bench-memory: build
+	@./bench/memory.sh $(BUILD)/bin/vsim
 
 # docs/reliability.md. The whole suite built with AddressSanitizer and UndefinedBehaviorSanitizer
 # in its own folder (LeakSanitizer on; scripts/lsan.supp lists the leaks of system libraries).
