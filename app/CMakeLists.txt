@@ -11,7 +11,7 @@ target_link_libraries(vsim_app_common PUBLIC vsim::analysis_linear vsim::plot vs
                       vsim::controllers vsim::vehicles vsim::core CLI11::CLI11
                       PRIVATE vsim_warnings)
 
-add_executable(vsim main.cpp module.cpp run_common.cpp cmd_info.cpp cmd_run.cpp cmd_linearise.cpp
+add_executable(vsim main.cpp module.cpp cmd_info.cpp cmd_run.cpp cmd_linearise.cpp
                     cmd_modes.cpp cmd_freqresp.cpp cmd_ride.cpp cmd_equilibrium.cpp cmd_tyre.cpp
                     cmd_controllers.cpp cmd_sweep.cpp)
 target_compile_definitions(vsim PRIVATE VSIM_VERSION="${PROJECT_VERSION}")
@@ -29,7 +29,7 @@ target_link_libraries(vsim_analysis_program PRIVATE vsim_app_common vsim::analys
                       CLI11::CLI11 ${CMAKE_DL_LIBS} vsim_warnings)
 
 # lib/vsim-render.so: its own copy of the vsim libraries it uses, only vsim_module_get exported.
-add_library(vsim_render_module MODULE render_module.cpp run_common.cpp cmd_render.cpp
+add_library(vsim_render_module MODULE render_module.cpp cmd_render.cpp
                                       cmd_plot.cpp render_common.cpp)
 set_target_properties(vsim_render_module PROPERTIES PREFIX "" OUTPUT_NAME vsim-render
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

@@ -1,5 +1,6 @@
 add_library(vsim_scenarios src/scenario.cpp src/runner.cpp src/road.cpp src/ride_metrics.cpp
-            src/road_section.cpp src/road_input.cpp src/ride_block.cpp src/ride_frequency.cpp)
+            src/road_section.cpp src/road_input.cpp src/ride_block.cpp src/ride_frequency.cpp
+            src/run_outputs.cpp)
 add_library(vsim::scenarios ALIAS vsim_scenarios)
 target_include_directories(vsim_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(vsim_scenarios PRIVATE VSIM_VERSION="${PROJECT_VERSION}")

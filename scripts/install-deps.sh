@@ -5,7 +5,9 @@ PKGS="build-essential cmake pkg-config libeigen3-dev libsundials-dev liburdfdom-
 liburdfdom-headers-dev libtinyxml2-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
 googletest libgtest-dev libgmock-dev libbenchmark-dev
 libosmesa6-dev libassimp-dev libpng-dev ffmpeg gnuplot-nox
-libslicot-dev liblapack-dev libblas-dev gfortran libmujoco-dev"
+libslicot-dev liblapack-dev libblas-dev gfortran libmujoco-dev
+pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-scipy
+python3-matplotlib python3-pandas"
 # `install-deps.sh fuzz` (make fuzz): the compiler and runtime of the libFuzzer targets instead.
 [ "${1:-}" = fuzz ] && PKGS="clang libclang-rt-14-dev cmake"
 missing=""

@@ -90,3 +90,17 @@ endif()
 add_test(NAME layering.invariants
          COMMAND ${CMAKE_COMMAND} -DVSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DVSIM_BINARY=$<TARGET_FILE:vsim> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+
+# The Python module (docs/python.md): pytest on tests/python, one ctest entry per file, with
+# the module of this build tree and its vsim program.
+if(VSIM_PYTHON)
+  file(GLOB _vsim_pytests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(f ${_vsim_pytests})
+    get_filename_component(_name ${f} NAME_WE)
+    add_test(NAME python.${_name}
+             COMMAND ${VSIM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${f}
+             WORKING_DIRECTORY ${VSIM_TEST_TMPDIR})
+    set_tests_properties(python.${_name} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;VSIM_BIN=$<TARGET_FILE:vsim>;VSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};TMPDIR=${VSIM_TEST_TMPDIR};PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()

@@ -302,8 +302,21 @@ std::unique_ptr<Controller> load_plugin(const fs::path& library,
 fs::path builtin_plugin_dir() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec || exe.empty()) return {};
-  return exe.parent_path().parent_path() / "lib" / "vsim" / "plugins";
+  fs::path dir = ec || exe.empty() ? fs::path()
+                                   : exe.parent_path().parent_path() / "lib" / "vsim" / "plugins";
+  if (!dir.empty() && fs::is_directory(dir, ec)) return dir;
+  // Linked into a shared object the program loaded (the Python module, build/python/vsim*.so):
+  // the same place relative to that object.
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&builtin_plugin_dir), &info) != 0 && info.dli_fname &&
+      *info.dli_fname == '/') {
+    const fs::path so = fs::path(info.dli_fname);
+    if (so != exe) {
+      const fs::path d = so.parent_path().parent_path() / "lib" / "vsim" / "plugins";
+      if (fs::is_directory(d, ec)) return d;
+    }
+  }
+  return dir;
 }
 
 fs::path resolve_plugin_library(const std::string& library, const fs::path& base_dir,

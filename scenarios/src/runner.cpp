@@ -102,7 +102,14 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
                             "' (set allow_other_model: true to run it anyway)");
       loop = std::make_unique<controllers::LoopController>(model, spec);
     } catch (const controllers::ControllerError& e) {
-      throw ScenarioError(e.what());
+      throw ScenarioControllerError(e.what());
+    }
+  }
+  if (opt.controller) {
+    try {
+      loop = std::make_unique<controllers::LoopController>(model, *opt.controller);
+    } catch (const controllers::ControllerError& e) {
+      throw std::invalid_argument(e.what());
     }
   }
 
@@ -293,7 +300,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   const std::string context = "scenario '" + sc.name + "' (" + file + ")";
   // No silent NaN: a value that is not finite stops the run, and nothing is written.
   auto non_finite = [&](const std::string& what, double v, double t) {
-    throw ScenarioError(context + ": " + what + " is not finite (" +
+    throw SolverError(context + ": " + what + " is not finite (" +
                         (std::isnan(v) ? "nan"
                          : v > 0       ? "inf"
                                        : "-inf") +
@@ -370,10 +377,10 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     // Errors of the model during the run (e.g. a tyre's pressure input going negative) say
     // when; the solver's own failures already do.
     const std::string what = e.what();
-    if (what.find("at t = ") != std::string::npos) throw ScenarioError(context + ": " + what);
+    if (what.find("at t = ") != std::string::npos) throw SolverError(context + ": " + what);
     char when[48];
     std::snprintf(when, sizeof when, "at t = %.9g s: ", sim.time());
-    throw ScenarioError(context + ": " + when + what);
+    throw SolverError(context + ": " + when + what);
   }
   if (!os) throw ScenarioError(result.timeseries.string() + ": write failed");
   if (!ss) throw ScenarioError(result.states.string() + ": write failed");

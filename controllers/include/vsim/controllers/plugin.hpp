@@ -127,7 +127,9 @@ std::filesystem::path resolve_plugin_library(const std::string& library,
                                              const std::filesystem::path& base_dir,
                                              const std::string& context = "");
 
-/// <directory of the running executable>/../lib/vsim/plugins; empty when unknown.
+/// <directory of the running executable>/../lib/vsim/plugins; when that is not a directory, the
+/// same relative to the shared object vsim is linked into (the Python module); empty when
+/// unknown.
 std::filesystem::path builtin_plugin_dir();
 
 }  // namespace vsim::controllers

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -15,12 +16,28 @@
 #include "vsim/core/simulator.hpp"
 #include "vsim/scenarios/road.hpp"
 
+namespace vsim::controllers {
+struct ControllerSpec;
+}  // namespace vsim::controllers
+
 namespace vsim::scenarios {
 
 /// A user-facing scenario error; what() names the file, line, key and what was expected.
 class ScenarioError : public files::FileError {
  public:
   using files::FileError::FileError;
+};
+
+/// The scenario's controller file (or plug-in) failed to load: the controller's own message.
+class ScenarioControllerError : public ScenarioError {
+ public:
+  using ScenarioError::ScenarioError;
+};
+
+/// The run itself failed (the solver, or a value that is not finite), "at t = ... s".
+class SolverError : public ScenarioError {
+ public:
+  using ScenarioError::ScenarioError;
 };
 
 struct InputSpec {
@@ -134,6 +151,9 @@ struct RunOptions {
   std::string parameter_set;      ///< overrides the scenario's parameter_set when not empty
   std::vector<std::pair<std::string, std::string>> overrides;  ///< --set, after the scenario's
   bool quiet = false;
+  /// A controller in the loop given by the caller (the Python module's SampledController), in
+  /// place of the scenario's `controller:`. Unknown signal names throw std::invalid_argument.
+  std::shared_ptr<const controllers::ControllerSpec> controller;
 };
 
 /// Names of the camera presets a `render:` section may choose.

@@ -1,4 +1,4 @@
-#include "run_common.hpp"
+#include "vsim/scenarios/run_outputs.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -7,22 +7,22 @@
 #include "vsim/files/cleanup.hpp"
 #include "vsim/files/text.hpp"
 
-namespace vsim::app {
+namespace vsim::scenarios {
 
 namespace fs = std::filesystem;
 
-std::vector<fs::path> run_with_compare(const scenarios::Scenario& sc,
-                                       const scenarios::RunOptions& ro,
-                                       std::vector<scenarios::RunResult>* results) {
+std::vector<fs::path> run_with_compare(const Scenario& sc,
+                                       const RunOptions& ro,
+                                       std::vector<RunResult>* results) {
   std::vector<fs::path> dirs;
   // --params replaces the parameter set, so the file's label would mislabel the run.
-  scenarios::Scenario main = sc;
+  Scenario main = sc;
   if (!ro.parameter_set.empty()) main.label = ro.parameter_set;
-  const auto r = scenarios::run_scenario(main, ro);
+  const auto r = run_scenario(main, ro);
   dirs.push_back(r.out_dir);
   if (results) results->push_back(r);
   if (sc.compare.present) {
-    scenarios::Scenario c = sc;
+    Scenario c = sc;
     c.label = sc.compare.label;
     if (!sc.compare.parameter_set.empty())
       c.parameter_set = sc.compare.parameter_set;
@@ -33,12 +33,13 @@ std::vector<fs::path> run_with_compare(const scenarios::Scenario& sc,
     c.parameter_lines.insert(c.parameter_lines.end(), sc.compare.parameter_lines.begin(),
                              sc.compare.parameter_lines.end());
     if (sc.compare.controller_set) c.controller = sc.compare.controller;
-    scenarios::RunOptions cro = ro;
+    RunOptions cro = ro;
     cro.parameter_set.clear();
+    if (sc.compare.controller_set) cro.controller.reset();  // the compare's own controller
     cro.out_dir = r.out_dir / sc.compare.label;
-    scenarios::RunResult rc;
+    RunResult rc;
     try {
-      rc = scenarios::run_scenario(c, cro);
+      rc = run_scenario(c, cro);
     } catch (...) {
       // The command failed as a whole: the main run's files must not stay behind as if it had
       // succeeded (e.g. a controller plug-in failing only in the compare run).
@@ -99,7 +100,7 @@ void RunOutputs::add(const fs::path& rel, bool directory, const std::string& whe
   targets_.push_back(std::move(t));
 }
 
-RunOutputs::RunOutputs(const scenarios::Scenario& sc, const fs::path& out_dir)
+RunOutputs::RunOutputs(const Scenario& sc, const fs::path& out_dir)
     : dir_(out_dir.lexically_normal()) {
   if (!dir_.has_filename() && dir_.has_parent_path()) dir_ = dir_.parent_path();  // "out/"
   std::error_code ec;
@@ -180,4 +181,4 @@ RunOutputs::~RunOutputs() {
   for (int k : dir_tickets_) files::Cleanup::forget(k);
 }
 
-}  // namespace vsim::app
+}  // namespace vsim::scenarios
