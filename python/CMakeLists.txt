@@ -23,8 +23,10 @@ if(NOT VSIM_PYTHON)
 endif()
 message(STATUS "vsim: Python module for ${Python_EXECUTABLE} (pybind11 ${pybind11_VERSION})")
 
-pybind11_add_module(vsim_python MODULE vsim_module.cpp)
-set_target_properties(vsim_python PROPERTIES OUTPUT_NAME vsim
+# NO_EXTRAS: no LTO (a long serial link on the 2-core CI machine); visibility set here.
+pybind11_add_module(vsim_python MODULE NO_EXTRAS vsim_module.cpp)
+set_target_properties(vsim_python PROPERTIES OUTPUT_NAME vsim CXX_VISIBILITY_PRESET hidden
+                      VISIBILITY_INLINES_HIDDEN ON
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_compile_definitions(vsim_python PRIVATE VSIM_VERSION="${PROJECT_VERSION}")
 target_link_options(vsim_python PRIVATE -Wl,--exclude-libs,ALL)

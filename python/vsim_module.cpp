@@ -144,12 +144,6 @@ std::vector<std::string> names(const py::object& v, const char* what) {
   return out;
 }
 
-py::array_t<double> vector_array(const Eigen::VectorXd& v) {
-  py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.mutable_at(i) = v[i];
-  return a;
-}
-
 py::array_t<double> matrix_array(const Eigen::MatrixXd& m) {
   py::array_t<double> a({static_cast<py::ssize_t>(m.rows()), static_cast<py::ssize_t>(m.cols())});
   auto w = a.mutable_unchecked<2>();
@@ -379,7 +373,7 @@ py::array freqresp(const Linear& l, const py::object& w_in) {
     for (py::ssize_t i = 0; i < ny; ++i)
       for (py::ssize_t j = 0; j < nu; ++j) o(k, i, j) = g(i, j);
   }
-  return std::move(out);
+  return out;
 }
 
 py::list model_modes(const Model& m, const std::string& at, const py::dict& input_values,
@@ -565,6 +559,7 @@ py::object run(const py::object& scenario, const py::dict& set, const py::object
     dir = path_text(out, "out");
     if (dir.empty()) raise(PyExc_ValueError, "out: expected a directory, found ''");
   }
+  ro.out_dir = dir;
   std::vector<fs::path> dirs;
   double started = 0, finished = 0;
   try {

@@ -49,8 +49,7 @@ def test_file_scenario_with_compare_equals_cli(tmp_path):
     path = SRC / "scenarios" / "files" / "quarter_car_plugin_sampled.yaml"
     text = path.read_text().replace("duration: 3.0", "duration: 0.4")
     f = tmp_path / "sampled.yaml"
-    f.write_text(text.replace("../../", str(SRC) + "/").replace("plots:", "unused_plots:")
-                 .replace("  - {file: levelling.png", "#"))
+    f.write_text(text.split("plots:")[0].replace("../../", str(SRC) + "/"))
     cli("run", f, "--out", tmp_path / "cli")
     r = vsim.run(f)
     assert r.label == "levelling" and r.compare.label == "passive"
