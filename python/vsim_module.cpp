@@ -627,7 +627,8 @@ py::dict tyre_forces(const Tyre& t, const py::object& fz, const py::object& slip
             a_k = Arr::ensure(np.attr("ascontiguousarray")(b[1])),
             a_a = Arr::ensure(np.attr("ascontiguousarray")(b[2])),
             a_g = Arr::ensure(np.attr("ascontiguousarray")(b[3]));
-  std::vector<py::ssize_t> shape(a_fz.shape(), a_fz.shape() + a_fz.ndim());
+  const py::array bshape = b[0];  // the broadcast shape (0-d for scalars)
+  std::vector<py::ssize_t> shape(bshape.shape(), bshape.shape() + bshape.ndim());
   Arr fx(shape), fy(shape), mz(shape), mx(shape), my(shape);
   const py::ssize_t n = a_fz.size();
   for (py::ssize_t i = 0; i < n; ++i) {

@@ -19,8 +19,8 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 r = vsim.run(ROOT / "scenarios" / "files" / "half_car_active_load_step.yaml")
 p = r.compare  # the passive twin
-for run in (p, r):
-    print(f"{run.label:8s} peak zs {run.summary['signals']['zs']['max']:.5f} m, "
+for run, label in ((p, "passive"), (r, "active")):
+    print(f"{label:8s} peak zs {run.summary['signals']['zs']['max']:.5f} m, "
           f"peak |zpsi| {run.summary['signals']['zpsi']['peak_abs']:.6f} rad, "
           f"final zs {run['zs'][-1]:.5f} m")
 

@@ -4,13 +4,14 @@ import threading
 import vsim
 from conftest import QUARTER_CAR
 
+# An ISO 8608 class C road at 20 m/s: some 10^5 solver steps, a few tenths of a second.
 SCENARIO = {
     "name": "threads",
     "model": QUARTER_CAR,
-    "duration": 1.5,
-    "inputs": {"Fs": {"step": {"time": 0.1, "value": 1000}}},
-    "output": {"dt": 0.001, "signals": ["zs"]},
-    "solver": {"rtol": 1e-11, "atol": 1e-13},
+    "duration": 3.0,
+    "road": {"speed": 20, "iso8608": {"class": "C", "seed": 1}},
+    "output": {"dt": 0.01, "signals": ["zs"]},
+    "solver": {"rtol": 1e-10, "atol": 1e-12},
 }
 
 
@@ -56,5 +57,6 @@ def test_main_thread_runs_during_a_run():
         time.sleep(0.001)
     t.join()
     r = box["r"]
+    assert r.finished - r.started > 0.01
     inside = [x for x in ticks if r.started < x < r.finished]
     assert inside, "the main thread never ran while the run held the GIL"
