@@ -112,8 +112,8 @@ std::string text(const py::handle& v) {
     const auto r = std::to_chars(buf, buf + sizeof buf, v.cast<double>());
     return std::string(buf, r.ptr);
   }
-  raise(PyExc_ValueError, "expected a number or a string, found " +
-                              py::str(py::type::of(v)).cast<std::string>());
+  raise(PyExc_ValueError,
+        "expected a number or a string, found " + py::str(py::type::of(v)).cast<std::string>());
 }
 
 std::string path_text(const py::handle& v, const char* what) {
@@ -136,10 +136,11 @@ std::vector<vehicles::Override> overrides(const py::dict& set) {
 std::vector<std::string> names(const py::object& v, const char* what) {
   std::vector<std::string> out;
   if (v.is_none()) return out;
-  if (py::isinstance<py::str>(v)) raise(PyExc_ValueError, std::string(what) +
-                                                              ": expected a list of names, "
-                                                              "found the string '" +
-                                                              v.cast<std::string>() + "'");
+  if (py::isinstance<py::str>(v))
+    raise(PyExc_ValueError, std::string(what) +
+                                ": expected a list of names, "
+                                "found the string '" +
+                                v.cast<std::string>() + "'");
   for (const auto& x : v) out.push_back(py::str(x).cast<std::string>());
   return out;
 }
@@ -325,8 +326,8 @@ py::dict model_info(const Model& m) {
   d["coordinates"] = coords;
   py::dict inputs, outputs, params, sets;
   for (const auto& in : md.inputs)
-    inputs[py::str(in.name)] = py::dict(py::arg("unit") = in.unit,
-                                        py::arg("description") = in.description);
+    inputs[py::str(in.name)] =
+        py::dict(py::arg("unit") = in.unit, py::arg("description") = in.description);
   for (const auto& o : md.outputs) outputs[py::str(o.name)] = py::dict(py::arg("unit") = o.unit);
   for (const auto& p : v.parameters)
     params[py::str(p.name)] = py::dict(py::arg("value") = p.value, py::arg("unit") = p.unit,
@@ -345,7 +346,8 @@ py::dict model_info(const Model& m) {
 }
 
 Linear linearise(const Model& m, const py::object& inputs, const py::object& outputs,
-                 const std::string& at, const py::dict& input_values, const py::object& controller) {
+                 const std::string& at, const py::dict& input_values,
+                 const py::object& controller) {
   analysis::LinearProblemSpec s = m.spec(input_values, at, controller);
   s.inputs = names(inputs, "inputs");
   s.outputs = names(outputs, "outputs");
@@ -379,16 +381,17 @@ py::array freqresp(const Linear& l, const py::object& w_in) {
 py::list model_modes(const Model& m, const std::string& at, const py::dict& input_values,
                      const py::object& controller) {
   const auto s = m.spec(input_values, at, controller);
-  const auto modes =
-      arguments([&] { return lti::modes(analysis::linearise(analysis::prepare_linear_problem(s))); });
+  const auto modes = arguments(
+      [&] { return lti::modes(analysis::linearise(analysis::prepare_linear_problem(s))); });
   py::list out;
   for (const auto& md : modes)
-    out.append(py::dict(py::arg("eigenvalue") = md.eigenvalue,
-                        py::arg("natural_frequency_rad_s") = md.natural_frequency,
-                        py::arg("natural_frequency_hz") = md.natural_frequency / (2 * std::numbers::pi),
-                        py::arg("damping_ratio") = md.damping_ratio,
-                        py::arg("oscillatory") = md.eigenvalue.imag() != 0.0,
-                        py::arg("dominant_state") = md.dominant_state));
+    out.append(
+        py::dict(py::arg("eigenvalue") = md.eigenvalue,
+                 py::arg("natural_frequency_rad_s") = md.natural_frequency,
+                 py::arg("natural_frequency_hz") = md.natural_frequency / (2 * std::numbers::pi),
+                 py::arg("damping_ratio") = md.damping_ratio,
+                 py::arg("oscillatory") = md.eigenvalue.imag() != 0.0,
+                 py::arg("dominant_state") = md.dominant_state));
   return out;
 }
 
@@ -429,7 +432,11 @@ struct StepFailed {};  // step raised: the Python exception is in PyStep::error
 
 class PyStep final : public controllers::Controller {
  public:
-  PyStep(const SampledController& c) : step_(c.step), rate_(c.rate), nin_(static_cast<int>(c.inputs.size())), held_(c.outputs.size(), 0.0) {}
+  PyStep(const SampledController& c)
+      : step_(c.step),
+        rate_(c.rate),
+        nin_(static_cast<int>(c.inputs.size())),
+        held_(c.outputs.size(), 0.0) {}
   ~PyStep() override {
     py::gil_scoped_acquire gil;
     step_ = py::object();
@@ -452,16 +459,16 @@ class PyStep final : public controllers::Controller {
       const auto u = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(r);
       if (!u || u.size() != static_cast<py::ssize_t>(held_.size()) || u.ndim() > 1)
         raise(PyExc_ValueError, "SampledController: step(t, y) returned " +
-                                    py::repr(r).cast<std::string>() + " at t = " +
-                                    std::to_string(t) + " s; expected " +
-                                    std::to_string(held_.size()) +
-                                    " numbers, one per output");
+                                    py::repr(r).cast<std::string>() +
+                                    " at t = " + std::to_string(t) + " s; expected " +
+                                    std::to_string(held_.size()) + " numbers, one per output");
       for (std::size_t i = 0; i < held_.size(); ++i) {
         const double v = u.data()[i];
         if (!std::isfinite(v))
-          raise(PyExc_ValueError, "SampledController: step(t, y) returned a value that is not "
-                                  "finite for output " + std::to_string(i) + " at t = " +
-                                      std::to_string(t) + " s");
+          raise(PyExc_ValueError,
+                "SampledController: step(t, y) returned a value that is not "
+                "finite for output " +
+                    std::to_string(i) + " at t = " + std::to_string(t) + " s");
         held_[i] = v;
       }
     } catch (py::error_already_set&) {
@@ -589,7 +596,8 @@ py::object run_getitem(const Run& r, const std::string& name) {
   if (r.signals.contains(key)) return r.signals[key];
   if (r.states.contains(key)) return r.states[key];
   std::string known;
-  for (const auto& [k, v] : r.signals) known += (known.empty() ? "" : ", ") + py::str(k).cast<std::string>();
+  for (const auto& [k, v] : r.signals)
+    known += (known.empty() ? "" : ", ") + py::str(k).cast<std::string>();
   PyErr_SetObject(PyExc_KeyError,
                   py::str("no signal '" + name + "' in this run; its signals: " + known).ptr());
   throw py::error_already_set();
@@ -599,7 +607,8 @@ py::object run_to_pandas(const Run& r) {
   const py::module_ pd = py::module_::import("pandas");
   py::dict cols;
   for (const auto& [k, v] : r.signals) cols[k] = v;
-  return pd.attr("DataFrame")(cols, py::arg("index") = pd.attr("Index")(r.time, py::arg("name") = "time"));
+  return pd.attr("DataFrame")(
+      cols, py::arg("index") = pd.attr("Index")(r.time, py::arg("name") = "time"));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -614,13 +623,13 @@ py::dict tyre_forces(const Tyre& t, const py::object& fz, const py::object& slip
   const py::module_ np = py::module_::import("numpy");
   py::tuple b;
   try {
-    b = np.attr("broadcast_arrays")(np.attr("asarray")(fz, "float64"),
-                                    np.attr("asarray")(slip, "float64"),
-                                    np.attr("asarray")(slip_angle, "float64"),
-                                    np.attr("asarray")(camber, "float64"));
+    b = np.attr("broadcast_arrays")(
+        np.attr("asarray")(fz, "float64"), np.attr("asarray")(slip, "float64"),
+        np.attr("asarray")(slip_angle, "float64"), np.attr("asarray")(camber, "float64"));
   } catch (py::error_already_set& e) {
     raise(PyExc_ValueError, std::string("Tyre.forces: fz, slip, slip_angle and camber must "
-                                        "broadcast to one shape: ") + e.what());
+                                        "broadcast to one shape: ") +
+                                e.what());
   }
   using Arr = py::array_t<double, py::array::c_style | py::array::forcecast>;
   const Arr a_fz = Arr::ensure(np.attr("ascontiguousarray")(b[0])),
@@ -659,13 +668,15 @@ py::dict tyre_forces(const Tyre& t, const py::object& fz, const py::object& slip
 
 py::dict ride(const std::string& model, const std::string& road_text, double speed,
               const py::object& params, const py::dict& set, const std::string& at,
-              const py::dict& input_values, const py::object& outputs,
-              const py::object& controller, double n_min, double n_max) {
+              const py::dict& input_values, const py::object& outputs, const py::object& controller,
+              double n_min, double n_max) {
   const std::string prefix = "iso8608:";
   if (road_text.rfind(prefix, 0) != 0 || road_text.size() != prefix.size() + 1 ||
       road_text.back() < 'A' || road_text.back() > 'H')
-    raise(PyExc_ValueError, "road: expected iso8608:CLASS with CLASS A to H, e.g. iso8608:C, "
-                            "found '" + road_text + "'");
+    raise(PyExc_ValueError,
+          "road: expected iso8608:CLASS with CLASS A to H, e.g. iso8608:C, "
+          "found '" +
+              road_text + "'");
   if (!(speed > 0)) raise(PyExc_ValueError, "speed: expected a positive speed in m/s");
   if (!(n_min >= 0) || !(n_max > n_min))
     raise(PyExc_ValueError, "n_min, n_max: expected 0 <= n_min < n_max");
@@ -690,10 +701,10 @@ py::dict ride(const std::string& model, const std::string& road_text, double spe
     }
     const auto figures = scenarios::ride_figures(L, units, wheels, road, speed);
     py::dict d, outs, wj;
-    d["road"] = py::dict(py::arg("class") = std::string(1, road.road_class),
-                         py::arg("gd_n0") = road.gd0, py::arg("n0") = scenarios::kIso8608N0,
-                         py::arg("waviness") = road.waviness, py::arg("n_min") = road.n_min,
-                         py::arg("n_max") = road.n_max);
+    d["road"] =
+        py::dict(py::arg("class") = std::string(1, road.road_class), py::arg("gd_n0") = road.gd0,
+                 py::arg("n0") = scenarios::kIso8608N0, py::arg("waviness") = road.waviness,
+                 py::arg("n_min") = road.n_min, py::arg("n_max") = road.n_max);
     d["speed"] = speed;
     d["model"] = p.vehicle.model->name;
     d["parameter_set"] = p.vehicle.active_set;
@@ -791,41 +802,43 @@ PYBIND11_MODULE(vsim, m) {
       .def_property_readonly("inputs", [](const Linear& l) { return l.L.inputs; })
       .def_property_readonly("outputs", [](const Linear& l) { return l.L.outputs; })
       .def_readonly("operating_point", &Linear::operating_point)
-      .def("to_scipy",
-           [](const Linear& l) {
-             return py::module_::import("scipy.signal")
-                 .attr("StateSpace")(matrix_array(l.L.A), matrix_array(l.L.B),
-                                     matrix_array(l.L.C), matrix_array(l.L.D));
-           },
-           "The model as a scipy.signal.StateSpace")
+      .def(
+          "to_scipy",
+          [](const Linear& l) {
+            return py::module_::import("scipy.signal")
+                .attr("StateSpace")(matrix_array(l.L.A), matrix_array(l.L.B), matrix_array(l.L.C),
+                                    matrix_array(l.L.D));
+          },
+          "The model as a scipy.signal.StateSpace")
       .def("freqresp", &freqresp, py::arg("w"),
            "G(jw) for every w (rad/s): a complex array of shape (len(w), outputs, inputs)")
-      .def("to_json",
-           [](const Linear& l) {
-             return vsim::analysis::to_json(
-                 l.L, {l.model, l.model_file, l.parameter_set, l.operating_point});
-           },
-           "The text `vsim linearise` writes")
+      .def(
+          "to_json",
+          [](const Linear& l) {
+            return vsim::analysis::to_json(
+                l.L, {l.model, l.model_file, l.parameter_set, l.operating_point});
+          },
+          "The text `vsim linearise` writes")
       .def("__repr__", [](const Linear& l) {
-        return "<vsim.Linear " + l.model + ": " + std::to_string(l.L.num_states()) +
-               " states, " + std::to_string(l.L.num_inputs()) + " inputs, " +
-               std::to_string(l.L.num_outputs()) + " outputs>";
+        return "<vsim.Linear " + l.model + ": " + std::to_string(l.L.num_states()) + " states, " +
+               std::to_string(l.L.num_inputs()) + " inputs, " + std::to_string(l.L.num_outputs()) +
+               " outputs>";
       });
 
   py::class_<Model>(m, "Model", "A vehicle model (.urdf) with a parameter set and overrides")
       .def(py::init([](const py::object& path, const py::object& params, const py::dict& set) {
              Model md{path_text(path, "path"),
-                      params.is_none() ? "" : py::str(params).cast<std::string>(),
-                      overrides(set), set};
+                      params.is_none() ? "" : py::str(params).cast<std::string>(), overrides(set),
+                      set};
              (void)md.load();  // errors now, naming the file
              return md;
            }),
            py::arg("path"), py::arg("params") = py::none(), py::arg("set") = py::dict())
       .def_property_readonly("info", &model_info)
       .def_readonly("path", &Model::path)
-      .def("linearise", &linearise, py::arg("inputs") = py::none(),
-           py::arg("outputs") = py::none(), py::arg("at") = "equilibrium",
-           py::arg("input_values") = py::dict(), py::arg("controller") = py::none(),
+      .def("linearise", &linearise, py::arg("inputs") = py::none(), py::arg("outputs") = py::none(),
+           py::arg("at") = "equilibrium", py::arg("input_values") = py::dict(),
+           py::arg("controller") = py::none(),
            "As `vsim linearise`: inputs, outputs (None: all the model declares), at "
            "('equilibrium', 'nominal' or an operating-point file), input_values (the operating "
            "inputs, --input-value), controller (a controller file: the closed loop)")
@@ -848,8 +861,9 @@ PYBIND11_MODULE(vsim, m) {
              SampledController c{std::move(step), rate, names(inputs, "inputs"),
                                  names(outputs, "outputs"), name};
              if (c.outputs.empty())
-               raise(PyExc_ValueError, "SampledController: outputs must name at least one "
-                                       "model input to command");
+               raise(PyExc_ValueError,
+                     "SampledController: outputs must name at least one "
+                     "model input to command");
              return c;
            }),
            py::arg("step"), py::arg("rate"), py::arg("inputs"), py::arg("outputs"),
@@ -870,9 +884,10 @@ PYBIND11_MODULE(vsim, m) {
       .def_readonly("started", &Run::started)
       .def_readonly("finished", &Run::finished)
       .def("__getitem__", &run_getitem)
-      .def("__contains__", [](const Run& r, const std::string& n) {
-        return n == "time" || r.signals.contains(py::str(n)) || r.states.contains(py::str(n));
-      })
+      .def("__contains__",
+           [](const Run& r, const std::string& n) {
+             return n == "time" || r.signals.contains(py::str(n)) || r.states.contains(py::str(n));
+           })
       .def("to_pandas", &run_to_pandas, "The signals as a pandas.DataFrame indexed by time");
 
   m.def("run", &run, py::arg("scenario"), py::arg("set") = py::dict(),
@@ -900,18 +915,17 @@ PYBIND11_MODULE(vsim, m) {
              }
              return t;
            }),
-           py::arg("path_or_name"), py::arg("equations") = "mf-tyre",
-           py::arg("limits") = "clip", py::arg("pressure") = 0.0)
+           py::arg("path_or_name"), py::arg("equations") = "mf-tyre", py::arg("limits") = "clip",
+           py::arg("pressure") = 0.0)
       .def("forces", &tyre_forces, py::arg("fz"), py::arg("slip"), py::arg("slip_angle") = 0.0,
            py::arg("camber") = 0.0, py::arg("speed") = 10.0,
            "fx, fy, mz, mx, my (N, N m; ISO W-axes) for loads fz (N), slip ratios, slip angles "
            "and cambers (rad), broadcast like numpy");
 
   m.def("ride", &ride, py::arg("model"), py::arg("road"), py::arg("speed"),
-        py::arg("params") = py::none(), py::arg("set") = py::dict(),
-        py::arg("at") = "equilibrium", py::arg("input_values") = py::dict(),
-        py::arg("outputs") = py::none(), py::arg("controller") = py::none(),
-        py::arg("n_min") = 0.011, py::arg("n_max") = 2.83,
+        py::arg("params") = py::none(), py::arg("set") = py::dict(), py::arg("at") = "equilibrium",
+        py::arg("input_values") = py::dict(), py::arg("outputs") = py::none(),
+        py::arg("controller") = py::none(), py::arg("n_min") = 0.011, py::arg("n_max") = 2.83,
         "As `vsim ride MODEL --road iso8608:C --speed 20`: the figures as a dict");
 
   py::class_<Table>(m, "SweepResult", "The results table of vsim.sweep (results.csv)")
@@ -935,7 +949,8 @@ PYBIND11_MODULE(vsim, m) {
              return t.columns.empty() ? py::ssize_t(0) : py::len(t.data[py::str(t.columns[0])]);
            })
       .def("to_pandas", [](const Table& t) {
-        return py::module_::import("pandas").attr("DataFrame")(t.data, py::arg("columns") = t.columns);
+        return py::module_::import("pandas").attr("DataFrame")(t.data,
+                                                               py::arg("columns") = t.columns);
       });
 
   m.def("sweep", &sweep, py::arg("sweep"), py::arg("out") = py::none(), py::arg("jobs") = 0,

@@ -302,8 +302,8 @@ std::unique_ptr<Controller> load_plugin(const fs::path& library,
 fs::path builtin_plugin_dir() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  fs::path dir = ec || exe.empty() ? fs::path()
-                                   : exe.parent_path().parent_path() / "lib" / "vsim" / "plugins";
+  fs::path dir =
+      ec || exe.empty() ? fs::path() : exe.parent_path().parent_path() / "lib" / "vsim" / "plugins";
   if (!dir.empty() && fs::is_directory(dir, ec)) return dir;
   // Linked into a shared object the program loaded (the Python module, build/python/vsim*.so):
   // the same place relative to that object.

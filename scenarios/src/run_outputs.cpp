@@ -11,8 +11,7 @@ namespace vsim::scenarios {
 
 namespace fs = std::filesystem;
 
-std::vector<fs::path> run_with_compare(const Scenario& sc,
-                                       const RunOptions& ro,
+std::vector<fs::path> run_with_compare(const Scenario& sc, const RunOptions& ro,
                                        std::vector<RunResult>* results) {
   std::vector<fs::path> dirs;
   // --params replaces the parameter set, so the file's label would mislabel the run.

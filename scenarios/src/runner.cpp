@@ -301,10 +301,10 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   // No silent NaN: a value that is not finite stops the run, and nothing is written.
   auto non_finite = [&](const std::string& what, double v, double t) {
     throw SolverError(context + ": " + what + " is not finite (" +
-                        (std::isnan(v) ? "nan"
-                         : v > 0       ? "inf"
-                                       : "-inf") +
-                        ") at t = " + files::format_number(t) + " s");
+                      (std::isnan(v) ? "nan"
+                       : v > 0       ? "inf"
+                                     : "-inf") +
+                      ") at t = " + files::format_number(t) + " s");
   };
   // A full disk (ENOSPC) or a file-size limit (EFBIG; SIGXFSZ is ignored): errno is the
   // write's, read right after the stream failed.

@@ -12,8 +12,7 @@ namespace vsim::scenarios {
 
 /// Runs the scenario, and its `compare:` run into OUT/<label> if it has one. Returns the run
 /// directories, main first.
-std::vector<std::filesystem::path> run_with_compare(const Scenario& sc,
-                                                    const RunOptions& ro,
+std::vector<std::filesystem::path> run_with_compare(const Scenario& sc, const RunOptions& ro,
                                                     std::vector<RunResult>* results);
 
 /// Everything `vsim run` writes (the results of the run and of its compare: twin, the plots,
