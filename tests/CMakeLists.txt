@@ -94,13 +94,26 @@ add_test(NAME layering.invariants
 # The Python module (docs/python.md): pytest on tests/python, one ctest entry per file, with
 # the module of this build tree and its vsim program.
 if(VSIM_PYTHON)
+  # test_examples.py: one entry per example script of docs/python.md.
   file(GLOB _vsim_pytests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  set(_vsim_pyentries "")
   foreach(f ${_vsim_pytests})
     get_filename_component(_name ${f} NAME_WE)
+    if(_name STREQUAL "test_examples")
+      foreach(ex bode_half_car passive_vs_active python_controller)
+        list(APPEND _vsim_pyentries "${_name}.${ex}|${f}|-k|${ex}")
+      endforeach()
+    else()
+      list(APPEND _vsim_pyentries "${_name}|${f}")
+    endif()
+  endforeach()
+  foreach(e ${_vsim_pyentries})
+    string(REPLACE "|" ";" e "${e}")
+    list(POP_FRONT e _name)
     add_test(NAME python.${_name}
-             COMMAND ${VSIM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${f}
+             COMMAND ${VSIM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${e}
              WORKING_DIRECTORY ${VSIM_TEST_TMPDIR})
     set_tests_properties(python.${_name} PROPERTIES ENVIRONMENT
-      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;VSIM_BIN=$<TARGET_FILE:vsim>;VSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};TMPDIR=${VSIM_TEST_TMPDIR};PYTHONDONTWRITEBYTECODE=1")
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;VSIM_BIN=$<TARGET_FILE:vsim>;VSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};TMPDIR=${VSIM_TEST_TMPDIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
   endforeach()
 endif()
