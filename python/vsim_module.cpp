@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <signal.h>
 #include <stdlib.h>
 
 #include <charconv>
@@ -573,7 +574,15 @@ py::object run(const py::object& scenario, const py::dict& set, const py::object
     py::gil_scoped_release nogil;
     started = monotonic_now();
     scenarios::RunOutputs outputs(sc, dir);
+    // begin() installs the CLI's SIGINT/SIGTERM clean-up handlers; Python keeps its own
+    // (Ctrl-C raises KeyboardInterrupt once the run returns; a failed run cleans up anyway).
+    struct sigaction old_int {
+    }, old_term{};
+    sigaction(SIGINT, nullptr, &old_int);
+    sigaction(SIGTERM, nullptr, &old_term);
     outputs.begin();
+    sigaction(SIGINT, &old_int, nullptr);
+    sigaction(SIGTERM, &old_term, nullptr);
     dirs = scenarios::run_with_compare(sc, ro, nullptr);
     outputs.commit();
     finished = monotonic_now();
