@@ -17,6 +17,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -576,13 +577,16 @@ py::object run(const py::object& scenario, const py::dict& set, const py::object
     scenarios::RunOutputs outputs(sc, dir);
     // begin() installs the CLI's SIGINT/SIGTERM clean-up handlers; Python keeps its own
     // (Ctrl-C raises KeyboardInterrupt once the run returns; a failed run cleans up anyway).
-    struct sigaction old_int {
-    }, old_term{};
+    static std::mutex signal_mutex;  // two threads' runs: save and restore in turn
+    std::unique_lock<std::mutex> lock(signal_mutex);
+    struct sigaction old_int {};
+    struct sigaction old_term {};
     sigaction(SIGINT, nullptr, &old_int);
     sigaction(SIGTERM, nullptr, &old_term);
     outputs.begin();
     sigaction(SIGINT, &old_int, nullptr);
     sigaction(SIGTERM, &old_term, nullptr);
+    lock.unlock();
     dirs = scenarios::run_with_compare(sc, ro, nullptr);
     outputs.commit();
     finished = monotonic_now();
