@@ -577,16 +577,23 @@ py::object run(const py::object& scenario, const py::dict& set, const py::object
     scenarios::RunOutputs outputs(sc, dir);
     // begin() installs the CLI's SIGINT/SIGTERM clean-up handlers; Python keeps its own
     // (Ctrl-C raises KeyboardInterrupt once the run returns; a failed run cleans up anyway).
-    static std::mutex signal_mutex;  // two threads' runs: save and restore in turn
-    std::unique_lock<std::mutex> lock(signal_mutex);
-    struct sigaction old_int {};
-    struct sigaction old_term {};
-    sigaction(SIGINT, nullptr, &old_int);
-    sigaction(SIGTERM, nullptr, &old_term);
-    outputs.begin();
-    sigaction(SIGINT, &old_int, nullptr);
-    sigaction(SIGTERM, &old_term, nullptr);
-    lock.unlock();
+    {
+      static std::mutex signal_mutex;  // two threads' runs: save and restore in turn
+      const std::lock_guard<std::mutex> lock(signal_mutex);
+      struct Saved {
+        struct sigaction old_int {};
+        struct sigaction old_term {};
+        Saved() {
+          sigaction(SIGINT, nullptr, &old_int);
+          sigaction(SIGTERM, nullptr, &old_term);
+        }
+        ~Saved() {
+          sigaction(SIGINT, &old_int, nullptr);
+          sigaction(SIGTERM, &old_term, nullptr);
+        }
+      } saved;
+      outputs.begin();
+    }
     dirs = scenarios::run_with_compare(sc, ro, nullptr);
     outputs.commit();
     finished = monotonic_now();
