@@ -797,6 +797,11 @@ PYBIND11_MODULE(vsim, m) {
   using namespace vsim::python;
   m.doc() = "vsim, the multibody vehicle simulator, from Python (docs/python.md)";
   m.attr("__version__") = VSIM_VERSION;
+  // numpy's C API now, with the GIL: its first use from a thread (a run's results) would take
+  // pybind11's function-local static while another thread holds the GIL (a deadlock).
+  py::module_::import("numpy");
+  (void)py::detail::npy_api::get();
+  (void)py::dtype::of<double>();
 
   g_error = PyErr_NewExceptionWithDoc("vsim.Error", "Every vsim error.", PyExc_Exception, nullptr);
   auto sub = [&](const char* name, const char* doc) {
