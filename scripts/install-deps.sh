@@ -7,7 +7,9 @@ googletest libgtest-dev libgmock-dev libbenchmark-dev
 libosmesa6-dev libassimp-dev libpng-dev ffmpeg gnuplot-nox
 libfreetype-dev fonts-dejavu-core chromium
 libslicot-dev liblapack-dev libblas-dev gfortran libmujoco-dev
-libopenmpi-dev openmpi-bin time"
+libopenmpi-dev openmpi-bin time
+pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-scipy
+python3-matplotlib python3-pandas"
 # `install-deps.sh fuzz` (make fuzz): the compiler and runtime of the libFuzzer targets instead.
 [ "${1:-}" = fuzz ] && PKGS="clang libclang-rt-14-dev cmake"
 missing=""
