@@ -74,7 +74,10 @@ TEST(ParetoFront, IsTheQuarterCircleAmongPointsInsideTheSquare) {
 }
 
 struct SweepPlots : ::testing::Test {
-  fs::path dir = fs::temp_directory_path() / "vsim_sweep_plots";
+  // One directory per test: ctest runs the tests of this fixture in parallel processes.
+  fs::path dir = fs::temp_directory_path() /
+                 ("vsim_sweep_plots_" +
+                  std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   void SetUp() override {
     fs::remove_all(dir);
     fs::create_directories(dir);

@@ -105,7 +105,10 @@ std::vector<SweepSummary> run_ranks(const Sweep& s, const fs::path& out, int ran
 }
 
 struct SweepRanks : ::testing::Test {
-  fs::path dir = fs::temp_directory_path() / "vsim_sweep_ranks";
+  // One directory per test: ctest runs the tests of this fixture in parallel processes.
+  fs::path dir = fs::temp_directory_path() /
+                 ("vsim_sweep_ranks_" +
+                  std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   void SetUp() override {
     fs::remove_all(dir);
     fs::create_directories(dir);
