@@ -129,10 +129,10 @@ TEST_F(SweepRanks, ThreeRanksGiveTheResultsOfOneThreadByteForByte) {
     const auto sums = run_ranks(s, out, ranks, threads);
     EXPECT_EQ(read(out / "results.csv"), read(serial.results)) << ranks << " ranks";
     EXPECT_EQ(sums[0].ranks, ranks);
-    long run = sums[0].run, by_others = 0;
-    for (std::size_t r = 1; r < sums.size(); ++r) by_others += sums[r].run;
+    // Which rank ran how many cases depends on timing (rank 0's own worker may take them all on
+    // a loaded machine), so only the total is asserted; results.csv above is the real check.
+    long run = sums[0].run;
     EXPECT_EQ(run, 30);
-    EXPECT_GT(by_others, 0) << "the other ranks ran no case";
     EXPECT_EQ(sums[0].failed, 15);
     EXPECT_FALSE(fs::exists(sums.size() > 1 ? sums[1].results : fs::path("/nonexistent")));
   }
