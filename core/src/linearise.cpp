@@ -77,8 +77,9 @@ lti::StateSpace linearise(const Model& model, const OperatingPoint& op,
   const auto np = static_cast<int>(z0p.size());
   Eigen::VectorXd z0(np + nc);
   z0.head(np) = z0p;
-  if (nc > 0) z0.tail(nc) = op.y.size() == n0 + nc ? Eigen::VectorXd(op.y.tail(nc))
-                                                  : Eigen::VectorXd::Zero(nc);
+  if (nc > 0)
+    z0.tail(nc) =
+        op.y.size() == n0 + nc ? Eigen::VectorXd(op.y.tail(nc)) : Eigen::VectorXd::Zero(nc);
   const auto n = static_cast<int>(z0.size());
   // g(z, u) = [z'; outputs]: one evaluation gives both the dynamics and the outputs. With a
   // controller z = [plant minimal state; controller states] and y' comes from the closed loop.
@@ -95,7 +96,8 @@ lti::StateSpace linearise(const Model& model, const OperatingPoint& op,
   const auto all = state_names(model);
   for (int d : mc.independent_q) L.states.push_back(all[static_cast<std::size_t>(d)]);
   for (int d : mc.independent_v) L.states.push_back(all[static_cast<std::size_t>(model.nv() + d)]);
-  for (int k = 0; k < model.nx(); ++k) L.states.push_back(all[static_cast<std::size_t>(2 * model.nv() + k)]);
+  for (int k = 0; k < model.nx(); ++k)
+    L.states.push_back(all[static_cast<std::size_t>(2 * model.nv() + k)]);
   if (feedback)
     for (const auto& s : feedback->state_names()) L.states.push_back(s);
   for (int i : inputs) L.inputs.push_back(model.inputs.at(static_cast<std::size_t>(i)).name);
@@ -104,23 +106,9 @@ lti::StateSpace linearise(const Model& model, const OperatingPoint& op,
   L.C.resize(no, n);
   L.B.resize(n, ni);
   L.D.resize(no, ni);
-  // richardson_derivative's arithmetic, (4 D(h/2) - D(h)) / 3 with D(s) = (g(x + s) - g(x - s))
-  // / 2s, on the variable x (a component of z or u) in place.
   Eigen::VectorXd gp(n + no), gm(n + no), fine(n + no), d(n + no), z = z0, u = op.u;
-  auto column = [&](double& x, double h) {
-    const double x0 = x;
-    auto central = [&](double s, Eigen::VectorXd& c) {
-      x = x0 + s;
-      g(z, u, gp);
-      x = x0 - s;
-      g(z, u, gm);
-      x = x0;
-      c = (gp - gm) / (2 * s);
-    };
-    central(h / 2, fine);
-    central(h, d);
-    d = (4.0 * fine - d) / 3.0;
-  };
+  auto eval = [&](Eigen::VectorXd& r) { g(z, u, r); };
+  auto column = [&](double& x, double h) { richardson_in_place(eval, x, h, gp, gm, fine, d); };
   for (int j = 0; j < n; ++j) {
     column(z[j], derivative_step(z0[j]));
     L.A.col(j) = d.head(n);

@@ -44,17 +44,34 @@ lti::StateSpace linearise(const Model& model, const OperatingPoint& op,
 /// Names of the DAE states: coordinate names, then "<name>_dot", then element state names.
 std::vector<std::string> state_names(const Model& model);
 
-/// Central difference with Richardson extrapolation of a vector function at x along
-/// direction e_j with step h: (4 D(h/2) - D(h)) / 3.
+/// Central difference with Richardson extrapolation, (4 D(h/2) - D(h)) / 3 with
+/// D(s) = (g(x + s) - g(x - s)) / 2s, on the variable x in place (restored on return):
+/// eval(out) writes g at the current x into out. gp, gm and fine are work vectors and d the
+/// result, all kept by the caller so that a column allocates nothing once they are sized.
+/// D(h/2) is evaluated first.
+template <class Eval>
+void richardson_in_place(Eval&& eval, double& x, double h, Eigen::VectorXd& gp,
+                         Eigen::VectorXd& gm, Eigen::VectorXd& fine, Eigen::VectorXd& d) {
+  const double x0 = x;
+  auto central = [&](double s, Eigen::VectorXd& c) {
+    x = x0 + s;
+    eval(gp);
+    x = x0 - s;
+    eval(gm);
+    x = x0;
+    c = (gp - gm) / (2 * s);
+  };
+  central(h / 2, fine);
+  central(h, d);
+  d = (4.0 * fine - d) / 3.0;
+}
+
+/// The same for a vector function f(x) along direction e_j with step h.
 template <class F>
 Eigen::VectorXd richardson_derivative(F&& f, const Eigen::VectorXd& x, int j, double h) {
-  auto central = [&](double s) {
-    Eigen::VectorXd xp = x, xm = x;
-    xp[j] += s;
-    xm[j] -= s;
-    return Eigen::VectorXd((f(xp) - f(xm)) / (2 * s));
-  };
-  return (4.0 * central(h / 2) - central(h)) / 3.0;
+  Eigen::VectorXd xv = x, gp, gm, fine, d;
+  richardson_in_place([&](Eigen::VectorXd& out) { out = f(xv); }, xv[j], h, gp, gm, fine, d);
+  return d;
 }
 
 /// The step of richardson_derivative for a variable of value x.
