@@ -83,6 +83,75 @@ std::pair<double, double> constraint_drift(const Model& model, const Data& data)
   return {pos, vel};
 }
 
+void constraint_residual(const Model& model, const Data& data, const double* lambda,
+                         const double* mu, const double* lambda_a, ConstraintTerms& scratch,
+                         double* rq, double* rv, double* g, double* gv, double* av) {
+  const std::size_t nb = model.bodies.size();
+  std::vector<Vec6>& wl = scratch.w_lambda;
+  std::vector<Vec6>& wm = scratch.w_mu;
+  wl.assign(nb, Vec6::Zero());  // no allocation once sized
+  wm.assign(nb, Vec6::Zero());
+  auto add_force = [](std::vector<Vec6>& w, int body, const Vec3& p, const Vec3& F) {
+    if (body < 0) return;
+    w[static_cast<std::size_t>(body)].head<3>() += p.cross(F);
+    w[static_cast<std::size_t>(body)].tail<3>() += F;
+  };
+  auto add_moment = [](std::vector<Vec6>& w, int body, const Vec3& m) {
+    if (body >= 0) w[static_cast<std::size_t>(body)].head<3>() += m;
+  };
+  auto world_w = [&](int body) {
+    return body >= 0 ? Vec3(data.pose[body].R * data.v[body].head<3>()) : Vec3::Zero();
+  };
+  const int ng = model.num_position_constraints(), na = model.num_speed_constraints();
+  // G row k = d^T (J2 - J1) + (d x dp)^T Jw_f: G^T x is the force x d at p2, -x d at p1 and the
+  // moment x (d x dp) on the frame body.
+  for (int k = 0; k < ng; ++k) {
+    const PositionConstraint& c = model.position_constraints[k];
+    const Point& P1 = model.points[c.point1];
+    const Point& P2 = model.points[c.point2];
+    const Vec3 p1 = body_point_position(data, P1.body, P1.position);
+    const Vec3 p2 = body_point_position(data, P2.body, P2.position);
+    const Vec3 dp = p2 - p1;
+    const Vec3 d = world_direction(data, c.frame_body, c.direction);
+    g[k] = d.dot(dp) - c.nominal;
+    double gd = d.dot(body_point_velocity(data, P2.body, P2.position) -
+                      body_point_velocity(data, P1.body, P1.position));
+    if (c.frame_body >= 0) gd += world_w(c.frame_body).cross(d).dot(dp);
+    gv[k] = gd;
+    add_force(wl, P2.body, p2, lambda[k] * d);
+    add_force(wl, P1.body, p1, -lambda[k] * d);
+    add_force(wm, P2.body, p2, mu[k] * d);
+    add_force(wm, P1.body, p1, -mu[k] * d);
+    if (c.frame_body >= 0) {
+      const Vec3 n = d.cross(dp);
+      add_moment(wl, c.frame_body, lambda[k] * n);
+      add_moment(wm, c.frame_body, mu[k] * n);
+    }
+  }
+  // A row k = d^T Jp + (o x d)^T Jw: A^T x is the force x d at p and the moment x (o x d).
+  for (int k = 0; k < na; ++k) {
+    const SpeedConstraint& c = model.speed_constraints[k];
+    const Point& P = model.points[c.point];
+    const Vec3 p = body_point_position(data, P.body, P.position);
+    const Vec3 d = world_direction(data, c.frame_body, c.direction);
+    av[k] = d.dot(body_point_velocity(data, P.body, P.position) + world_w(P.body).cross(c.offset));
+    add_force(wl, P.body, p, lambda_a[k] * d);
+    add_moment(wl, P.body, lambda_a[k] * c.offset.cross(d));
+  }
+  // Subtree sums (world forces about one origin add directly), projected on each joint.
+  for (std::size_t i = nb; i-- > 0;) {
+    const Body& b = model.bodies[i];
+    if (b.dof >= 0) {
+      rq[b.dof] += data.S_world[b.dof].dot(wm[i]);
+      rv[b.dof] += data.S_world[b.dof].dot(wl[i]);
+    }
+    if (b.parent >= 0) {
+      wl[static_cast<std::size_t>(b.parent)] += wl[i];
+      wm[static_cast<std::size_t>(b.parent)] += wm[i];
+    }
+  }
+}
+
 double position_constraint_nominal(const Model& model, const PositionConstraint& c) {
   Data d(model);
   const Eigen::VectorXd z = Eigen::VectorXd::Zero(model.nv());

@@ -96,21 +96,16 @@ void MultibodyDae::plant_residual_at_kinematics(const double* y, const double* y
   }
   for (int i = 0; i < nx; ++i) res[2 * nv + i] = yp[2 * nv + i] - xdot_[i];
   if (!model_.constrained()) return;
-  const int ng = model_.num_position_constraints(), na = model_.num_speed_constraints();
   if (!constraint_rows_) {
     for (int i = model_.lambda_offset(); i < model_.ny(); ++i) res[i] = 0.0;
     return;
   }
-  evaluate_constraint_terms(false);
-  const Eigen::Map<const Eigen::VectorXd> lambda(y + model_.lambda_offset(), ng);
-  const Eigen::Map<const Eigen::VectorXd> mu(y + model_.mu_offset(), ng);
-  const Eigen::Map<const Eigen::VectorXd> lambda_a(y + model_.lambda_a_offset(), na);
-  Eigen::Map<Eigen::VectorXd> rq(res, nv), rv(res + nv, nv);
-  rq.noalias() += ct_.G.transpose() * mu;
-  rv.noalias() += ct_.G.transpose() * lambda + ct_.A.transpose() * lambda_a;
-  Eigen::Map<Eigen::VectorXd>(res + model_.lambda_offset(), ng) = ct_.g;
-  Eigen::Map<Eigen::VectorXd>(res + model_.mu_offset(), ng).noalias() = ct_.G * v_;
-  Eigen::Map<Eigen::VectorXd>(res + model_.lambda_a_offset(), na).noalias() = ct_.A * v_;
+  // g, G v, A v and the multipliers' generalized forces without forming G and A (the Newton
+  // matrix forms them, once per matrix).
+  update_motion_subspaces(model_, data_);
+  const int lo = model_.lambda_offset(), mo = model_.mu_offset(), ao = model_.lambda_a_offset();
+  constraint_residual(model_, data_, y + lo, y + mo, y + ao, ct_, res, res + nv, res + lo,
+                      res + mo, res + ao);
 }
 
 void MultibodyDae::evaluate_constraint_terms(bool with_bias) {

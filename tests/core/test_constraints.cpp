@@ -115,6 +115,39 @@ TEST(Constraints, DriftEqualsTheJacobiansTimesTheSpeeds) {
   }
 }
 
+TEST(Constraints, ResidualTermsEqualTheJacobianProducts) {
+  // constraint_residual() applies the multipliers as point forces and projects them through the
+  // tree; evaluate_constraints() forms G and A. g, G v, A v, G^T mu and G^T lambda + A^T lambda_a
+  // must agree to rounding, and the results are added to what rq and rv already hold.
+  for (unsigned seed : {3u, 4u, 5u}) {
+    Model m;
+    constrained_tree(m, seed);
+    const int nv = m.nv(), ng = m.num_position_constraints(), na = m.num_speed_constraints();
+    std::mt19937 rng(seed + 40);
+    std::uniform_real_distribution<double> u(-1, 1);
+    Eigen::VectorXd q(nv), v(nv), lambda(ng), mu(ng), lambda_a(na), rq0(nv), rv0(nv);
+    for (int i = 0; i < nv; ++i) q[i] = u(rng), v[i] = u(rng), rq0[i] = u(rng), rv0[i] = u(rng);
+    for (int k = 0; k < ng; ++k) lambda[k] = 100 * u(rng), mu[k] = 10 * u(rng);
+    for (int k = 0; k < na; ++k) lambda_a[k] = 100 * u(rng);
+    const ConstraintTerms t = terms_at(m, q, v);
+    Data d(m);
+    forward_kinematics(m, d, q, v);
+    update_motion_subspaces(m, d);
+    ConstraintTerms scratch;
+    Eigen::VectorXd rq = rq0, rv = rv0, g(ng), gv(ng), av(na);
+    constraint_residual(m, d, lambda.data(), mu.data(), lambda_a.data(), scratch, rq.data(),
+                        rv.data(), g.data(), gv.data(), av.data());
+    const Eigen::VectorXd rq_ref = rq0 + t.G.transpose() * mu;
+    const Eigen::VectorXd rv_ref = rv0 + t.G.transpose() * lambda + t.A.transpose() * lambda_a;
+    EXPECT_LT((g - t.g).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_LT((gv - t.G * v).cwiseAbs().maxCoeff(), 1e-13);
+    EXPECT_LT((av - t.A * v).cwiseAbs().maxCoeff(), 1e-13);
+    EXPECT_LT((rq - rq_ref).cwiseAbs().maxCoeff(), 1e-12 * rq_ref.cwiseAbs().maxCoeff());
+    EXPECT_LT((rv - rv_ref).cwiseAbs().maxCoeff(), 1e-12 * rv_ref.cwiseAbs().maxCoeff());
+    EXPECT_GT((rv - rv0).norm(), 1.0);  // the multipliers' forces are not negligible
+  }
+}
+
 TEST(Constraints, VelocityProductTermsMatchDifferencesAlongTheMotion) {
   // Gdot_v = d/dt (G(q) v) with v held: central difference of G(q +- h v) v.
   Model m;

@@ -28,6 +28,7 @@ struct ConstraintTerms {
   // Scratch of evaluate_constraints(), kept here so that the residual does not allocate.
   Eigen::Matrix<double, 3, Eigen::Dynamic> J1, J2, Jw;
   std::vector<Vec6> a0;  ///< bias accelerations of the bodies (with_bias)
+  std::vector<Vec6> w_lambda, w_mu;  ///< world spatial forces per body (constraint_residual)
 };
 
 /// Evaluates all constraints. Needs forward_kinematics() and update_motion_subspaces() on data.
@@ -39,6 +40,18 @@ void evaluate_constraints(const Model& model, const Data& data, ConstraintTerms&
 /// points' velocities (G v = d.(v2 - v1) + (w_f x d).(p2 - p1), A v = d.(v_p + w x o)) without
 /// forming G or A: what a run records as its constraint drift. Needs forward_kinematics().
 std::pair<double, double> constraint_drift(const Model& model, const Data& data);
+
+/// The constraint part of the GGL residual without forming G or A: writes g, G v and A v, and
+/// adds G^T mu to rq and G^T lambda + A^T lambda_a to rv (each nv). The generalized forces come
+/// from the constraint forces applied at their points as world spatial forces, summed over each
+/// joint's subtree and projected on its world motion subspace (J_p^T F = S^T (p x F, F)); the
+/// rates from the points' velocities, as in constraint_drift(). Equal to the products with
+/// evaluate_constraints()' G and A up to rounding, at O(bodies + constraints) instead of
+/// O(constraints x nv). Needs forward_kinematics() and update_motion_subspaces(); `scratch`
+/// only lends its w_lambda and w_mu.
+void constraint_residual(const Model& model, const Data& data, const double* lambda,
+                         const double* mu, const double* lambda_a, ConstraintTerms& scratch,
+                         double* rq, double* rv, double* g, double* gv, double* av);
 
 /// Nominal value d.(p2 - p1) of a position constraint at q = 0 (what g measures from).
 double position_constraint_nominal(const Model& model, const PositionConstraint& c);
