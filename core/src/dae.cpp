@@ -104,8 +104,8 @@ void MultibodyDae::plant_residual_at_kinematics(const double* y, const double* y
   // matrix forms them, once per matrix).
   update_motion_subspaces(model_, data_);
   const int lo = model_.lambda_offset(), mo = model_.mu_offset(), ao = model_.lambda_a_offset();
-  constraint_residual(model_, data_, y + lo, y + mo, y + ao, ct_, res, res + nv, res + lo,
-                      res + mo, res + ao);
+  constraint_residual(model_, data_, y + lo, y + mo, y + ao, ct_, res, res + nv, res + lo, res + mo,
+                      res + ao);
 }
 
 void MultibodyDae::evaluate_constraint_terms(bool with_bias) {
