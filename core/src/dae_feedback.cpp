@@ -196,24 +196,28 @@ void MultibodyDae::jacobian(const double* y, const double* yp, const Eigen::Vect
   // commands and controller rows); what follows then adds only the other columns' couplings.
   if (by_difference) difference_columns(y, yp, u, cj, Jp);  // leaves the kinematics at y
 
-  // dm/dy and dm/dy' by central differences of the measurement map, over the columns it can
+  // dm/dy and dm/dy' by forward differences of the measurement map, over the columns it can
   // depend on (q, v and the measured elements' states; the multipliers never enter outputs).
+  // The matrix only drives Newton (linearisation differences the loop itself, by Richardson),
+  // so sqrt(eps) forward steps suffice: errors near 1e-8 relative (Dennis & Schnabel 1996,
+  // sec. 5.4), at half the evaluations of central ones.
+  const double rel = 1.4901161193847656e-08;
   dm_.setZero();
   yv_ = Eigen::Map<const Eigen::VectorXd>(y, n0);
+  kinematics(y);  // m at y, from the same stages as the perturbed evaluations
+  measured_forces(y, uf0_);
+  measure(y, yp);
+  mp_ = m_;
   for (int j : measure_columns_) {
     if (by_difference && j < 2 * nv) continue;  // in the differenced columns already
-    const double h = 1e-7 * std::max(1.0, std::fabs(yv_[j])), y0 = yv_[j];
-    yv_[j] = y0 + h;
-    kinematics(yv_.data());
-    measured_forces(yv_.data(), uf0_);
-    measure(yv_.data(), yp);
-    mp_ = m_;
-    yv_[j] = y0 - h;
+    const double y0 = yv_[j];
+    yv_[j] = y0 + rel * std::max(1.0, std::fabs(y0));
+    const double h = yv_[j] - y0;  // the step as represented
     kinematics(yv_.data());
     measured_forces(yv_.data(), uf0_);
     measure(yv_.data(), yp);
     yv_[j] = y0;
-    dm_.col(j) = (mp_ - m_) / (2 * h);
+    dm_.col(j) = (m_ - mp_) / h;
   }
   kinematics(y);
   measured_forces(y, uf0_);
@@ -226,18 +230,17 @@ void MultibodyDae::jacobian(const double* y, const double* yp, const Eigen::Vect
     dm_.col(j) += cj * (mp_ - m_);
   }
 
-  // dF/du_c: the commands enter only the force rows [ID - Q; x' - f], by central differences
-  // of the force stage at the current kinematics.
+  // dF/du_c: the commands enter only the force rows [ID - Q; x' - f], by forward differences
+  // of the force stage at the current kinematics (sqrt(eps) steps, as above).
   const auto& cmd = fb_->commanded_inputs();
+  if (nu > 0) force_rows(y, yp, uf0_, rows_m_.data());
   for (int k = 0; k < nu; ++k) {
     const int i = cmd[static_cast<std::size_t>(k)];
-    const double h = 1e-6 * std::max(1.0, std::fabs(uf0_[i]));
     uf_ = uf0_;
-    uf_[i] += h;
+    uf_[i] += rel * std::max(1.0, std::fabs(uf0_[i]));
+    const double h = uf_[i] - uf0_[i];
     force_rows(y, yp, uf_, rows_p_.data());
-    uf_[i] -= 2 * h;
-    force_rows(y, yp, uf_, rows_m_.data());
-    ru_.col(k) = (rows_p_ - rows_m_) / (2 * h);
+    ru_.col(k) = (rows_p_ - rows_m_) / h;
   }
 
   if (!fb_lti_) fb_->jacobians(t_, y + n0, m0_.data(), fb_a_, fb_b_, fb_c_, fb_d_);
