@@ -51,14 +51,18 @@ else()
   message(STATUS "bench: MuJoCo not found (libmujoco-dev), bench_vsim's MuJoCo row says not built")
 endif()
 
+# The start-up floor: a C++ hello world, timed beside `vsim --version`.
+add_executable(startup_floor startup_floor.cpp)
+
 add_executable(bench_vsim bench_vsim.cpp)
 target_compile_definitions(bench_vsim PRIVATE VSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            VSIM_BINARY_DIR="${PROJECT_BINARY_DIR}"
                            VSIM_EXE="$<TARGET_FILE:vsim>"
-                           HANDCODED_RUN_EXE="$<TARGET_FILE:handcoded_full_car_run>")
+                           HANDCODED_RUN_EXE="$<TARGET_FILE:handcoded_full_car_run>"
+                           STARTUP_FLOOR_EXE="$<TARGET_FILE:startup_floor>")
 target_link_libraries(bench_vsim PRIVATE vsim_handcoded_dw_full vsim_handcoded_dw vsim_bench_mujoco
                       vsim::scenarios vsim::vehicles vsim::core vsim_warnings)
-add_dependencies(bench_vsim vsim handcoded_full_car_run)
+add_dependencies(bench_vsim vsim handcoded_full_car_run startup_floor)
 
 if(TARGET GTest::gtest_main)
   add_executable(test_handcoded_dw_full test_handcoded_dw_full.cpp)

@@ -716,6 +716,27 @@ int main(int argc, char** argv) {
                       "; the difference " + time_text(proc_vsim - p.wall) +
                       fmt(" = %.2fx HFP", (proc_vsim - p.wall) / proc_hand));
     table.push_back(r);
+    // The same item's second command, and the floor: a C++ hello world timed in the same run.
+    const auto pi = median_process(
+        {VSIM_EXE, "info", (kSource / "vehicles/models/quarter_car.urdf").string()},
+        std::max(opt.repeats, opt.quick ? 1 : 11));
+    Row ri = make_row("startup_info", "start-up: vsim info quarter_car.urdf (process)");
+    ri.cost = time_text(pi.wall) + " (cpu " + time_text(pi.cpu) + ")";
+    ri.value = pi.cpu;
+    ri.value_text = time_text(pi.cpu) + " cpu";
+    ri.target = 5e-3;
+    ri.target_text = "<= 5 ms";
+    table.push_back(ri);
+    const auto pf = median_process({STARTUP_FLOOR_EXE}, std::max(opt.repeats, opt.quick ? 1 : 11));
+    Row rf = make_row("startup_floor", "[FLOOR] C++ hello world (PIE, shared libstdc++)");
+    rf.cost = time_text(pf.wall) + " (cpu " + time_text(pf.cpu) + ")";
+    rf.value = pf.cpu;
+    rf.value_text = time_text(pf.cpu) + " cpu";
+    rf.check = "info";
+    table.push_back(rf);
+    notes.push_back("start-up: vsim --version " + time_text(p.cpu) + " cpu = " +
+                    time_text(p.cpu - pf.cpu) + " above a C++ hello world's " +
+                    time_text(pf.cpu) + " (exec, loader and libstdc++ on this machine)");
   }
   if (selected("mujoco") || selected("full_car")) {
     Row m = make_row("mujoco", "[MJ] MuJoCo RK4 1 ms, full car 15 s");

@@ -478,12 +478,33 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   // vsim computed. A row is formatted into one buffer and written with one call. The time is
   // first rounded to 12 significant digits so that the output grid k * dt reads 0.3, not
   // 0.30000000000000004.
+  // A column whose value is bit for bit the previous row's (a held input, a resting coordinate)
+  // reuses that row's text instead of formatting it again: the same bytes, without to_chars.
   std::string row;
-  auto put = [&row](bool comma, double v) {
+  struct CachedText {
+    std::uint64_t bits = 0;
+    bool valid = false;
+    std::uint8_t size = 0;
+    char text[32];
+  };
+  std::vector<CachedText> ts_cache(signals.size()),
+      st_cache(static_cast<std::size_t>(model.nq()) + model.inputs.size());
+  auto put_cached = [&row](CachedText& c, double v) {
+    v += 0.0;  // no "-0" in the files
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    if (!c.valid || c.bits != bits) {
+      c.size =
+          static_cast<std::uint8_t>(std::to_chars(c.text, c.text + sizeof c.text, v).ptr - c.text);
+      c.bits = bits;
+      c.valid = true;
+    }
+    row += ',';
+    row.append(c.text, c.size);
+  };
+  auto put_time = [&row](double t) {
     char buf[40];
-    char* p = buf;
-    if (comma) *p++ = ',';
-    p = std::to_chars(p, buf + sizeof buf, v + 0.0).ptr;  // + 0.0: no "-0" in the files
+    const char* p = std::to_chars(buf, buf + sizeof buf, t + 0.0).ptr;  // + 0.0: no "-0"
     row.append(buf, static_cast<std::size_t>(p - buf));
   };
   const std::string context = "scenario '" + sc.name + "' (" + file + ")";
@@ -516,7 +537,8 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     double t = 0.0;
     std::from_chars(tbuf, r12.ptr, t);  // the time as written, also for summary.json
     row.clear();
-    put(false, t);
+    put_time(t);
+    const std::size_t time_text = row.size();  // reused for states.csv
     for (std::size_t c = 0; c < signals.size(); ++c) {
       const int src = column_source[c];
       const double v = src >= 0           ? outs[static_cast<std::size_t>(src)]
@@ -524,7 +546,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
                        : src == kNoState  ? 0.0
                                           : sim.y()[model.ny() + (kStateBase - src)];
       if (!std::isfinite(v)) non_finite("signal '" + signals[c] + "'", v, t);
-      put(true, v);
+      put_cached(ts_cache[c], v);
       stats[c].add(t, v + 0.0);
       metrics[c].add(t, v + 0.0);
     }
@@ -532,17 +554,16 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     row += '\n';
     os.write(row.data(), static_cast<std::streamsize>(row.size()));
     if (!os) write_failed(result.timeseries);
-    row.clear();
-    put(false, t);
+    row.resize(time_text);
     for (int d = 0; d < model.nq(); ++d) {
       if (!std::isfinite(sim.y()[d]))
         non_finite("coordinate '" + model.dof_name(d) + "'", sim.y()[d], t);
-      put(true, sim.y()[d]);
+      put_cached(st_cache[static_cast<std::size_t>(d)], sim.y()[d]);
     }
     for (Eigen::Index i = 0; i < u_plant.size(); ++i) {
       if (!std::isfinite(u_plant[i]))
         non_finite("input '" + model.inputs[static_cast<std::size_t>(i)].name + "'", u_plant[i], t);
-      put(true, u_plant[i]);
+      put_cached(st_cache[static_cast<std::size_t>(model.nq() + i)], u_plant[i]);
     }
     row += '\n';
     ss.write(row.data(), static_cast<std::streamsize>(row.size()));
