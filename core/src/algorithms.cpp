@@ -83,6 +83,20 @@ void update_kinematics(const Model& model, Data& data, const Eigen::VectorXd& q,
   }
 }
 
+namespace {
+// The spatial inertia times a motion (w, v) about the body origin, from the mass, centre of mass
+// c and rotational inertia I_c: p = m (v + w x c), (I_c w + c x p, p). The same as b.I * m
+// (RBDA eq. 2.63) up to rounding, in 33 flops instead of 66.
+Vec6 inertia_times(const Body& b, const Vec6& m) {
+  const Vec3 w = m.head<3>();
+  const Vec3 p = b.mass * (m.tail<3>() + w.cross(b.com));
+  Vec6 h;
+  h.head<3>() = b.inertia * w + b.com.cross(p);
+  h.tail<3>() = p;
+  return h;
+}
+}  // namespace
+
 void rnea(const Model& model, Data& data, const Eigen::VectorXd& qdd) {
   // RBDA Table 5.1: a_0 = -g, forward pass for accelerations and body forces, backward pass
   // projecting forces onto the joint axes. External forces (world coordinates) are mapped to
@@ -100,8 +114,9 @@ void rnea(const Model& model, Data& data, const Eigen::VectorXd& qdd) {
       data.f[i] = Vec6::Zero() - data.pose[i].force_to_child(data.f_ext[i]);
       continue;
     }
-    const Vec6 Iv = b.I * data.v[i];
-    data.f[i] = b.I * ai + cross_force(data.v[i], Iv) - data.pose[i].force_to_child(data.f_ext[i]);
+    const Vec6 Iv = inertia_times(b, data.v[i]);
+    data.f[i] = inertia_times(b, ai) + cross_force(data.v[i], Iv) -
+                data.pose[i].force_to_child(data.f_ext[i]);
   }
   for (int i = n - 1; i >= 0; --i) {
     const Body& b = model.bodies[i];
@@ -169,16 +184,6 @@ std::vector<Vec3> nominal_point_positions(const Model& model) {
   for (std::size_t p = 0; p < model.points.size(); ++p)
     out.push_back(point_position(model, d, static_cast<int>(p)));
   return out;
-}
-
-Vec3 body_point_position(const Data& data, int body, const Vec3& local) {
-  return body >= 0 ? data.pose[body].apply(local) : local;
-}
-
-Vec3 body_point_velocity(const Data& data, int body, const Vec3& local) {
-  if (body < 0) return Vec3::Zero();
-  const Vec6& v = data.v[body];
-  return data.pose[body].R * (v.tail<3>() + v.head<3>().cross(local));
 }
 
 void point_jacobian(const Model& model, const Data& data, int body, const Vec3& p_world,

@@ -38,10 +38,16 @@ Vec3 point_position(const Model& model, const Data& data, int point);
 Vec3 nominal_point_position(const Model& model, int point);
 /// Every point's world position at q = 0 (one forward kinematics for all of them).
 std::vector<Vec3> nominal_point_positions(const Model& model);
-/// World position of a body-fixed location.
-Vec3 body_point_position(const Data& data, int body, const Vec3& local);
+/// World position of a body-fixed location. (Inline: the residual calls it per constraint point.)
+inline Vec3 body_point_position(const Data& data, int body, const Vec3& local) {
+  return body >= 0 ? data.pose[static_cast<std::size_t>(body)].apply(local) : local;
+}
 /// World velocity of a body-fixed location. Needs forward_kinematics().
-Vec3 body_point_velocity(const Data& data, int body, const Vec3& local);
+inline Vec3 body_point_velocity(const Data& data, int body, const Vec3& local) {
+  if (body < 0) return Vec3::Zero();
+  const Vec6& v = data.v[static_cast<std::size_t>(body)];
+  return data.pose[static_cast<std::size_t>(body)].R * (v.tail<3>() + v.head<3>().cross(local));
+}
 
 /// 3 x nv Jacobian of the world velocity of the body-fixed point currently at p_world.
 /// Needs update_motion_subspaces().
