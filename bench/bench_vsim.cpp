@@ -701,41 +701,38 @@ int main(int argc, char** argv) {
     table.push_back(b);
   }
   if (selected("startup")) {
-    // Issue 12 item 1: start-up alone, CPU time of `vsim --version` (user + system).
+    // Issue 12 item 1: start-up alone, CPU time (user + system) of `vsim --version` and of
+    // `vsim info` of the quarter car, and the floor: a C++ hello world timed in the same run.
+    const int runs = std::max(opt.repeats, opt.quick ? 1 : 11);
+    auto startup_row = [&](const std::string& id, const std::string& name,
+                           const std::vector<std::string>& command, bool targeted) {
+      const auto p = median_process(command, runs);
+      Row r = make_row(id, name);
+      r.cost = time_text(p.wall) + " (cpu " + time_text(p.cpu) + ")";
+      r.value = p.cpu;
+      r.value_text = time_text(p.cpu) + " cpu";
+      if (targeted) {
+        r.target = 5e-3;
+        r.target_text = "<= 5 ms";
+      } else {
+        r.check = "info";
+      }
+      table.push_back(r);
+      return p;
+    };
     const auto p =
-        median_process({VSIM_EXE, "--version"}, std::max(opt.repeats, opt.quick ? 1 : 11));
-    Row r = make_row("startup", "start-up: vsim --version (process)");
-    r.cost = time_text(p.wall) + " (cpu " + time_text(p.cpu) + ")";
-    r.value = p.cpu;
-    r.value_text = time_text(p.cpu) + " cpu";
-    r.target = 5e-3;
-    r.target_text = "<= 5 ms";
+        startup_row("startup", "start-up: vsim --version (process)", {VSIM_EXE, "--version"}, true);
     if (proc_vsim == proc_vsim)
       notes.push_back("whole process: vsim run " + time_text(proc_vsim) +
                       " wall, of which start-up and exit (vsim --version) " + time_text(p.wall) +
                       "; the difference " + time_text(proc_vsim - p.wall) +
                       fmt(" = %.2fx HFP", (proc_vsim - p.wall) / proc_hand));
-    table.push_back(r);
-    // The same item's second command, and the floor: a C++ hello world timed in the same run.
-    const auto pi = median_process(
-        {VSIM_EXE, "info", (kSource / "vehicles/models/quarter_car.urdf").string()},
-        std::max(opt.repeats, opt.quick ? 1 : 11));
-    Row ri = make_row("startup_info", "start-up: vsim info quarter_car.urdf (process)");
-    ri.cost = time_text(pi.wall) + " (cpu " + time_text(pi.cpu) + ")";
-    ri.value = pi.cpu;
-    ri.value_text = time_text(pi.cpu) + " cpu";
-    ri.target = 5e-3;
-    ri.target_text = "<= 5 ms";
-    table.push_back(ri);
-    const auto pf = median_process({STARTUP_FLOOR_EXE}, std::max(opt.repeats, opt.quick ? 1 : 11));
-    Row rf = make_row("startup_floor", "[FLOOR] C++ hello world (PIE, shared libstdc++)");
-    rf.cost = time_text(pf.wall) + " (cpu " + time_text(pf.cpu) + ")";
-    rf.value = pf.cpu;
-    rf.value_text = time_text(pf.cpu) + " cpu";
-    rf.check = "info";
-    table.push_back(rf);
-    notes.push_back("start-up: vsim --version " + time_text(p.cpu) + " cpu = " +
-                    time_text(p.cpu - pf.cpu) + " above a C++ hello world's " +
+    startup_row("startup_info", "start-up: vsim info quarter_car.urdf (process)",
+                {VSIM_EXE, "info", (kSource / "vehicles/models/quarter_car.urdf").string()}, true);
+    const auto pf = startup_row("startup_floor", "[FLOOR] C++ hello world (PIE, shared libstdc++)",
+                                {STARTUP_FLOOR_EXE}, false);
+    notes.push_back("start-up: vsim --version " + time_text(p.cpu) +
+                    " cpu = " + time_text(p.cpu - pf.cpu) + " above a C++ hello world's " +
                     time_text(pf.cpu) + " (exec, loader and libstdc++ on this machine)");
   }
   if (selected("mujoco") || selected("full_car")) {

@@ -54,31 +54,58 @@ Vec3 world_direction(const Data& data, int frame_body, const Vec3& d) {
   return frame_body >= 0 ? Vec3(data.pose[frame_body].R * d) : d;
 }
 
+Vec3 world_angular_velocity(const Data& data, int body) {
+  return body >= 0 ? Vec3(data.pose[body].R * data.v[body].head<3>()) : Vec3::Zero();
+}
+
+// A position constraint at the current kinematics: its points, their difference and the world
+// direction (g = d.dp - nominal).
+struct PositionGeometry {
+  Vec3 p1, p2, dp, d;
+};
+
+PositionGeometry position_geometry(const Model& model, const Data& data,
+                                   const PositionConstraint& c) {
+  const Point& P1 = model.points[c.point1];
+  const Point& P2 = model.points[c.point2];
+  PositionGeometry x;
+  x.p1 = body_point_position(data, P1.body, P1.position);
+  x.p2 = body_point_position(data, P2.body, P2.position);
+  x.dp = x.p2 - x.p1;
+  x.d = world_direction(data, c.frame_body, c.direction);
+  return x;
+}
+
+// G v = d.(v2 - v1) + (w_f x d).(p2 - p1), from the points' velocities.
+double position_rate(const Model& model, const Data& data, const PositionConstraint& c,
+                     const PositionGeometry& x) {
+  const Point& P1 = model.points[c.point1];
+  const Point& P2 = model.points[c.point2];
+  double gd = x.d.dot(body_point_velocity(data, P2.body, P2.position) -
+                      body_point_velocity(data, P1.body, P1.position));
+  if (c.frame_body >= 0) gd += world_angular_velocity(data, c.frame_body).cross(x.d).dot(x.dp);
+  return gd;
+}
+
+// A v = d.(v_p + w x o) of a speed constraint with world direction d.
+double speed_rate(const Model& model, const Data& data, const SpeedConstraint& c, const Vec3& d) {
+  const Point& P = model.points[c.point];
+  return d.dot(body_point_velocity(data, P.body, P.position) +
+               world_angular_velocity(data, P.body).cross(c.offset));
+}
+
 }  // namespace
 
 std::pair<double, double> constraint_drift(const Model& model, const Data& data) {
   double pos = 0.0, vel = 0.0;
-  auto world_w = [&](int body) {
-    return body >= 0 ? Vec3(data.pose[body].R * data.v[body].head<3>()) : Vec3::Zero();
-  };
   for (const PositionConstraint& c : model.position_constraints) {
-    const Point& P1 = model.points[c.point1];
-    const Point& P2 = model.points[c.point2];
-    const Vec3 dp = body_point_position(data, P2.body, P2.position) -
-                    body_point_position(data, P1.body, P1.position);
-    const Vec3 d = world_direction(data, c.frame_body, c.direction);
-    pos = std::max(pos, std::abs(d.dot(dp) - c.nominal));
-    double gd = d.dot(body_point_velocity(data, P2.body, P2.position) -
-                      body_point_velocity(data, P1.body, P1.position));
-    if (c.frame_body >= 0) gd += world_w(c.frame_body).cross(d).dot(dp);
-    vel = std::max(vel, std::abs(gd));
+    const PositionGeometry x = position_geometry(model, data, c);
+    pos = std::max(pos, std::abs(x.d.dot(x.dp) - c.nominal));
+    vel = std::max(vel, std::abs(position_rate(model, data, c, x)));
   }
   for (const SpeedConstraint& c : model.speed_constraints) {
-    const Point& P = model.points[c.point];
     const Vec3 d = world_direction(data, c.frame_body, c.direction);
-    const double s =
-        d.dot(body_point_velocity(data, P.body, P.position) + world_w(P.body).cross(c.offset));
-    vel = std::max(vel, std::abs(s));
+    vel = std::max(vel, std::abs(speed_rate(model, data, c, d)));
   }
   return {pos, vel};
 }
@@ -99,31 +126,22 @@ void constraint_residual(const Model& model, const Data& data, const double* lam
   auto add_moment = [](std::vector<Vec6>& w, int body, const Vec3& m) {
     if (body >= 0) w[static_cast<std::size_t>(body)].head<3>() += m;
   };
-  auto world_w = [&](int body) {
-    return body >= 0 ? Vec3(data.pose[body].R * data.v[body].head<3>()) : Vec3::Zero();
-  };
   const int ng = model.num_position_constraints(), na = model.num_speed_constraints();
   // G row k = d^T (J2 - J1) + (d x dp)^T Jw_f: G^T x is the force x d at p2, -x d at p1 and the
   // moment x (d x dp) on the frame body.
   for (int k = 0; k < ng; ++k) {
     const PositionConstraint& c = model.position_constraints[k];
-    const Point& P1 = model.points[c.point1];
-    const Point& P2 = model.points[c.point2];
-    const Vec3 p1 = body_point_position(data, P1.body, P1.position);
-    const Vec3 p2 = body_point_position(data, P2.body, P2.position);
-    const Vec3 dp = p2 - p1;
-    const Vec3 d = world_direction(data, c.frame_body, c.direction);
-    g[k] = d.dot(dp) - c.nominal;
-    double gd = d.dot(body_point_velocity(data, P2.body, P2.position) -
-                      body_point_velocity(data, P1.body, P1.position));
-    if (c.frame_body >= 0) gd += world_w(c.frame_body).cross(d).dot(dp);
-    gv[k] = gd;
-    add_force(wl, P2.body, p2, lambda[k] * d);
-    add_force(wl, P1.body, p1, -lambda[k] * d);
-    add_force(wm, P2.body, p2, mu[k] * d);
-    add_force(wm, P1.body, p1, -mu[k] * d);
+    const int b1 = model.points[c.point1].body, b2 = model.points[c.point2].body;
+    const PositionGeometry x = position_geometry(model, data, c);
+    const Vec3& d = x.d;
+    g[k] = d.dot(x.dp) - c.nominal;
+    gv[k] = position_rate(model, data, c, x);
+    add_force(wl, b2, x.p2, lambda[k] * d);
+    add_force(wl, b1, x.p1, -lambda[k] * d);
+    add_force(wm, b2, x.p2, mu[k] * d);
+    add_force(wm, b1, x.p1, -mu[k] * d);
     if (c.frame_body >= 0) {
-      const Vec3 n = d.cross(dp);
+      const Vec3 n = d.cross(x.dp);
       add_moment(wl, c.frame_body, lambda[k] * n);
       add_moment(wm, c.frame_body, mu[k] * n);
     }
@@ -134,7 +152,7 @@ void constraint_residual(const Model& model, const Data& data, const double* lam
     const Point& P = model.points[c.point];
     const Vec3 p = body_point_position(data, P.body, P.position);
     const Vec3 d = world_direction(data, c.frame_body, c.direction);
-    av[k] = d.dot(body_point_velocity(data, P.body, P.position) + world_w(P.body).cross(c.offset));
+    av[k] = speed_rate(model, data, c, d);
     add_force(wl, P.body, p, lambda_a[k] * d);
     add_moment(wl, P.body, lambda_a[k] * c.offset.cross(d));
   }
@@ -185,10 +203,8 @@ void evaluate_constraints(const Model& model, const Data& data, ConstraintTerms&
     const PositionConstraint& c = model.position_constraints[k];
     const Point& P1 = model.points[c.point1];
     const Point& P2 = model.points[c.point2];
-    const Vec3 p1 = body_point_position(data, P1.body, P1.position);
-    const Vec3 p2 = body_point_position(data, P2.body, P2.position);
-    const Vec3 dp = p2 - p1;
-    const Vec3 d = world_direction(data, c.frame_body, c.direction);
+    const PositionGeometry x = position_geometry(model, data, c);
+    const Vec3 &p1 = x.p1, &p2 = x.p2, &dp = x.dp, &d = x.d;
     out.g[k] = d.dot(dp) - c.nominal;
     point_jacobian(model, data, P1.body, p1, J1);
     point_jacobian(model, data, P2.body, p2, J2);
