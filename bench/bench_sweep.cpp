@@ -32,7 +32,8 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using vsim::scenarios::format_value;
 
-double wall_of(const std::vector<std::string>& argv) {
+// Wall time of a command; with `cpu`, also its user + system CPU time (wait4's rusage).
+double wall_of(const std::vector<std::string>& argv, double* cpu = nullptr) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -45,8 +46,12 @@ double wall_of(const std::vector<std::string>& argv) {
   if (posix_spawnp(&pid, args[0], &fa, nullptr, args.data(), environ) != 0)
     throw std::runtime_error("cannot start " + argv[0]);
   int status = 0;
-  waitpid(pid, &status, 0);
+  struct rusage ru {};
+  wait4(pid, &status, 0, &ru);
   const double w = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (cpu)
+    *cpu = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+           1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
   posix_spawn_file_actions_destroy(&fa);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::string cmd;
@@ -110,23 +115,26 @@ int main(int argc, char** argv) {
     loop.push_back(sum);
   }
   const auto timed_sweep = [&](std::vector<std::string> cmd, const std::string& out, double* inside,
-                               double* case_mean) {
-    std::vector<double> w, in, cm;
+                               double* case_mean, double* cpu = nullptr) {
+    std::vector<double> w, in, cm, c;
     cmd.insert(cmd.end(), {"--out", (dir / out).string()});
     for (int r = 0; r < repeats; ++r) {
       fs::remove_all(dir / out);
-      w.push_back(wall_of(cmd));
+      double ct = 0.0;
+      w.push_back(wall_of(cmd, &ct));
+      c.push_back(ct);
       const auto j = nlohmann::json::parse(read(dir / out / "sweep.json"));
       in.push_back(j["wall_time_s"].get<double>());
       cm.push_back(j["case_wall_time_s"]["mean"].get<double>());
     }
     if (inside) *inside = median(in);
     if (case_mean) *case_mean = median(cm);
+    if (cpu) *cpu = median(c);
     return median(w);
   };
-  double in1 = 0, in2 = 0, inm = 0, case_mean = 0;
-  const double w1 = timed_sweep({vsim, "sweep", sweep, "-j", "1"}, "j1", &in1, &case_mean);
-  const double w2 = timed_sweep({vsim, "sweep", sweep, "-j", "2"}, "j2", &in2, nullptr);
+  double in1 = 0, in2 = 0, inm = 0, case_mean = 0, cpu1 = 0, cpu2 = 0;
+  const double w1 = timed_sweep({vsim, "sweep", sweep, "-j", "1"}, "j1", &in1, &case_mean, &cpu1);
+  const double w2 = timed_sweep({vsim, "sweep", sweep, "-j", "2"}, "j2", &in2, nullptr, &cpu2);
   double wm = 0;
   bool mpi = false;
   std::string mpi_note = "not measured: no mpirun, or vsim built without its MPI module";
@@ -189,6 +197,15 @@ int main(int argc, char** argv) {
       "(%s) |\n",
       w2, w1 / w2, in1 / in2, threads_equal ? "equal" : "DIFFER",
       w1 / w2 >= 1.8 ? "met" : "missed");
+  // Load-independent: the CPU the threads spend for the same cases (1.00 = no contention, no
+  // threading overhead) and how many cores the machine gave the -j 2 run (2.00 on an idle one).
+  std::printf(
+      "| threads' overhead: CPU of `-j 2` against `-j 1` | %.3f s against %.3f s: %.2fx | "
+      "about 1 |\n",
+      cpu2, cpu1, cpu2 / cpu1);
+  std::printf(
+      "| cores the machine gave: CPU / wall | -j 1 %.2f, -j 2 %.2f | (the speed-up's bound) |\n",
+      cpu1 / w1, cpu2 / w2);
   if (wm > 0)
     std::printf(
         "| `mpirun -np 2 vsim sweep` | %.3f s: speed-up %.2fx (sweep itself, MPI start-up "
