@@ -3,12 +3,16 @@
 // trajectory against a reference so that a speed-up which changes the answers shows. See
 // bench/README.md for how to read the table.
 //
-//   bench_vsim [--repeats N] [--quick] [--only SUBSTRING] [--out DIR] [--write-references]
+//   bench_vsim [--repeats N] [--quick] [--only SUBSTRING] [--out DIR] [--wall]
+//              [--write-references]
 //
 // --repeats N   timed repetitions per case (median; default 7; cheap cases repeat more)
 // --quick       one repetition, chain 5 and 10 only (a smoke run, seconds)
 // --only S      only the cases whose id contains S (the baselines always run)
 // --out DIR     scratch directory for run outputs and the chain plot (default build/bench_out)
+// --wall        time by the wall clock; the default is CPU time (of this process for the
+//               in-process cases, user + system of the child for the whole-process ones), which
+//               other programs on the machine do not inflate, so the ratios hold under load
 // --write-references  re-create bench/reference/*.csv from tighter-tolerance runs (rtol and
 //               atol / 100) of the current code; done once when the references are created,
 //               never by `make bench`
@@ -60,7 +64,7 @@ const fs::path kReferenceDir = kSource / "bench" / "reference";
 
 struct Options {
   int repeats = 7;
-  bool quick = false, write_references = false;
+  bool quick = false, write_references = false, wall = false;
   std::string only;
   fs::path out = fs::path(VSIM_BINARY_DIR) / "bench_out";
 };
@@ -74,21 +78,29 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// The clock of the timings: this process's CPU time, or (--wall) the wall clock.
+double timer_now() {
+  if (opt.wall) return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n == 0 ? kNaN : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// Median wall time of f(); at least opt.repeats runs, and cheap functions repeat until about
-// `budget` seconds are spent (at most max_runs).
+// Median time of f() by timer_now(); at least opt.repeats runs, and cheap functions repeat
+// until about `budget` seconds of wall time are spent (at most max_runs).
 double median_time(const std::function<void()>& f, double budget = 1.0, int max_runs = 51) {
   std::vector<double> t;
   const auto start = Clock::now();
   do {
-    const auto t0 = Clock::now();
+    const double t0 = timer_now();
     f();
-    t.push_back(seconds_since(t0));
+    t.push_back(timer_now() - t0);
   } while (static_cast<int>(t.size()) < opt.repeats ||
            (!opt.quick && seconds_since(start) < budget && static_cast<int>(t.size()) < max_runs));
   return median(t);
@@ -419,6 +431,11 @@ ProcessTime median_process(const std::vector<std::string>& argv, int runs) {
   return {median(w), median(c)};
 }
 
+// A process's time by the bench's clock: its user + system CPU time, or (--wall) its wall time.
+double timed(const ProcessTime& p) {
+  return opt.wall ? p.wall : p.cpu;
+}
+
 // ----------------------------------------------------------------------------------------------
 // Scenario runs (in-process, through scenarios::run_scenario: model load, controller, output
 // sampling and CSV writing included, as `vsim run` does them).
@@ -585,7 +602,7 @@ std::vector<std::complex<double>> read_eigenvalues(const fs::path& f) {
 
 int usage(const char* argv0) {
   std::fprintf(stderr,
-               "usage: %s [--repeats N] [--quick] [--only SUBSTRING] [--out DIR] "
+               "usage: %s [--repeats N] [--quick] [--only SUBSTRING] [--out DIR] [--wall] "
                "[--write-references]\n",
                argv0);
   return 2;
@@ -606,14 +623,17 @@ int main(int argc, char** argv) {
       opt.out = argv[++i];
     else if (a == "--write-references")
       opt.write_references = true;
+    else if (a == "--wall")
+      opt.wall = true;
     else
       return usage(argv[0]);
   }
   fs::create_directories(opt.out);
   if (opt.write_references) fs::create_directories(kReferenceDir);
   const auto bench_start = Clock::now();
-  std::printf("bench_vsim: %d repeat(s) per case (median), scratch %s, %s\n", opt.repeats,
-              opt.out.c_str(), vsim::bench::mujoco_version().c_str());
+  std::printf("bench_vsim: %d repeat(s) per case (median), timed by %s, scratch %s, %s\n",
+              opt.repeats, opt.wall ? "the wall clock" : "CPU time", opt.out.c_str(),
+              vsim::bench::mujoco_version().c_str());
   std::fflush(stdout);
 
   // ---- Baseline: the hand-coded 7-DOF full car, 15 s (the unit of the "per simulated second"
@@ -681,8 +701,8 @@ int main(int argc, char** argv) {
     const int runs = std::max(opt.repeats, opt.quick ? 1 : 5);
     const auto pv = median_process({VSIM_EXE, "run", scen.string(), "--out", vdir.string()}, runs);
     const auto ph = median_process({HANDCODED_RUN_EXE, hcsv.string()}, runs);
-    proc_vsim = pv.wall;
-    proc_hand = ph.wall;
+    proc_vsim = timed(pv);
+    proc_hand = timed(ph);
     const Traj vt = read_csv(vdir / "timeseries.csv"), ht = read_csv(hcsv);
     Row a = make_row("full_car_process", "[HFP] hand-coded full car program 15 s");
     a.rtf = kFcDuration / ph.wall;
@@ -693,8 +713,9 @@ int main(int argc, char** argv) {
     Row b = make_row("full_car_process", "full car 15 s, whole process (vsim run)");
     b.rtf = kFcDuration / pv.wall;
     b.cost = time_text(pv.wall) + " (cpu " + time_text(pv.cpu) + ")";
-    b.value = pv.wall / ph.wall;
-    b.value_text = fmt("%.2fx HFP", b.value) + fmt(" (cpu %.1fx)", pv.cpu / ph.cpu);
+    b.value = timed(pv) / timed(ph);
+    b.value_text = fmt("%.2fx HFP", b.value) +
+                   (opt.wall ? fmt(" (cpu %.1fx)", pv.cpu / ph.cpu) : std::string(" (cpu)"));
     b.target = 1.5;
     b.target_text = "<= 1.5x";
     b.check = fc_check(vt);
@@ -724,9 +745,10 @@ int main(int argc, char** argv) {
         startup_row("startup", "start-up: vsim --version (process)", {VSIM_EXE, "--version"}, true);
     if (proc_vsim == proc_vsim)
       notes.push_back("whole process: vsim run " + time_text(proc_vsim) +
-                      " wall, of which start-up and exit (vsim --version) " + time_text(p.wall) +
-                      "; the difference " + time_text(proc_vsim - p.wall) +
-                      fmt(" = %.2fx HFP", (proc_vsim - p.wall) / proc_hand));
+                      (opt.wall ? " wall" : " cpu") +
+                      ", of which start-up and exit (vsim --version) " + time_text(timed(p)) +
+                      "; the difference " + time_text(proc_vsim - timed(p)) +
+                      fmt(" = %.2fx HFP", (proc_vsim - timed(p)) / proc_hand));
     startup_row("startup_info", "start-up: vsim info quarter_car.urdf (process)",
                 {VSIM_EXE, "info", (kSource / "vehicles/models/quarter_car.urdf").string()}, true);
     const auto pf = startup_row("startup_floor", "[FLOOR] C++ hello world (PIE, shared libstdc++)",
