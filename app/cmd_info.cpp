@@ -30,6 +30,7 @@ const char* output_kind(core::OutputKind k) {
     case OutputKind::PointAcceleration: return "point_acceleration";
     case OutputKind::ElementQuantity: return "element";
     case OutputKind::InputValue: return "input";
+    case OutputKind::Combination: return "combination";
   }
   return "?";
 }

@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 void add_render_command(CLI::App& app) {
   struct Options {
     std::vector<std::string> inputs;
-    std::string camera, size, frames, out, signals, labels;
+    std::string camera, size, frames, out, signals, labels, angles;
     int fps = 0;
     double exaggerate = 0;
   };
@@ -35,6 +35,10 @@ void add_render_command(CLI::App& app) {
                   "only; shown on screen; default 1)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--signals", opt->signals, "signals shown in the overlay, comma-separated");
+  cmd->add_option("--angles", opt->angles,
+                  "overlay angles (rad, rad/s, rad/s^2 signals) in deg or rad (default: the "
+                  "scenario's render.angles, else rad)")
+      ->check(CLI::IsMember({"deg", "rad"}));
   cmd->add_option("--labels", opt->labels, "panel labels, comma-separated (default: each run's label)");
   cmd->add_option("--frames", opt->frames, "also write PNG frames DIR/frame_00000.png ...");
   cmd->add_option("-o,--output", opt->out,
@@ -66,6 +70,7 @@ void add_render_command(CLI::App& app) {
     mo.view.camera = render::parse_camera(opt->camera.empty() ? spec.camera : opt->camera);
     mo.view.exaggeration = opt->exaggerate > 0 ? opt->exaggerate : spec.exaggerate;
     mo.overlay_signals = opt->signals.empty() ? spec.signals : split_list(opt->signals);
+    mo.overlay_degrees = opt->angles.empty() ? spec.degrees : opt->angles == "deg";
     if (!opt->out.empty()) mo.video = opt->out;
     else if (opt->frames.empty()) mo.video = dirs.front() / spec.video;
     if (!opt->frames.empty()) mo.frames_dir = opt->frames;

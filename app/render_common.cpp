@@ -1,11 +1,16 @@
 #include "render_common.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "commands.hpp"
+#include "vsim/files/atomic_file.hpp"
 #include "vsim/render/run_dir.hpp"
+#include "vsim/scenarios/ride_metrics.hpp"
 
 namespace vsim::app {
 
@@ -95,6 +100,91 @@ double wheel_radius(const vehicles::Vehicle& v) {
   return r && r->value > 0 ? r->value : 0.3;
 }
 
+namespace {
+
+std::string columns_after_time(const render::Table& t) {
+  std::string s;
+  for (std::size_t i = 1; i < t.columns.size(); ++i) s += (i > 1 ? ", " : "") + t.columns[i];
+  return s;
+}
+
+// A `kind: psd` plot (docs/file-formats.md#plots): the Welch PSD of each signal over the rows
+// at or after `from`, for every run, written as FILE.csv into the run's directory (columns
+// frequency_hz and the signals; bins with no power as NaN, which the log axes leave out).
+// Points the runs' PlotRun entries at the CSVs and returns the x-axis label that says how the
+// spectra were estimated.
+std::string write_psd_data(const scenarios::PlotSpec& p, double from,
+                           const std::vector<fs::path>& run_dirs,
+                           std::vector<render::PlotRun>& runs, std::vector<fs::path>& written) {
+  std::vector<bool> has_power(p.signals.size(), false);
+  std::string how;
+  for (std::size_t r = 0; r < run_dirs.size(); ++r) {
+    const render::Table t = render::read_table(runs[r].csv);
+    std::size_t first = 0;
+    while (first < t.rows.size() && t.rows[first][0] < from - 1e-9) ++first;
+    const std::size_t m = t.rows.size() - first;
+    if (m < 16)
+      throw std::runtime_error(runs[r].csv.string() + ": " + std::to_string(m) +
+                               " rows at or after t = " + short_number(from) +
+                               " s; a PSD needs at least 16 (lower 'from' or 'output.dt')");
+    const double t0 = t.rows[first][0], dt = (t.rows.back()[0] - t0) / static_cast<double>(m - 1);
+    for (std::size_t i = first + 1; i < t.rows.size(); ++i)
+      if (std::abs(t.rows[i][0] - t.rows[i - 1][0] - dt) > 1e-3 * dt)
+        throw std::runtime_error(runs[r].csv.string() + ": the rows from t = " +
+                                 short_number(t0) +
+                                 " s are not evenly spaced (at t = " +
+                                 short_number(t.rows[i][0]) +
+                                 " s); a PSD needs a constant output.dt");
+    const int seg = static_cast<int>(std::lround(p.segment / dt));
+    std::vector<scenarios::Spectrum> spectra;
+    for (const auto& s : p.signals) {
+      const int c = t.find(s);
+      if (c <= 0)
+        throw std::runtime_error(runs[r].csv.string() + ": no signal '" + s +
+                                 "'; recorded signals: " + columns_after_time(t));
+      std::vector<double> x(m);
+      for (std::size_t i = 0; i < m; ++i) x[i] = t.rows[first + i][static_cast<std::size_t>(c)];
+      spectra.push_back(scenarios::welch_psd(x, dt, seg));
+    }
+    const auto& sp = spectra.front();
+    std::ostringstream os;
+    os << "frequency_hz";
+    for (const auto& s : p.signals) os << "," << s;
+    os << "\n";
+    char buf[40];
+    for (std::size_t k = 1; k < sp.frequency.size(); ++k) {
+      std::snprintf(buf, sizeof buf, "%.10g", sp.frequency[k]);
+      os << buf;
+      for (std::size_t j = 0; j < spectra.size(); ++j) {
+        const double v = spectra[j].psd[k];
+        if (v > 0) has_power[j] = true;
+        std::snprintf(buf, sizeof buf, v > 0 ? ",%.10g" : ",NaN", v);
+        os << buf;
+      }
+      os << "\n";
+    }
+    const fs::path csv = run_dirs[r] / (p.file + ".csv");
+    fs::create_directories(csv.parent_path());
+    files::AtomicFile::write(csv, os.str());
+    written.push_back(csv);
+    runs[r].csv = csv;
+    if (r == 0)
+      how = "frequency [Hz]   (Welch: Hann windows of " +
+            short_number(sp.segment_samples * dt) + " s, 50 % overlap, " +
+            std::to_string(sp.segments) + (sp.segments == 1 ? " segment" : " segments") +
+            ", from t = " + short_number(t0) + " s)";
+  }
+  for (std::size_t j = 0; j < p.signals.size(); ++j)
+    if (!has_power[j])
+      throw std::runtime_error("signal '" + p.signals[j] + "' is constant from t = " +
+                               short_number(from) +
+                               " s in every run: its PSD is zero and has no place on "
+                               "logarithmic axes");
+  return how;
+}
+
+}  // namespace
+
 std::vector<fs::path> write_scenario_outputs(const scenarios::Scenario& sc,
                                              const std::vector<fs::path>& run_dirs) {
   std::vector<fs::path> written;
@@ -109,13 +199,23 @@ std::vector<fs::path> write_scenario_outputs(const scenarios::Scenario& sc,
     po.height = p.height;
     std::vector<render::PlotRun> runs;
     for (const auto& d : run_dirs) runs.push_back(plot_run(d, runs.empty() ? &po.units : nullptr));
+    std::vector<fs::path> data;
     try {
+      if (p.kind == scenarios::PlotSpec::Kind::Psd) {
+        po.x_label = write_psd_data(p, p.from >= 0 ? p.from : sc.metrics.from, run_dirs, runs, data);
+        po.x_column = "frequency_hz";
+        po.log_x = po.log_y = true;
+        for (auto& [name, unit] : po.units) unit = scenarios::psd_unit(unit);
+        for (const auto& s : p.signals)
+          if (!po.units.count(s)) po.units[s] = scenarios::psd_unit("");
+      }
       render::write_plot(runs, po);
     } catch (const std::exception& e) {
       throw std::runtime_error(file + ":" + std::to_string(p.line) + ": key 'plots[" +
                                std::to_string(i) + "]': " + e.what());
     }
     written.push_back(po.file);
+    written.insert(written.end(), data.begin(), data.end());
   }
   if (sc.render.present) {
     const auto& rs = sc.render;
@@ -132,6 +232,7 @@ std::vector<fs::path> write_scenario_outputs(const scenarios::Scenario& sc,
       mo.view.camera = render::parse_camera(rs.camera);
       mo.view.exaggeration = rs.exaggerate;
       mo.overlay_signals = rs.signals;
+      mo.overlay_degrees = rs.degrees;
       mo.video = run_dirs.front() / rs.video;
       if (!rs.frames.empty()) mo.frames_dir = run_dirs.front() / rs.frames;
       std::vector<render::RunView> views;

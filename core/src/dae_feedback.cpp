@@ -45,8 +45,12 @@ void MultibodyDae::set_feedback(Feedback* fb) {
   // What the measurements can depend on: q and v always; element states only of the elements
   // whose quantities are measured (and only those elements need evaluating to measure).
   measured_elements_.clear();
-  for (int o : fb->measured_outputs()) {
-    const Output& out = model_.outputs[o];
+  // (A combination's terms are earlier outputs, so the walk ends.)
+  for (std::vector<int> todo = fb->measured_outputs(); !todo.empty();) {
+    const Output& out = model_.outputs[todo.back()];
+    todo.pop_back();
+    if (out.kind == OutputKind::Combination)
+      todo.insert(todo.end(), out.indices.begin(), out.indices.end());
     if (out.kind == OutputKind::ElementQuantity &&
         std::find(measured_elements_.begin(), measured_elements_.end(), out.index) ==
             measured_elements_.end())

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <optional>
 
@@ -62,8 +63,14 @@ void annotate(Image& img, const Font& font, const RunView& run, const MovieOptio
     const int c = run.signals->find(s);
     if (c < 0) continue;  // checked by the caller; a compare run may lack it
     const auto u = run.units.find(s);
-    lines.push_back(s + " = " + format_value(run.signals->at(c, t)) +
-                    (u != run.units.end() && !u->second.empty() ? " " + u->second : ""));
+    std::string unit = u != run.units.end() ? u->second : "";
+    double v = run.signals->at(c, t);
+    if (opt.overlay_degrees && (unit == "rad" || unit.starts_with("rad/"))) {
+      v *= 180 / std::numbers::pi;
+      unit = "\u00b0" + unit.substr(3);  // 4.58°, 12.1°/s
+    }
+    lines.push_back(s + " = " + format_value(v) +
+                    (unit.empty() ? "" : (unit.starts_with("\u00b0") ? "" : " ") + unit));
   }
   int w = 0;
   for (const auto& l : lines) w = std::max(w, font.width(l));

@@ -7,10 +7,12 @@
 # up to the wishbones' motion ratio. As run here the active car does not settle in 4 s: its
 # roll wanders up to 5e-4 rad and the tyre forces oscillate by about 100 N (not yet explained;
 # the linear full car of full_car_warp.yaml settles to the d.c. gain 1 exactly).
-# Signals: zu1..zu4, the wheel heights, from which the warp (zu)warp = (tr rho_f - tf rho_r) /
-# (tf + tr), rho_f = (zu1 - zu2)/2, rho_r = (zu3 - zu4)/2 (thesis 7.10, 7.14), positive for this
-# road; zphi the body's roll; D1..D4 the strut deflections. (The models have no warp output
-# yet: tests/scenarios/test_warp.cpp forms it from the corners.)
+# Signals: warp, the wheels' warp angle (front axle roll less rear axle roll,
+# rho_f/tf - rho_r/tr = (zu)warp (tf + tr)/(tf tr), rho_f = (zu1 - zu2)/2, rho_r = (zu3 - zu4)/2,
+# thesis 7.10, 7.14, tf = tr = 1.5 m): the road's is 2 (2 cm)/1.5 m = 0.0267 rad = 1.53 deg;
+# roll, the wheels' roll angle, left side up positive as zphi (ISO); zphi the body's roll;
+# zu1..zu4 the wheel heights; D1..D4 the strut deflections. The overlay shows the angles in
+# degrees.
 name: double_wishbone_full_warp
 description: Double-wishbone full car (Ch. 8.2), diagonal road twist (warp), active vs passive
 model: ../../vehicles/models/double_wishbone_full.urdf
@@ -25,8 +27,8 @@ inputs:
   zr4: {table: [[0.25, 0], [1.25, 0.02]]}
 output:
   dt: 0.005
-  signals: [zphi, ztheta, zs, D1, D2, D3, D4, zu1, zu2, zu3, zu4, Fr1, Fr2, Fr3, Fr4, u1, u2, u3, u4]
+  signals: [warp, roll, zphi, ztheta, zs, D1, D2, D3, D4, zu1, zu2, zu3, zu4, Fr1, Fr2, Fr3, Fr4, u1, u2, u3, u4]
 plots:
-  - {file: warp.png, signals: [zu1, zu2, zphi], title: "Double-wishbone full car on a road twist: wheel heights (zr1, zr2 sides) and body roll"}
+  - {file: warp.png, signals: [warp, roll, zphi, zu1, zu2], title: "Double-wishbone full car on a road twist: wheels' warp and roll, body roll, wheel heights (zr1, zr2 sides)"}
   - {file: struts.png, signals: [D1, D2, D3, D4], title: "Strut deflections"}
-render: {camera: rear, fps: 25, size: 1280x480, exaggerate: 3, signals: [zphi, zu1, zu2, D1, D2, D3, D4]}
+render: {camera: rear, fps: 25, size: 1280x480, exaggerate: 3, angles: deg, signals: [warp, roll, zphi, D1, D2, D3, D4]}

@@ -16,3 +16,4 @@ label: active
 compare: {label: passive, controller: none}
 plots:
   - {file: ride.png, signals: [zs_ddot, ztheta_ddot, zphi_ddot, D1, Fr1], title: "Full car, ISO B, 20 m/s (active solid, passive dashed)"}
+  - {file: ride_psd.png, kind: psd, signals: [zs_ddot, ztheta_ddot, zphi_ddot], title: "Full car, ISO B, 20 m/s: PSD of body accelerations from t = 5 s"}

@@ -8,10 +8,11 @@
 # rest the wheels follow the twist (zu_warp -> 3 cm, no tyre-load change: no chassis twist) and
 # the body stays level; the passive car's wheels follow only kt/(ks + kt) = 0.926 of it (warp
 # quarter car, models.md M5), so the tyres of one diagonal unload.
-# Signals: zu1..zu4, the wheel heights, from which the warp (zu)warp = (tr rho_f - tf rho_r) /
-# (tf + tr), rho_f = (zu1 - zu2)/2, rho_r = (zu3 - zu4)/2 (thesis 7.10, 7.14), positive for this
-# road; zphi the body's roll; D1..D4 the strut deflections. (The models have no warp output
-# yet: tests/scenarios/test_warp.cpp forms it from the corners.)
+# Signals: warp, the wheels' warp angle (front axle roll less rear axle roll,
+# rho_f/tf - rho_r/tr = (zu)warp (tf + tr)/(tf tr), rho_f = (zu1 - zu2)/2, rho_r = (zu3 - zu4)/2,
+# thesis 7.10, 7.14): the road's is (3 cm)/0.75 m + (3 cm)/0.75 m = 0.08 rad = 4.58 deg;
+# roll, the wheels' roll angle (rho_f + rho_r)/(tf + tr); zphi the body's roll; zu1..zu4 the
+# wheel heights; D1..D4 the strut deflections. The overlay shows the angles in degrees.
 name: full_car_warp
 description: Linear full car (Ch. 7), diagonal road twist (warp), active vs passive
 model: ../../vehicles/models/full_car.urdf
@@ -26,9 +27,9 @@ inputs:
   zr4: {table: [[0.25, 0], [1.25, 0.03]]}
 output:
   dt: 0.005
-  signals: [zphi, ztheta, zs, D1, D2, D3, D4, zu1, zu2, zu3, zu4, Fr1, Fr2, Fr3, Fr4, u1, u2, u3, u4, zr1, zr2]
+  signals: [warp, roll, zphi, ztheta, zs, D1, D2, D3, D4, zu1, zu2, zu3, zu4, Fr1, Fr2, Fr3, Fr4, u1, u2, u3, u4, zr1, zr2]
 plots:
-  - {file: warp.png, signals: [zu1, zu2, zphi], title: "Full car on a road twist: wheel heights (zr1, zr2 sides) and body roll, active vs passive"}
+  - {file: warp.png, signals: [warp, roll, zphi, zu1, zu2], title: "Full car on a road twist: wheels' warp and roll, body roll, wheel heights (zr1, zr2 sides), active vs passive"}
   - {file: struts.png, signals: [D1, D2, D3, D4], title: "Strut deflections"}
 # Seen from behind, the wheels twist with the road while the active body stays level.
-render: {camera: rear, fps: 25, size: 1280x480, exaggerate: 3, signals: [zphi, zu1, zu2, D1, D2, D3, D4]}
+render: {camera: rear, fps: 25, size: 1280x480, exaggerate: 3, angles: deg, signals: [warp, roll, zphi, D1, D2, D3, D4]}

@@ -13,3 +13,4 @@ label: active
 compare: {label: passive, controller: none}
 plots:
   - {file: ride.png, signals: [zs_ddot, zpsi_ddot, D1, Fr1], title: "Half car, ISO C, 20 m/s (active solid, passive dashed)"}
+  - {file: ride_psd.png, kind: psd, signals: [zs_ddot, zpsi_ddot], title: "Half car, ISO C, 20 m/s: PSD of body accelerations from t = 5 s"}

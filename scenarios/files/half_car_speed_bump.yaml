@@ -14,3 +14,6 @@ label: active
 compare: {label: passive, controller: none}
 plots:
   - {file: bump.png, signals: [zr1, zr2, zs, zpsi, zs_ddot, D1, D2], title: "Half car over a speed bump at 8 m/s (active solid, passive dashed)"}
+  # The PSD of a transient: how the run's mean square spreads over frequency (two 2 s Hann
+  # segments, 0.5 Hz apart), not a stationary estimate.
+  - {file: bump_psd.png, kind: psd, signals: [zs_ddot, zpsi_ddot], segment: 2, title: "Half car over a speed bump at 8 m/s: PSD of body accelerations"}

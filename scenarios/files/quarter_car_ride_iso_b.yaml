@@ -12,3 +12,4 @@ label: active
 compare: {label: passive, controller: none}
 plots:
   - {file: ride.png, signals: [zs_ddot, D, Fr, zr], title: "Quarter car, ISO B, 20 m/s (active solid, passive dashed)"}
+  - {file: ride_psd.png, kind: psd, signals: [zs_ddot], title: "Quarter car, ISO B, 20 m/s: PSD of body acceleration from t = 5 s"}

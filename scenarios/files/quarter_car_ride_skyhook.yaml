@@ -13,3 +13,4 @@ label: skyhook
 compare: {label: passive, controller: none}
 plots:
   - {file: ride.png, signals: [zs_ddot, D, Fr, u], title: "Quarter car, ISO C, 20 m/s (sky-hook solid, passive dashed)"}
+  - {file: ride_psd.png, kind: psd, signals: [zs_ddot], title: "Quarter car, ISO C, 20 m/s: PSD of body acceleration from t = 5 s (sky-hook solid, passive dashed)"}

@@ -12,3 +12,4 @@ road:
 output: {dt: 0.001, signals: [x, v_forward, zs, phi3, D1, D2, Fr1, Fr2, zs_ddot, zr1, zr2]}
 plots:
   - {file: bump.png, signals: [zr1, zr2, zs, phi3, zs_ddot], title: "Trailing arm over a bump at 10 m/s"}
+  - {file: bump_psd.png, kind: psd, signals: [zs_ddot], segment: 1, title: "Trailing arm over a bump at 10 m/s: PSD of body acceleration (1 s Hann segments)"}

@@ -1,10 +1,14 @@
 #include "vsim/scenarios/ride_metrics.hpp"
 
 #include <Eigen/LU>
+#include <unsupported/Eigen/FFT>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
+#include <complex>
 #include <numbers>
 #include <stdexcept>
 
@@ -142,6 +146,72 @@ double SignalMetrics::rms_weighted() const {
 }
 double SignalMetrics::vdv() const {
   return std::pow(sum_w4_ * dt_, 0.25);
+}
+
+Spectrum welch_psd(const std::vector<double>& x, double dt, int segment_samples) {
+  if (!(dt > 0)) throw std::invalid_argument("welch_psd: the sample interval must be positive");
+  const int n_total = static_cast<int>(x.size());
+  const int n = std::min(segment_samples, n_total);
+  if (n < 8)
+    throw std::invalid_argument("welch_psd: " + std::to_string(n) +
+                                " samples per segment; expected at least 8");
+  std::vector<double> w(static_cast<std::size_t>(n));
+  double wss = 0.0;
+  for (int i = 0; i < n; ++i) {
+    w[static_cast<std::size_t>(i)] = 0.5 * (1 - std::cos(2 * std::numbers::pi * i / n));
+    wss += w[static_cast<std::size_t>(i)] * w[static_cast<std::size_t>(i)];
+  }
+  Spectrum s;
+  s.segment_samples = n;
+  const int bins = n / 2 + 1;
+  s.psd.assign(static_cast<std::size_t>(bins), 0.0);
+  for (int k = 0; k < bins; ++k) s.frequency.push_back(k / (n * dt));
+  Eigen::FFT<double> fft;
+  std::vector<double> seg(static_cast<std::size_t>(n));
+  std::vector<std::complex<double>> spec;
+  const int hop = std::max(1, n / 2);
+  for (int start = 0; start + n <= n_total; start += hop, ++s.segments) {
+    double mean = 0.0;
+    for (int i = 0; i < n; ++i) mean += x[static_cast<std::size_t>(start + i)];
+    mean /= n;
+    for (int i = 0; i < n; ++i)
+      seg[static_cast<std::size_t>(i)] =
+          (x[static_cast<std::size_t>(start + i)] - mean) * w[static_cast<std::size_t>(i)];
+    fft.fwd(spec, seg);
+    for (int k = 0; k < bins; ++k) {
+      const bool single = k == 0 || (n % 2 == 0 && k == n / 2);
+      s.psd[static_cast<std::size_t>(k)] +=
+          (single ? 1.0 : 2.0) * std::norm(spec[static_cast<std::size_t>(k)]) * dt / wss;
+    }
+  }
+  for (double& p : s.psd) p /= s.segments;
+  return s;
+}
+
+std::string psd_unit(const std::string& unit) {
+  if (unit.empty() || unit == "1" || unit == "-") return "1/Hz";
+  std::string out;
+  std::size_t pos = 0;
+  while (true) {
+    const std::size_t slash = unit.find('/', pos);
+    const std::string f = unit.substr(pos, slash == std::string::npos ? slash : slash - pos);
+    const std::size_t caret = f.find('^');
+    const std::string base = f.substr(0, caret);
+    const std::string power = caret == std::string::npos ? "1" : f.substr(caret + 1);
+    const auto letters = [](const std::string& t) {
+      return !t.empty() && std::all_of(t.begin(), t.end(), [](unsigned char c) {
+        return std::isalpha(c) != 0;
+      });
+    };
+    const bool digits = !power.empty() && power.size() < 3 &&
+                        std::all_of(power.begin(), power.end(),
+                                    [](unsigned char c) { return std::isdigit(c) != 0; });
+    if (!letters(base) || !digits) return "(" + unit + ")^2/Hz";
+    out += (pos ? "/" : "") + base + "^" + std::to_string(2 * std::stoi(power));
+    if (slash == std::string::npos) break;
+    pos = slash + 1;
+  }
+  return out + "/Hz";
 }
 
 }  // namespace vsim::scenarios

@@ -13,6 +13,25 @@ namespace vsim::scenarios {
 
 std::vector<RoadWheel> road_wheels(const core::Model& model, const std::vector<WheelSpec>& declared,
                                    const std::string& file, const std::string& where) {
+  // Rigid wheels (vsim:tyre type="rigid", kt = infinity) keep their centres at a fixed height
+  // above a flat ground: a position constraint NAME.height to a ground point NAME.ground, which
+  // no road height enters (a road would make it a constraint on the road under the moving
+  // contact point, which the engine does not have). Their road inputs, if declared, are unused.
+  std::string rigid;
+  for (const auto& pc : model.position_constraints) {
+    if (pc.point1 < 0 || !pc.name.ends_with(".height")) continue;
+    const auto& ground = model.points[static_cast<std::size_t>(pc.point1)];
+    if (ground.body == -1 &&
+        ground.name == pc.name.substr(0, pc.name.size() - 7) + ".ground")
+      rigid += (rigid.empty() ? "" : ", ") + pc.name;
+  }
+  if (!rigid.empty())
+    throw ScenarioError(where + ": model '" + model.name +
+                        "' cannot take a road: its wheels are rigid (vsim:tyre type=\"rigid\", "
+                        "kt = infinity), held at a fixed height above a flat road by the "
+                        "constraints " + rigid +
+                        ", so no road height reaches them; a road needs tyres with a vertical "
+                        "stiffness (e.g. trailing_arm.urdf, the same car with kt)");
   std::vector<RoadWheel> wheels;
   for (const auto& e : model.elements) {
     int input = -1, point = -1;

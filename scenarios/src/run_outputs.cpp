@@ -113,10 +113,17 @@ RunOutputs::RunOutputs(const Scenario& sc, const fs::path& out_dir)
   for (const char* f : kRunFiles) add(f, false, "run");
   if (sc.compare.present)
     for (const char* f : kRunFiles) add(fs::path(sc.compare.label) / f, false, "compare");
-  for (std::size_t i = 0; i < sc.plots.size(); ++i)
-    add(sc.plots[i].file, false,
-        file + ":" + std::to_string(sc.plots[i].line) + ": key 'plots[" + std::to_string(i) +
-            "].file'");
+  for (std::size_t i = 0; i < sc.plots.size(); ++i) {
+    const auto& p = sc.plots[i];
+    const std::string at =
+        file + ":" + std::to_string(p.line) + ": key 'plots[" + std::to_string(i) + "].file'";
+    add(p.file, false, at);
+    // A PSD plot's data: FILE.csv beside it in each run's directory.
+    if (p.kind == PlotSpec::Kind::Psd) {
+      add(p.file + ".csv", false, at);
+      if (sc.compare.present) add(fs::path(sc.compare.label) / (p.file + ".csv"), false, at);
+    }
+  }
   if (sc.render.present) {
     const std::string at = file + ":" + std::to_string(sc.render.line) + ": key 'render.";
     add(sc.render.video, false, at + "video'");

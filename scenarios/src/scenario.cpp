@@ -112,7 +112,8 @@ void read_size(const Reader& r, const YAML::Node& n, const std::string& key, int
 }
 
 void read_render(const Reader& r, const YAML::Node& n, RenderSpec& spec) {
-  r.mapping(n, "render", {"camera", "fps", "size", "exaggerate", "signals", "video", "frames"});
+  r.mapping(n, "render",
+            {"camera", "fps", "size", "exaggerate", "signals", "angles", "video", "frames"});
   spec.present = true;
   spec.line = n.Mark().line + 1;
   if (n["camera"]) {
@@ -125,6 +126,11 @@ void read_render(const Reader& r, const YAML::Node& n, RenderSpec& spec) {
   if (n["size"]) read_size(r, n["size"], "render.size", spec.width, spec.height);
   if (n["exaggerate"]) spec.exaggerate = r.positive(n["exaggerate"], "render.exaggerate");
   if (n["signals"]) spec.signals = string_list(r, n["signals"], "render.signals");
+  if (n["angles"]) {
+    const std::string a = r.string(n["angles"], "render.angles");
+    if (a != "deg" && a != "rad") r.expected(n["angles"], "render.angles", "deg or rad");
+    spec.degrees = a == "deg";
+  }
   if (n["video"]) spec.video = r.string(n["video"], "render.video");
   if (n["frames"]) spec.frames = r.string(n["frames"], "render.frames");
 }
@@ -287,13 +293,25 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
     for (std::size_t i = 0; i < pl.size(); ++i) {
       const std::string k = "plots[" + std::to_string(i) + "]";
       const YAML::Node& n = pl[i];
-      r.mapping(n, k, {"file", "signals", "title", "size"}, {"file", "signals"});
+      r.mapping(n, k, {"file", "signals", "title", "size", "kind", "from", "segment"},
+                {"file", "signals"});
       PlotSpec ps;
       ps.line = n.Mark().line + 1;
       ps.file = r.string(n["file"], k + ".file");
       ps.signals = string_list(r, n["signals"], k + ".signals");
       if (n["title"]) ps.title = r.string(n["title"], k + ".title");
       if (n["size"]) read_size(r, n["size"], k + ".size", ps.width, ps.height);
+      if (n["kind"]) {
+        const std::string kind = r.string(n["kind"], k + ".kind");
+        if (kind == "psd") ps.kind = PlotSpec::Kind::Psd;
+        else if (kind != "time") r.expected(n["kind"], k + ".kind", "time or psd");
+      }
+      for (const char* key : {"from", "segment"})
+        if (n[key] && ps.kind != PlotSpec::Kind::Psd)
+          r.fail(n[key], k + "." + key,
+                 "is a key of PSD plots only (kind: psd); a time plot shows the whole run");
+      if (n["from"]) ps.from = r.nonnegative(n["from"], k + ".from");
+      if (n["segment"]) ps.segment = r.positive(n["segment"], k + ".segment");
       s.plots.push_back(std::move(ps));
     }
   }

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
+#include <vector>
 
 #include "vsim/scenarios/ride_metrics.hpp"
 
@@ -77,6 +79,112 @@ TEST(Iso2631, FilterAtRestForAConstant) {
   for (int k = 0; k < 5000; ++k) m.add(k * 1e-3, 3.0);
   EXPECT_LT(m.rms_weighted(), 1e-10);
   EXPECT_NEAR(m.rms(), 3.0, 1e-12);
+}
+
+// Welch's PSD (welch_psd, the `kind: psd` plots) against closed forms.
+
+double integral(const Spectrum& s, double dt) {
+  double sum = 0;
+  for (double p : s.psd) sum += p;
+  return sum / (s.segment_samples * dt);  // df = 1 / (N dt)
+}
+
+TEST(WelchPsd, SineOnABinCarriesItsPowerAtItsFrequency) {
+  // A = 3 at f0 = 25 bins of a 4 s segment (6.25 Hz), on an offset the segments' means remove.
+  // The periodic Hann window spreads a bin-centred sine over bins k0 - 1, k0, k0 + 1 with
+  // |X|^2 = (A N / 4)^2, 2 (A N / 8)^2, so their PSD sums to A^2 / 2 exactly.
+  const double dt = 0.01, A = 3.0, f0 = 25 / (400 * dt);
+  std::vector<double> x(4000);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    x[i] = 0.7 + A * std::sin(2 * std::numbers::pi * f0 * static_cast<double>(i) * dt + 0.4);
+  const Spectrum s = welch_psd(x, dt, 400);
+  EXPECT_EQ(s.segments, 19);  // (4000 - 400) / 200 + 1
+  ASSERT_EQ(s.frequency.size(), 201u);
+  EXPECT_DOUBLE_EQ(s.frequency[25], f0);
+  const double df = 1 / (400 * dt);
+  EXPECT_NEAR((s.psd[24] + s.psd[25] + s.psd[26]) * df, A * A / 2, 1e-10);
+  EXPECT_NEAR(s.psd[25] * df, A * A / 2 * (2.0 / 3.0), 1e-10);  // the centre bin: 2/3 of it
+  for (std::size_t k = 0; k < s.psd.size(); ++k)
+    if (k < 24 || k > 26) EXPECT_LT(s.psd[k] * df, 1e-20) << k;
+}
+
+TEST(WelchPsd, WhiteNoiseHasItsLevelAndItsVarianceAndTheChiSquareSpread) {
+  // Gaussian white noise of variance s^2 sampled dt apart: one-sided PSD 2 s^2 dt, flat.
+  const double sigma = 0.5, dt = 0.004;
+  std::mt19937_64 gen(7);
+  std::normal_distribution<double> normal(0.0, sigma);
+  std::vector<double> x(1 << 17);
+  for (double& v : x) v = normal(gen);
+  const Spectrum s = welch_psd(x, dt, 512);
+  ASSERT_EQ(s.segments, 511);
+  const double level = 2 * sigma * sigma * dt;
+  double mean = 0, sq = 0;
+  const int bins = 255;  // 1 .. N/2 - 1
+  for (int k = 1; k <= bins; ++k) {
+    const double r = s.psd[static_cast<std::size_t>(k)] / level;
+    mean += r / bins;
+    sq += r * r / bins;
+  }
+  EXPECT_NEAR(mean, 1.0, 0.02);
+  // Each bin is chi-square with nu = 2 K / (1 + 2 rho^2) degrees of freedom over nu, rho = 0.167
+  // the correlation of half-overlapping Hann windows (Welch 1967): relative spread sqrt(2 / nu).
+  const double nu = 2.0 * s.segments / (1 + 2 * 0.167 * 0.167);
+  EXPECT_NEAR(std::sqrt(sq - mean * mean) / std::sqrt(2 / nu), 1.0, 0.15);
+  // Parseval: the PSD integrates to the variance.
+  EXPECT_NEAR(integral(s, dt) / (sigma * sigma), 1.0, 0.01);
+}
+
+TEST(WelchPsd, IntegratesToTheWindowWeightedVarianceOfItsSegments) {
+  // Parseval, exactly, for any signal: sum P_k df is the mean over segments of
+  // sum (w_i (x_i - mean))^2 / sum w_i^2, computed here in the time domain; even and odd
+  // segment lengths (with and without a Nyquist bin).
+  std::mt19937_64 gen(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const double dt = 0.002;
+  std::vector<double> x(3001);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double t = static_cast<double>(i) * dt;
+    x[i] = normal(gen) + 0.3 * t + 2 * std::sin(2 * std::numbers::pi * 3.3 * t);
+  }
+  for (int n : {300, 301}) {
+    const Spectrum s = welch_psd(x, dt, n);
+    double expected = 0, wss = 0;
+    std::vector<double> w(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      w[static_cast<std::size_t>(i)] = 0.5 * (1 - std::cos(2 * std::numbers::pi * i / n));
+      wss += w[static_cast<std::size_t>(i)] * w[static_cast<std::size_t>(i)];
+    }
+    int segments = 0;
+    for (int start = 0; start + n <= static_cast<int>(x.size()); start += n / 2, ++segments) {
+      double mean = 0, sum = 0;
+      for (int i = 0; i < n; ++i) mean += x[static_cast<std::size_t>(start + i)] / n;
+      for (int i = 0; i < n; ++i)
+        sum += std::pow(w[static_cast<std::size_t>(i)] * (x[static_cast<std::size_t>(start + i)] - mean), 2);
+      expected += sum / wss;
+    }
+    expected /= segments;
+    EXPECT_EQ(s.segments, segments);
+    EXPECT_NEAR(integral(s, dt) / expected, 1.0, 1e-12) << n;
+  }
+}
+
+TEST(WelchPsd, ASegmentLongerThanTheSignalIsCutToIt) {
+  std::vector<double> x(100, 0.0);
+  x[50] = 1.0;
+  const Spectrum s = welch_psd(x, 0.01, 1000);
+  EXPECT_EQ(s.segments, 1);
+  EXPECT_EQ(s.segment_samples, 100);
+  EXPECT_THROW(welch_psd(std::vector<double>(5, 1.0), 0.01, 100), std::invalid_argument);
+  EXPECT_THROW(welch_psd(x, 0.0, 50), std::invalid_argument);
+}
+
+TEST(WelchPsd, UnitsArePerHertzWithTheFactorsSquared) {
+  EXPECT_EQ(psd_unit("m/s^2"), "m^2/s^4/Hz");
+  EXPECT_EQ(psd_unit("rad/s^2"), "rad^2/s^4/Hz");
+  EXPECT_EQ(psd_unit("m"), "m^2/Hz");
+  EXPECT_EQ(psd_unit("N"), "N^2/Hz");
+  EXPECT_EQ(psd_unit(""), "1/Hz");
+  EXPECT_EQ(psd_unit("N*m"), "(N*m)^2/Hz");
 }
 
 }  // namespace

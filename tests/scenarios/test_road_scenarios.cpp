@@ -57,6 +57,23 @@ TEST(RoadScenario, ErrorsNameTheKey) {
               HasSubstr("key 'metrics.from': expected at most the duration"));
 }
 
+TEST(RoadScenario, RigidWheelsCannotTakeARoadAndSayWhy) {
+  // trailing_arm_rigid's wheels are held at a fixed height above a flat road (kt = infinity):
+  // with or without a speed, with or without declared wheels, the road is refused, naming the
+  // constraints, not run with its zr inputs silently unused.
+  for (const char* road : {"road: {events: [{bump: {at: 1, height: 0.05, length: 1}}]}\n",
+                           "road: {speed: 10, iso8608: {class: C}}\n",
+                           "road:\n  events: [{step: {at: 1, height: 0.01}}]\n"
+                           "  wheels: {zr1: {x: 1.3, y: 0}, zr2: {x: -1.5, y: 0}}\n"}) {
+    const std::string e =
+        run_error(std::string("model: trailing_arm_rigid.urdf\nduration: 1\n") + road);
+    EXPECT_THAT(e, HasSubstr("road.yaml:3: key 'road': model 'trailing_arm_rigid' cannot take "
+                             "a road: its wheels are rigid"))
+        << road;
+    EXPECT_THAT(e, HasSubstr("tyre1.height, tyre2.height")) << road;
+  }
+}
+
 // Time of the largest value of `signal` in a run's timeseries.csv.
 double peak_time(const fs::path& csv, const std::string& signal) {
   std::ifstream in(csv);

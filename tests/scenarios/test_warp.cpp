@@ -8,12 +8,17 @@
 
 #include <unistd.h>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <string>
 
+#include "vsim/core/dae.hpp"
+#include "vsim/core/equilibrium.hpp"
+#include "vsim/core/outputs.hpp"
 #include "vsim/scenarios/scenario.hpp"
+#include "vsim/vehicles/vehicle.hpp"
 
 namespace {
 
@@ -49,6 +54,8 @@ TEST(Warp, FullCarActiveWarpDcGainIsOneAndTheBodyStaysLevel) {
   const double warp = (s.at("zu1").final - s.at("zu2").final) / (2 * t) -
                       (s.at("zu3").final - s.at("zu4").final) / (2 * t);
   EXPECT_NEAR(warp, 2 * a / t, 1e-4 * 2 * a / t);
+  EXPECT_NEAR(s.at("warp").final, 2 * a / t, 1e-4 * 2 * a / t);  // the model's warp output
+  EXPECT_LT(std::fabs(s.at("roll").final), 1e-6);
   for (const char* body : {"zphi", "ztheta", "zs"}) {
     EXPECT_LT(std::max(std::fabs(s.at(body).min), std::fabs(s.at(body).max)), 1e-6)
         << body;  // level all along
@@ -67,6 +74,86 @@ TEST(Warp, FullCarPassiveWheelsFollowKtOverKsPlusKt) {
   EXPECT_LT(std::max(std::fabs(s.at("zphi").min), std::fabs(s.at("zphi").max)), 1e-6);
   // One diagonal unloads: Fr1 = kt (zr1 - zu1) = ktf a ks / (ks + kt) per corner.
   EXPECT_NEAR(s.at("Fr1").final, 250e3 * a * (1 - kt / (ks + kt)), 1e-3 * 250e3 * a);
+}
+
+// Outputs `names` of `model` at its static equilibrium under constant road heights zr1..zr4.
+std::map<std::string, double> static_outputs(const std::string& model,
+                                             const std::vector<vehicles::Override>& sets,
+                                             const std::array<double, 4>& zr,
+                                             const std::vector<std::string>& names) {
+  vehicles::LoadOptions lo;
+  lo.overrides = sets;
+  const auto v =
+      vehicles::load_vehicle(std::string(VSIM_SOURCE_DIR) + "/vehicles/models/" + model, lo);
+  const core::Model& m = *v.model;
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m.inputs.size()));
+  for (int i = 0; i < 4; ++i) u[m.find_input("zr" + std::to_string(i + 1))] = zr[i];
+  const core::OperatingPoint op = core::static_equilibrium(m, core::nominal_point(m, u));
+  EXPECT_LT(core::rate_norm(m, op), 1e-8);
+  core::MultibodyDae dae(m);
+  Eigen::VectorXd yp(op.y.size());
+  dae.consistent_rates(op.y.data(), op.u, yp.data());
+  std::vector<int> sel;
+  for (const auto& n : names) sel.push_back(m.find_output(n));
+  core::OutputEvaluator ev(m, sel);
+  std::vector<double> values;
+  ev.evaluate(dae, op.y, yp, values);
+  std::map<std::string, double> out;
+  for (std::size_t k = 0; k < names.size(); ++k) out[names[k]] = values[k];
+  return out;
+}
+
+TEST(Warp, FullCarWarpAndRollOutputsMatchTheStaticTwistInClosedForm) {
+  // A pure diagonal road twist zr = a [1, -1, -1, 1] under a passive linear full car made
+  // unequal front to rear (tr = 0.6 m, kr = 30 kN/m, ktr = 200 kN/m), so the body rolls. Each
+  // corner is the strut k and the tyre kt in series, K = k kt / (k + kt), between the body
+  // corner b_i = zs -+ l theta +- t phi and the road. Heave and pitch see no net input; the
+  // roll balance tf Kf (2 tf phi - 2a) + tr Kr (2 tr phi + 2a) = 0 gives
+  //   phi = a (Kf tf - Kr tr) / (Kf tf^2 + Kr tr^2),
+  // and each wheel sits where kt (zr - zu) = k (zu - b): zu = (kt zr + k b) / (k + kt).
+  const double a = 0.02, tf = 0.75, tr = 0.6, kf = 20e3, kr = 30e3, ktf = 250e3, ktr = 200e3;
+  const double Kf = kf * ktf / (kf + ktf), Kr = kr * ktr / (kr + ktr);
+  const double phi = a * (Kf * tf - Kr * tr) / (Kf * tf * tf + Kr * tr * tr);
+  const std::array<double, 4> zr = {a, -a, -a, a}, b = {tf * phi, -tf * phi, tr * phi, -tr * phi};
+  const std::array<double, 4> k = {kf, kf, kr, kr}, kt = {ktf, ktf, ktr, ktr};
+  std::array<double, 4> zu{};
+  for (int i = 0; i < 4; ++i) zu[i] = (kt[i] * zr[i] + k[i] * b[i]) / (k[i] + kt[i]);
+  const double rho_f = (zu[0] - zu[1]) / 2, rho_r = (zu[2] - zu[3]) / 2;
+  const auto s = static_outputs("full_car.urdf", {{"tr", "0.6"}, {"kr", "30e3"}, {"ktr", "200e3"}},
+                                zr, {"warp", "roll", "zphi", "zs", "ztheta"});
+  EXPECT_NEAR(s.at("zphi"), phi, 1e-9 * std::fabs(phi) + 1e-14);
+  EXPECT_LT(std::fabs(s.at("zs")) + std::fabs(s.at("ztheta")), 1e-12);
+  EXPECT_NEAR(s.at("warp"), rho_f / tf - rho_r / tr, 1e-9 * (rho_f / tf - rho_r / tr));
+  EXPECT_NEAR(s.at("roll"), (rho_f + rho_r) / (tf + tr), 1e-9 * std::fabs(phi));
+  // The road's own warp angle, 2a/tf + 2a/tr, of which the wheels follow nearly all.
+  EXPECT_GT(s.at("warp") / (a / tf + a / tr), 0.9);
+  // A rigid roll of the whole car (every road height on one plane) is no warp.
+  const double r = 0.01;
+  const auto plane = static_outputs("full_car.urdf", {{"tr", "0.6"}, {"kr", "30e3"}},
+                                    {r * tf, -r * tf, r * tr, -r * tr}, {"warp", "roll", "zphi"});
+  EXPECT_LT(std::fabs(plane.at("warp")), 1e-12);
+  EXPECT_NEAR(plane.at("roll"), r, 1e-12);
+  EXPECT_NEAR(plane.at("zphi"), r, 1e-12);
+}
+
+TEST(Warp, DoubleWishboneWarpAndRollOutputsAreTheCornersTransformed) {
+  // The double wishbone's warp and roll (tf = tr = 1.5 m, the wheel centres P_i) at its static
+  // equilibrium on the scenario's twist: from the corner heights by the spec's Lf,1 and Lf,2,
+  // with roll left side up as zphi (ISO); and a rigid roll of the road plane is no warp and the
+  // car's roll.
+  const double a = 0.02, t = 1.5;
+  const auto s = static_outputs("double_wishbone_full.urdf", {}, {a, -a, -a, a},
+                                {"warp", "roll", "zu1", "zu2", "zu3", "zu4"});
+  const double rho_f = (s.at("zu1") - s.at("zu2")) / 2, rho_r = (s.at("zu3") - s.at("zu4")) / 2;
+  EXPECT_NEAR(s.at("warp"), rho_f / t - rho_r / t, 1e-12);
+  EXPECT_NEAR(s.at("roll"), -(rho_f + rho_r) / (2 * t), 1e-12);
+  EXPECT_GT(s.at("warp") / (2 * a / t), 0.5);  // positive: the wheels follow the road's twist
+  const double r = 0.004;  // the road plane rolled by r, left side up
+  const auto plane = static_outputs("double_wishbone_full.urdf", {}, {-r * t, r * t, -r * t, r * t},
+                                    {"warp", "roll", "zphi"});
+  EXPECT_LT(std::fabs(plane.at("warp")), 1e-6 * r);
+  EXPECT_NEAR(plane.at("roll"), r, 1e-3 * r);
+  EXPECT_NEAR(plane.at("zphi"), r, 1e-3 * r);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "readers.hpp"
+#include "vsim/files/expression.hpp"
 
 namespace vsim::vehicles {
 
@@ -14,7 +15,7 @@ void read_output(BuildContext& ctx, const XMLElement* e) {
   using core::OutputKind;
   Reader r(ctx.file(), e);
   r.allow({"name", "type", "unit", "gain", "joint", "joints", "point", "direction", "element",
-           "quantity", "input"});
+           "quantity", "input", "outputs", "coefficients"});
   core::Model& m = ctx.model();
   core::Output o;
   o.name = r.str("name");
@@ -42,6 +43,8 @@ void read_output(BuildContext& ctx, const XMLElement* e) {
     r.allow({"name", "type", "unit", "gain", "element", "quantity"});
   else if (type == "input")
     r.allow({"name", "type", "unit", "gain", "input"});
+  else if (type == "combination")
+    r.allow({"name", "type", "unit", "gain", "outputs", "coefficients"});
   if (type == "joint_position" || type == "joint_velocity" || type == "joint_acceleration") {
     o.kind = type == "joint_position"   ? OutputKind::JointPosition
              : type == "joint_velocity" ? OutputKind::JointVelocity
@@ -81,11 +84,33 @@ void read_output(BuildContext& ctx, const XMLElement* e) {
     o.kind = OutputKind::InputValue;
     o.index = ctx.input_ref(r, "input");
     if (o.index < 0) r.fail_attr("input", "the name of a declared input");
+  } else if (type == "combination") {
+    // A linear combination of outputs declared before this one (so no cycles), e.g. the warp
+    // angle of the corners: outputs="zu1 zu2 zu3 zu4" coefficients="${1/(2*tf)} ...".
+    o.kind = OutputKind::Combination;
+    std::vector<std::string> earlier;
+    for (const auto& x : m.outputs) earlier.push_back(x.name);
+    std::istringstream is(r.str("outputs"));
+    for (std::string w; is >> w;) {
+      const int k = m.find_output(w);
+      if (k < 0)
+        r.fail_name("outputs", "output declared before this one (space-separated list)", earlier);
+      o.indices.push_back(k);
+    }
+    std::istringstream cs(r.str("coefficients"));
+    for (std::string w; cs >> w;) {
+      const auto c = files::parse_number(w.c_str());
+      if (!c) r.fail_attr("coefficients", "numbers separated by spaces, one per output");
+      o.coefficients.push_back(*c);
+    }
+    if (o.coefficients.size() != o.indices.size())
+      r.fail_attr("coefficients", std::to_string(o.indices.size()) +
+                                      " numbers separated by spaces, one per output in 'outputs'");
   } else {
     r.fail_attr("type",
                 "one of joint_position, joint_velocity, joint_acceleration, joint_sum, "
                 "point_position, "
-                "point_velocity, point_acceleration, element, input");
+                "point_velocity, point_acceleration, element, input, combination");
   }
   m.outputs.push_back(o);
 }

@@ -76,6 +76,7 @@ enum class OutputKind {
   PointAcceleration,  ///< acceleration of a point along `direction` (world axes)
   ElementQuantity,    ///< a named quantity of a force element (deflection, force, ...)
   InputValue,         ///< the current value of an input
+  Combination,        ///< sum of coefficients[k] x the earlier output indices[k] (warp, roll)
 };
 
 struct Output {
@@ -83,7 +84,8 @@ struct Output {
   std::string unit;
   OutputKind kind = OutputKind::JointPosition;
   int index = -1;              ///< dof, point, element or input index
-  std::vector<int> indices;    ///< dofs of a JointSum
+  std::vector<int> indices;    ///< dofs of a JointSum; earlier outputs of a Combination
+  std::vector<double> coefficients;  ///< of a Combination, one per index
   int quantity = 0;            ///< element quantity index for ElementQuantity
   Vec3 direction = Vec3::UnitZ();
   double gain = 1.0;

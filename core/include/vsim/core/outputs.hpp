@@ -32,6 +32,9 @@ class OutputEvaluator {
   const std::vector<int>& selection() const { return selection_; }
 
  private:
+  // One output's value; acc: the bodies' accelerations when evaluate() computed them.
+  double value(const Output& o, const Data& data, const double* y, const double* qdd,
+               const Vec6* acc) const;
   const Model& model_;
   std::vector<int> selection_;
   std::vector<Vec3> nominal_points_;

@@ -29,6 +29,8 @@ struct MovieOptions {
   int width = 1280, height = 720, fps = 30;
   View view;
   std::vector<std::string> overlay_signals;
+  /// Overlay values in rad, rad/s, rad/s^2 shown in degrees (°, °/s, °/s^2) instead.
+  bool overlay_degrees = false;
   std::filesystem::path video;       ///< MP4 file; empty: no video
   std::filesystem::path frames_dir;  ///< PNG frames frame_00000.png ...; empty: none
 };

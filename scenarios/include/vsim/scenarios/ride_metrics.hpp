@@ -69,4 +69,28 @@ class SignalMetrics {
   long n_ = 0;
 };
 
+/// A one-sided power spectral density estimated by welch_psd.
+struct Spectrum {
+  std::vector<double> frequency;  ///< Hz: k / (segment_samples dt), k = 0 .. segment_samples / 2
+  std::vector<double> psd;        ///< unit^2 / Hz, at each frequency
+  int segments = 0;               ///< how many segments were averaged
+  int segment_samples = 0;        ///< samples per segment
+};
+
+/// The PSD of samples x taken dt seconds apart, by Welch's method (P. D. Welch, IEEE Trans.
+/// Audio Electroacoust. 15, 1967): segments of `segment_samples` samples (cut to x's length if
+/// longer), 50 % overlap (start every segment_samples / 2 samples; the last samples that do not
+/// fill a segment are left out), each segment's mean removed and multiplied by the periodic
+/// Hann window w_i = (1 - cos(2 pi i / N)) / 2, and P_k = c_k |X_k|^2 dt / sum w_i^2 averaged
+/// over the segments (c_k = 2, and 1 at k = 0 and at N/2 for even N). So the PSD integrates
+/// (sum P_k df, df = 1 / (N dt)) to the mean over segments of sum (w_i x_i)^2 / sum w_i^2, the
+/// window-weighted variance (Parseval). Throws std::invalid_argument for dt <= 0 or fewer
+/// than 8 samples per segment.
+Spectrum welch_psd(const std::vector<double>& x, double dt, int segment_samples);
+
+/// The unit of a PSD of a signal in `unit`: each factor's power doubled, per hertz
+/// ("m/s^2" -> "m^2/s^4/Hz", "rad" -> "rad^2/Hz", "" -> "1/Hz"); units it cannot read as
+/// factors separated by '/' become "(unit)^2/Hz".
+std::string psd_unit(const std::string& unit);
+
 }  // namespace vsim::scenarios

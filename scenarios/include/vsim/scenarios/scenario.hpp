@@ -56,17 +56,23 @@ struct RenderSpec {
   int width = 1280, height = 720;
   double exaggerate = 1.0;           ///< motion exaggeration about the nominal pose
   std::vector<std::string> signals;  ///< shown in the overlay; empty: none
+  bool degrees = false;              ///< `angles: deg`: overlay angles in degrees
   std::string video = "video.mp4";   ///< relative to the run directory
   std::string frames;                ///< PNG frame directory (relative to the run dir), or none
   int line = 0;
 };
 
-/// One entry of `plots:`: signals over time, one panel each, every run overlaid.
+/// One entry of `plots:`: signals over time (`kind: time`) or their power spectral densities
+/// (`kind: psd`, Welch's method, scenarios::welch_psd), one panel each, every run overlaid.
 struct PlotSpec {
+  enum class Kind { Time, Psd };
   std::string file;                  ///< PNG, relative to the run directory
   std::vector<std::string> signals;
   std::string title;
   int width = 1000, height = 0;      ///< height 0: 300 px per panel
+  Kind kind = Kind::Time;
+  double from = -1.0;                ///< psd: rows at or after it (s); < 0: metrics.from
+  double segment = 4.0;              ///< psd: Welch segment length (s), cut to the window
   int line = 0;
 };
 
