@@ -105,7 +105,9 @@ TEST(WelchPsd, SineOnABinCarriesItsPowerAtItsFrequency) {
   EXPECT_NEAR((s.psd[24] + s.psd[25] + s.psd[26]) * df, A * A / 2, 1e-10);
   EXPECT_NEAR(s.psd[25] * df, A * A / 2 * (2.0 / 3.0), 1e-10);  // the centre bin: 2/3 of it
   for (std::size_t k = 0; k < s.psd.size(); ++k)
-    if (k < 24 || k > 26) EXPECT_LT(s.psd[k] * df, 1e-20) << k;
+    if (k < 24 || k > 26) {
+      EXPECT_LT(s.psd[k] * df, 1e-20) << k;
+    }
 }
 
 TEST(WelchPsd, WhiteNoiseHasItsLevelAndItsVarianceAndTheChiSquareSpread) {

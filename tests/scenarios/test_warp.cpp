@@ -76,6 +76,18 @@ TEST(Warp, FullCarPassiveWheelsFollowKtOverKsPlusKt) {
   EXPECT_NEAR(s.at("Fr1").final, 250e3 * a * (1 - kt / (ks + kt)), 1e-3 * 250e3 * a);
 }
 
+TEST(Warp, DoubleWishboneActiveWarpDcGainIsOneAtTheScenariosTwoMillimetres) {
+  // The shipped 2 mm twist (2 cm makes the closed loop unstable about the twisted geometry:
+  // the scenario file and docs/ride.md): the wheels follow the road's warp 2 a / t, the tyre
+  // loads return to zero and the body stays level.
+  const double a = 0.002, t = 1.5;
+  const auto s = run("double_wishbone_full_warp.yaml", false);
+  EXPECT_NEAR(s.at("warp").final / (2 * a / t), 1.0, 2e-3);
+  for (const char* f : {"Fr1", "Fr2", "Fr3", "Fr4"}) EXPECT_LT(std::fabs(s.at(f).final), 2.0) << f;
+  EXPECT_LT(std::fabs(s.at("zphi").final), 1e-6);
+  EXPECT_LT(std::max(std::fabs(s.at("zphi").min), std::fabs(s.at("zphi").max)), 1e-5);
+}
+
 // Outputs `names` of `model` at its static equilibrium under constant road heights zr1..zr4.
 std::map<std::string, double> static_outputs(const std::string& model,
                                              const std::vector<vehicles::Override>& sets,
