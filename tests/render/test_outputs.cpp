@@ -145,6 +145,43 @@ TEST_F(RenderCli, ScenarioSectionsMakeVideoAndPlotsOnRun) {
   EXPECT_EQ(probe.out, "128,72,5\n");
 }
 
+TEST_F(RenderCli, PsdPlotOfAScenarioWritesEachRunsSpectrumBesideIt) {
+  std::ofstream(scenario_, std::ios::app)
+      << "compare: {label: stiff, parameters: {ks: 40000}}\n"
+         "plots: [{file: zs_psd.png, kind: psd, signals: [zs, D], from: 0.1, segment: 0.2}]\n";
+  const std::string a = run("a");
+  EXPECT_EQ(read_png(fs::path(a) / "zs_psd.png").height, 600);
+  // Rows 0.1 .. 0.5 s at 10 ms: 41; segments of 20 samples every 10: 3; bins 1 .. 10 of
+  // 1 / 0.2 s = 5 Hz, up to the Nyquist frequency 50 Hz.
+  for (const fs::path csv : {fs::path(a) / "zs_psd.png.csv", fs::path(a) / "stiff" / "zs_psd.png.csv"}) {
+    std::ifstream in(csv);
+    ASSERT_TRUE(in) << csv;
+    std::string header, line, last;
+    std::getline(in, header);
+    EXPECT_EQ(header, "frequency_hz,zs,D");
+    int rows = 0;
+    while (std::getline(in, line)) {
+      if (rows == 0) {
+        EXPECT_EQ(line.substr(0, 2), "5,") << line;
+      }
+      last = line;
+      ++rows;
+    }
+    EXPECT_EQ(rows, 10) << csv;
+    EXPECT_EQ(last.substr(0, 3), "50,") << last;
+  }
+  // A constant signal (the actuator state e of a passive run) has no PSD on log axes.
+  std::ofstream(scenario_) << "name: q\nmodel: " << VSIM_SOURCE_DIR
+                           << "/vehicles/models/quarter_car.urdf\nduration: 0.5\n"
+                              "output: {dt: 0.01}\n"
+                              "plots: [{file: e.png, kind: psd, signals: [e]}]\n";
+  const auto r = sh(vsim() + " run " + scenario_.string() + " --out " + (dir_ / "b").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.out, HasSubstr("q.yaml:5: key 'plots[0]': signal 'e' is constant from t = 0 s in "
+                               "every run: its PSD is zero"));
+  EXPECT_FALSE(fs::exists(dir_ / "b" / "e.png.csv"));  // nothing half-written
+}
+
 TEST_F(RenderCli, BadInputIsOneClearError) {
   auto r = sh(vsim() + " render " + (dir_ / "nothing").string());
   EXPECT_EQ(r.status, 1);

@@ -67,8 +67,9 @@ TEST(RoadScenario, RigidWheelsCannotTakeARoadAndSayWhy) {
                            "  wheels: {zr1: {x: 1.3, y: 0}, zr2: {x: -1.5, y: 0}}\n"}) {
     const std::string e =
         run_error(std::string("model: trailing_arm_rigid.urdf\nduration: 1\n") + road);
-    EXPECT_THAT(e, HasSubstr("road.yaml:3: key 'road': model 'trailing_arm_rigid' cannot take "
-                             "a road: its wheels are rigid"))
+    EXPECT_THAT(e, ::testing::StartsWith("road.yaml:")) << road;  // the road: section's line
+    EXPECT_THAT(e, HasSubstr(": key 'road': model 'trailing_arm_rigid' cannot take a road: its "
+                             "wheels are rigid"))
         << road;
     EXPECT_THAT(e, HasSubstr("tyre1.height, tyre2.height")) << road;
   }

@@ -123,6 +123,8 @@ TEST(Warp, FullCarWarpAndRollOutputsMatchTheStaticTwistInClosedForm) {
   // roll balance tf Kf (2 tf phi - 2a) + tr Kr (2 tr phi + 2a) = 0 gives
   //   phi = a (Kf tf - Kr tr) / (Kf tf^2 + Kr tr^2),
   // and each wheel sits where kt (zr - zu) = k (zu - b): zu = (kt zr + k b) / (k + kt).
+  // (The model's body rolls on a pin, so its corners move by t sin(phi): the closed form of
+  // the linear equations holds to phi^2 ~ 3e-6 relative.)
   const double a = 0.02, tf = 0.75, tr = 0.6, kf = 20e3, kr = 30e3, ktf = 250e3, ktr = 200e3;
   const double Kf = kf * ktf / (kf + ktf), Kr = kr * ktr / (kr + ktr);
   const double phi = a * (Kf * tf - Kr * tr) / (Kf * tf * tf + Kr * tr * tr);
@@ -133,19 +135,20 @@ TEST(Warp, FullCarWarpAndRollOutputsMatchTheStaticTwistInClosedForm) {
   const double rho_f = (zu[0] - zu[1]) / 2, rho_r = (zu[2] - zu[3]) / 2;
   const auto s = static_outputs("full_car.urdf", {{"tr", "0.6"}, {"kr", "30e3"}, {"ktr", "200e3"}},
                                 zr, {"warp", "roll", "zphi", "zs", "ztheta"});
-  EXPECT_NEAR(s.at("zphi"), phi, 1e-9 * std::fabs(phi) + 1e-14);
-  EXPECT_LT(std::fabs(s.at("zs")) + std::fabs(s.at("ztheta")), 1e-12);
-  EXPECT_NEAR(s.at("warp"), rho_f / tf - rho_r / tr, 1e-9 * (rho_f / tf - rho_r / tr));
-  EXPECT_NEAR(s.at("roll"), (rho_f + rho_r) / (tf + tr), 1e-9 * std::fabs(phi));
-  // The road's own warp angle, 2a/tf + 2a/tr, of which the wheels follow nearly all.
-  EXPECT_GT(s.at("warp") / (a / tf + a / tr), 0.9);
-  // A rigid roll of the whole car (every road height on one plane) is no warp.
+  EXPECT_NEAR(s.at("zphi"), phi, 1e-5 * std::fabs(phi));
+  EXPECT_LT(std::fabs(s.at("zs")) + std::fabs(s.at("ztheta")), 1e-10);
+  EXPECT_NEAR(s.at("warp"), rho_f / tf - rho_r / tr, 1e-5 * (rho_f / tf - rho_r / tr));
+  EXPECT_NEAR(s.at("roll"), (rho_f + rho_r) / (tf + tr), 1e-5 * std::fabs(phi));
+  // The road's own warp angle, a/tf + a/tr, of which the wheels follow kt/(k + kt) = 0.87-0.93.
+  EXPECT_GT(s.at("warp") / (a / tf + a / tr), 0.85);
+  // A rigid roll of the whole car (every road height on one plane, t sin(phi) at the corners)
+  // is no warp, and the wheels' roll is sin(phi).
   const double r = 0.01;
   const auto plane = static_outputs("full_car.urdf", {{"tr", "0.6"}, {"kr", "30e3"}},
                                     {r * tf, -r * tf, r * tr, -r * tr}, {"warp", "roll", "zphi"});
   EXPECT_LT(std::fabs(plane.at("warp")), 1e-12);
   EXPECT_NEAR(plane.at("roll"), r, 1e-12);
-  EXPECT_NEAR(plane.at("zphi"), r, 1e-12);
+  EXPECT_NEAR(plane.at("zphi"), std::asin(r), 1e-12);
 }
 
 TEST(Warp, DoubleWishboneWarpAndRollOutputsAreTheCornersTransformed) {
