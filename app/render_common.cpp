@@ -130,10 +130,8 @@ std::string write_psd_data(const scenarios::PlotSpec& p, double from,
     const double t0 = t.rows[first][0], dt = (t.rows.back()[0] - t0) / static_cast<double>(m - 1);
     for (std::size_t i = first + 1; i < t.rows.size(); ++i)
       if (std::abs(t.rows[i][0] - t.rows[i - 1][0] - dt) > 1e-3 * dt)
-        throw std::runtime_error(runs[r].csv.string() + ": the rows from t = " +
-                                 short_number(t0) +
-                                 " s are not evenly spaced (at t = " +
-                                 short_number(t.rows[i][0]) +
+        throw std::runtime_error(runs[r].csv.string() + ": the rows from t = " + short_number(t0) +
+                                 " s are not evenly spaced (at t = " + short_number(t.rows[i][0]) +
                                  " s); a PSD needs a constant output.dt");
     const int seg = static_cast<int>(std::lround(p.segment / dt));
     std::vector<scenarios::Spectrum> spectra;
@@ -169,15 +167,15 @@ std::string write_psd_data(const scenarios::PlotSpec& p, double from,
     written.push_back(csv);
     runs[r].csv = csv;
     if (r == 0)
-      how = "frequency [Hz]   (Welch: Hann windows of " +
-            short_number(sp.segment_samples * dt) + " s, 50 % overlap, " +
-            std::to_string(sp.segments) + (sp.segments == 1 ? " segment" : " segments") +
-            ", from t = " + short_number(t0) + " s)";
+      how = "frequency [Hz]   (Welch: Hann windows of " + short_number(sp.segment_samples * dt) +
+            " s, 50 % overlap, " + std::to_string(sp.segments) +
+            (sp.segments == 1 ? " segment" : " segments") + ", from t = " + short_number(t0) +
+            " s)";
   }
   for (std::size_t j = 0; j < p.signals.size(); ++j)
     if (!has_power[j])
-      throw std::runtime_error("signal '" + p.signals[j] + "' is constant from t = " +
-                               short_number(from) +
+      throw std::runtime_error("signal '" + p.signals[j] +
+                               "' is constant from t = " + short_number(from) +
                                " s in every run: its PSD is zero and has no place on "
                                "logarithmic axes");
   return how;
@@ -202,7 +200,8 @@ std::vector<fs::path> write_scenario_outputs(const scenarios::Scenario& sc,
     std::vector<fs::path> data;
     try {
       if (p.kind == scenarios::PlotSpec::Kind::Psd) {
-        po.x_label = write_psd_data(p, p.from >= 0 ? p.from : sc.metrics.from, run_dirs, runs, data);
+        po.x_label =
+            write_psd_data(p, p.from >= 0 ? p.from : sc.metrics.from, run_dirs, runs, data);
         po.x_column = "frequency_hz";
         po.log_x = po.log_y = true;
         for (auto& [name, unit] : po.units) unit = scenarios::psd_unit(unit);

@@ -22,12 +22,13 @@ OutputEvaluator::OutputEvaluator(const Model& model, std::vector<int> selection)
     if (o.kind == OutputKind::PointAcceleration)
       acceleration_bodies_ =
           std::max(acceleration_bodies_, model.points[static_cast<std::size_t>(o.index)].body + 1);
-    if (o.kind == OutputKind::Combination) todo.insert(todo.end(), o.indices.begin(), o.indices.end());
+    if (o.kind == OutputKind::Combination)
+      todo.insert(todo.end(), o.indices.begin(), o.indices.end());
   }
 }
 
-double OutputEvaluator::value(const Output& o, const Data& data, const double* y,
-                              const double* qdd, const Vec6* acc) const {
+double OutputEvaluator::value(const Output& o, const Data& data, const double* y, const double* qdd,
+                              const Vec6* acc) const {
   const int nv = model_.nv();
   double v = 0.0;
   switch (o.kind) {
@@ -66,8 +67,8 @@ double OutputEvaluator::value(const Output& o, const Data& data, const double* y
       break;
     case OutputKind::Combination:
       for (std::size_t k = 0; k < o.indices.size(); ++k)
-        v += o.coefficients[k] * value(model_.outputs[static_cast<std::size_t>(o.indices[k])],
-                                       data, y, qdd, acc);
+        v += o.coefficients[k] *
+             value(model_.outputs[static_cast<std::size_t>(o.indices[k])], data, y, qdd, acc);
       break;
   }
   return o.gain * v;

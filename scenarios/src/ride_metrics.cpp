@@ -199,9 +199,8 @@ std::string psd_unit(const std::string& unit) {
     const std::string base = f.substr(0, caret);
     const std::string power = caret == std::string::npos ? "1" : f.substr(caret + 1);
     const auto letters = [](const std::string& t) {
-      return !t.empty() && std::all_of(t.begin(), t.end(), [](unsigned char c) {
-        return std::isalpha(c) != 0;
-      });
+      return !t.empty() &&
+             std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isalpha(c) != 0; });
     };
     const bool digits = !power.empty() && power.size() < 3 &&
                         std::all_of(power.begin(), power.end(),

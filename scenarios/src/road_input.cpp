@@ -21,15 +21,15 @@ std::vector<RoadWheel> road_wheels(const core::Model& model, const std::vector<W
   for (const auto& pc : model.position_constraints) {
     if (pc.point1 < 0 || !pc.name.ends_with(".height")) continue;
     const auto& ground = model.points[static_cast<std::size_t>(pc.point1)];
-    if (ground.body == -1 &&
-        ground.name == pc.name.substr(0, pc.name.size() - 7) + ".ground")
+    if (ground.body == -1 && ground.name == pc.name.substr(0, pc.name.size() - 7) + ".ground")
       rigid += (rigid.empty() ? "" : ", ") + pc.name;
   }
   if (!rigid.empty())
     throw ScenarioError(where + ": model '" + model.name +
                         "' cannot take a road: its wheels are rigid (vsim:tyre type=\"rigid\", "
                         "kt = infinity), held at a fixed height above a flat road by the "
-                        "constraints " + rigid +
+                        "constraints " +
+                        rigid +
                         ", so no road height reaches them; a road needs tyres with a vertical "
                         "stiffness (e.g. trailing_arm.urdf, the same car with kt)");
   std::vector<RoadWheel> wheels;

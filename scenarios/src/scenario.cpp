@@ -303,8 +303,10 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
       if (n["size"]) read_size(r, n["size"], k + ".size", ps.width, ps.height);
       if (n["kind"]) {
         const std::string kind = r.string(n["kind"], k + ".kind");
-        if (kind == "psd") ps.kind = PlotSpec::Kind::Psd;
-        else if (kind != "time") r.expected(n["kind"], k + ".kind", "time or psd");
+        if (kind == "psd")
+          ps.kind = PlotSpec::Kind::Psd;
+        else if (kind != "time")
+          r.expected(n["kind"], k + ".kind", "time or psd");
       }
       for (const char* key : {"from", "segment"})
         if (n[key] && ps.kind != PlotSpec::Kind::Psd)

@@ -161,7 +161,8 @@ TEST(WelchPsd, IntegratesToTheWindowWeightedVarianceOfItsSegments) {
       double mean = 0, sum = 0;
       for (int i = 0; i < n; ++i) mean += x[static_cast<std::size_t>(start + i)] / n;
       for (int i = 0; i < n; ++i)
-        sum += std::pow(w[static_cast<std::size_t>(i)] * (x[static_cast<std::size_t>(start + i)] - mean), 2);
+        sum += std::pow(
+            w[static_cast<std::size_t>(i)] * (x[static_cast<std::size_t>(start + i)] - mean), 2);
       expected += sum / wss;
     }
     expected /= segments;

@@ -163,7 +163,7 @@ TEST(Warp, DoubleWishboneWarpAndRollOutputsAreTheCornersTransformed) {
   EXPECT_NEAR(s.at("warp"), rho_f / t - rho_r / t, 1e-12);
   EXPECT_NEAR(s.at("roll"), -(rho_f + rho_r) / (2 * t), 1e-12);
   EXPECT_GT(s.at("warp") / (2 * a / t), 0.5);  // positive: the wheels follow the road's twist
-  const double r = 0.004;  // the road plane rolled by r, left side up
+  const double r = 0.004;                      // the road plane rolled by r, left side up
   const auto plane = static_outputs("double_wishbone_full.urdf", {}, {-r * t, r * t, -r * t, r * t},
                                     {"warp", "roll", "zphi"});
   EXPECT_LT(std::fabs(plane.at("warp")), 1e-6 * r);
