@@ -1043,7 +1043,7 @@ TEST(ShippedModels, FullCar) {
   EXPECT_THAT(output_names(v),
               ElementsAre("zs", "ztheta", "zphi", "zu1", "zu2", "zu3", "zu4", "D1", "D2", "D3",
                           "D4", "Fr1", "Fr2", "Fr3", "Fr4", "zs_ddot", "ztheta_ddot",
-                          "zphi_ddot"));
+                          "zphi_ddot", "warp", "roll"));
 }
 
 struct SetCase {

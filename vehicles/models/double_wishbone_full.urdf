@@ -218,6 +218,9 @@
   <vsim:output name="D4" type="element" element="strut4" quantity="deflection" unit="m"/>
   <vsim:output name="Fr4" type="element" element="tyre4" quantity="force" unit="N"/>
   <vsim:output name="zu4_ddot" type="point_acceleration" point="P4" direction="0 0 1" unit="m/s^2"/>
+  <vsim:output name="zs_ddot" type="joint_acceleration" joint="zs" unit="m/s^2"/>
+  <vsim:output name="ztheta_ddot" type="joint_acceleration" joint="ztheta" unit="rad/s^2"/>
+  <vsim:output name="zphi_ddot" type="joint_acceleration" joint="zphi" unit="rad/s^2"/>
   <!-- Warp and roll of the wheel centres P_i, 1.5 m either side of the centre line
        (0.94 + 0.46 + 0.1: tf = tr = 1.5 m), by spec controllers.md 6.1 (Lf,1, Lf,2) with
        rho_f = (zu1 - zu2)/2, rho_r = (zu3 - zu4)/2 on the corners 1 FR, 2 FL, 3 RR, 4 RL:
@@ -229,7 +232,4 @@
                coefficients="${1/3} ${-1/3} ${-1/3} ${1/3}"/>
   <vsim:output name="roll" type="combination" unit="rad" outputs="zu1 zu2 zu3 zu4"
                coefficients="${-1/6} ${1/6} ${-1/6} ${1/6}"/>
-  <vsim:output name="zs_ddot" type="joint_acceleration" joint="zs" unit="m/s^2"/>
-  <vsim:output name="ztheta_ddot" type="joint_acceleration" joint="ztheta" unit="rad/s^2"/>
-  <vsim:output name="zphi_ddot" type="joint_acceleration" joint="zphi" unit="rad/s^2"/>
 </robot>

@@ -220,15 +220,6 @@
   <vsim:output name="zu2" type="point_position" point="C2" direction="0 0 1" unit="m"/>
   <vsim:output name="zu3" type="point_position" point="C3" direction="0 0 1" unit="m"/>
   <vsim:output name="zu4" type="point_position" point="C4" direction="0 0 1" unit="m"/>
-  <!-- Warp and roll of the wheel centres (spec controllers.md 6.1, Lf,1 and Lf,2 with
-       rho_f = (zu1 - zu2)/2, rho_r = (zu3 - zu4)/2): warp is the front axle's roll angle less
-       the rear's, rho_f/tf - rho_r/tr = (zu)warp (tf + tr)/(tf tr), zero for any rigid motion
-       of the four wheels; roll is (zu)roll = (rho_f + rho_r)/(tf + tr). Both right side up
-       positive, as zphi. -->
-  <vsim:output name="warp" type="combination" unit="rad" outputs="zu1 zu2 zu3 zu4"
-               coefficients="${1/(2*tf)} ${-1/(2*tf)} ${-1/(2*tr)} ${1/(2*tr)}"/>
-  <vsim:output name="roll" type="combination" unit="rad" outputs="zu1 zu2 zu3 zu4"
-               coefficients="${1/(2*(tf+tr))} ${-1/(2*(tf+tr))} ${1/(2*(tf+tr))} ${-1/(2*(tf+tr))}"/>
   <vsim:output name="D1" type="element" element="strut1" quantity="deflection" unit="m"/>
   <vsim:output name="D2" type="element" element="strut2" quantity="deflection" unit="m"/>
   <vsim:output name="D3" type="element" element="strut3" quantity="deflection" unit="m"/>
@@ -257,4 +248,13 @@
   <vsim:output name="ztheta_ddot" type="joint_acceleration" joint="ztheta" unit="rad/s^2"/>
   <vsim:output name="zphi_ddot" type="joint_acceleration" joint="zphi" unit="rad/s^2"/>
   <vsim:output name="x_ddot" type="joint_acceleration" joint="x" unit="m/s^2"/>
+  <!-- Warp and roll of the wheel centres (spec controllers.md 6.1, Lf,1 and Lf,2 with
+       rho_f = (zu1 - zu2)/2, rho_r = (zu3 - zu4)/2): warp is the front axle's roll angle less
+       the rear's, rho_f/tf - rho_r/tr = (zu)warp (tf + tr)/(tf tr), zero for any rigid motion
+       of the four wheels; roll is (zu)roll = (rho_f + rho_r)/(tf + tr). Both right side up
+       positive, as zphi. -->
+  <vsim:output name="warp" type="combination" unit="rad" outputs="zu1 zu2 zu3 zu4"
+               coefficients="${1/(2*tf)} ${-1/(2*tf)} ${-1/(2*tr)} ${1/(2*tr)}"/>
+  <vsim:output name="roll" type="combination" unit="rad" outputs="zu1 zu2 zu3 zu4"
+               coefficients="${1/(2*(tf+tr))} ${-1/(2*(tf+tr))} ${1/(2*(tf+tr))} ${-1/(2*(tf+tr))}"/>
 </robot>
