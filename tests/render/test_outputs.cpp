@@ -153,7 +153,7 @@ TEST_F(RenderCli, PsdPlotOfAScenarioWritesEachRunsSpectrumBesideIt) {
   EXPECT_EQ(read_png(fs::path(a) / "zs_psd.png").height, 600);
   // Rows 0.1 .. 0.5 s at 10 ms: 41; segments of 20 samples every 10: 3; bins 1 .. 10 of
   // 1 / 0.2 s = 5 Hz, up to the Nyquist frequency 50 Hz.
-  for (const fs::path csv :
+  for (const fs::path& csv :
        {fs::path(a) / "zs_psd.png.csv", fs::path(a) / "stiff" / "zs_psd.png.csv"}) {
     std::ifstream in(csv);
     ASSERT_TRUE(in) << csv;
