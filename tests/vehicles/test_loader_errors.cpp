@@ -823,6 +823,30 @@ TEST(LoaderErrors, ParseAssignmentBlankNameOrValue) {
 
 // --- outputs -------------------------------------------------------------------------------
 
+TEST(LoaderErrors, CombinationNamesEarlierOutputsAndOneCoefficientEach) {
+  // A later output is not there yet (no cycles): the message lists the earlier ones.
+  std::string xml = model_with(
+      "  <vsim:output name=\"a\" type=\"joint_position\" joint=\"z\"/>\n"
+      "  <vsim:output name=\"w\" type=\"combination\" outputs=\"a b\" coefficients=\"1 2\"/>\n"
+      "  <vsim:output name=\"b\" type=\"joint_velocity\" joint=\"z\"/>\n");
+  std::string msg = load_error(xml);
+  EXPECT_THAT(msg, StartsWith(at(xml, "<vsim:output name=\"w\"")));
+  EXPECT_THAT(msg, HasSubstr("attribute 'outputs'"));
+  EXPECT_THAT(msg, HasSubstr("output declared before this one"));
+  EXPECT_THAT(msg, HasSubstr("(one of: a)"));
+  xml = model_with(
+      "  <vsim:output name=\"a\" type=\"joint_position\" joint=\"z\"/>\n"
+      "  <vsim:output name=\"w\" type=\"combination\" outputs=\"a a\" coefficients=\"1\"/>\n");
+  msg = load_error(xml);
+  EXPECT_THAT(msg, HasSubstr("attribute 'coefficients': expected 2 numbers separated by spaces, "
+                             "one per output in 'outputs', found \"1\""));
+  xml = model_with(
+      "  <vsim:output name=\"a\" type=\"joint_position\" joint=\"z\"/>\n"
+      "  <vsim:output name=\"w\" type=\"combination\" outputs=\"a\" coefficients=\"x\" "
+      "joint=\"z\"/>\n");
+  EXPECT_THAT(load_error(xml), HasSubstr("unknown attribute 'joint'"));
+}
+
 TEST(LoaderErrors, UnknownOutputType) {
   const std::string xml = model_with("  <vsim:output name=\"o\" type=\"speed\" joint=\"z\"/>\n");
   const std::string msg = load_error(xml);
