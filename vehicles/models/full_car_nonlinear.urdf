@@ -248,4 +248,13 @@
   <vsim:output name="ztheta_ddot" type="joint_acceleration" joint="ztheta" unit="rad/s^2"/>
   <vsim:output name="zphi_ddot" type="joint_acceleration" joint="zphi" unit="rad/s^2"/>
   <vsim:output name="x_ddot" type="joint_acceleration" joint="x" unit="m/s^2"/>
+  <!-- Warp and roll of the wheel centres (spec controllers.md 6.1, Lf,1 and Lf,2 with
+       rho_f = (zu1 - zu2)/2, rho_r = (zu3 - zu4)/2): warp is the front axle's roll angle less
+       the rear's, rho_f/tf - rho_r/tr = (zu)warp (tf + tr)/(tf tr), zero for any rigid motion
+       of the four wheels; roll is (zu)roll = (rho_f + rho_r)/(tf + tr). Both right side up
+       positive, as zphi. -->
+  <vsim:output name="warp" type="combination" unit="rad" outputs="zu1 zu2 zu3 zu4"
+               coefficients="${1/(2*tf)} ${-1/(2*tf)} ${-1/(2*tr)} ${1/(2*tr)}"/>
+  <vsim:output name="roll" type="combination" unit="rad" outputs="zu1 zu2 zu3 zu4"
+               coefficients="${1/(2*(tf+tr))} ${-1/(2*(tf+tr))} ${1/(2*(tf+tr))} ${-1/(2*(tf+tr))}"/>
 </robot>
