@@ -160,9 +160,20 @@ Scene::Scene(const core::Model& model, std::vector<vehicles::Visual> visuals, Sc
   }
   for (const auto& e : model.elements) {
     if (const auto* s = dynamic_cast<const core::Strut*>(e.get())) d.struts.push_back(s);
-    if (const auto* t = dynamic_cast<const core::PointSpring*>(e.get()))
-      d.tyres.push_back({t->params().point, t->params().direction, t->params().road_input,
-                         d.options.wheel_radius, false});
+    if (const auto* t = dynamic_cast<const core::PointSpring*>(e.get())) {
+      // A spring at a rolling wheel's centre (the thesis's trailing arm: the tyre spring acts at
+      // the wheel centre, and vsim:rolling's offset -r up reaches the contact) draws that wheel
+      // with the rolling radius, touching the road; otherwise the point is the contact.
+      Impl::Tyre tyre{t->params().point, t->params().direction, t->params().road_input,
+                      d.options.wheel_radius, false};
+      for (const core::SpeedConstraint& c : model.speed_constraints)
+        if (c.point == tyre.point && c.offset.norm() > 0.0 &&
+            c.offset.normalized().dot(tyre.up) < -0.999) {
+          tyre.radius = c.offset.norm();
+          tyre.point_is_centre = true;
+        }
+      d.tyres.push_back(tyre);
+    }
     const tyres::ContactGeometry* g = nullptr;
     if (const auto* t = dynamic_cast<const tyres::VerticalContact*>(e.get()))
       g = &t->params().contact;
