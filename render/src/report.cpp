@@ -324,8 +324,10 @@ ReportResult write_report(const ReportOptions& opt) {
           << (ps.is_object() && ps.contains(name) ? num(ps[name]) : std::string("&ndash;"))
           << "</td>";
       }
+      // (A lambda may not capture a structured binding before clang 16.)
+      const std::string& key = name;
       const auto m = std::find_if(meta.begin(), meta.end(),
-                                  [&](const vehicles::Parameter& p) { return p.name == name; });
+                                  [&](const vehicles::Parameter& p) { return p.name == key; });
       o << "<td class=\"l\">" << (m == meta.end() ? "" : html_escape(m->unit))
         << "</td><td class=\"l\">" << (m == meta.end() ? "" : html_escape(m->doc))
         << "</td></tr>\n";
