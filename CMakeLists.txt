@@ -37,6 +37,17 @@ if(VSIM_SANITIZE OR VSIM_FUZZ)
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(VSIM_SANITIZE OR VSIM_FUZZ OR VSIM_TSAN)
+  # -O1, the usual level for sanitizer builds: -O2 with ASan made some translation units
+  # (lti/src/response.cpp) very slow to compile. Line tables only: enough for the reports'
+  # stack traces, and much smaller objects than -g. (These come after CMAKE_CXX_FLAGS_<CONFIG>
+  # on the command line, so they win.)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_compile_options(-O1 -gline-tables-only)
+  else()
+    add_compile_options(-O1 -g1)
+  endif()
+endif()
 if(VSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "VSIM_FUZZ needs clang (cmake -DCMAKE_CXX_COMPILER=clang++ "

@@ -47,34 +47,44 @@ bench-memory: build
 # docs/reliability.md. The whole suite built with AddressSanitizer and UndefinedBehaviorSanitizer
 # in its own folder (LeakSanitizer on; scripts/lsan.supp lists the leaks of system libraries).
 SAN_BUILD ?= build-sanitize
+# Built with clang and -fsanitize=fuzzer-no-link as well (VSIM_FUZZ), so that this one
+# instrumented build also serves `make fuzz` (the fuzz targets link against the same libraries).
+SAN_CMAKE = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DVSIM_SANITIZE=ON -DVSIM_FUZZ=ON -DVSIM_BUILD_BENCH=OFF
 test-sanitize: deps
-	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVSIM_SANITIZE=ON \
-	  -DVSIM_BUILD_BENCH=OFF > $(SAN_BUILD).configure.log 2>&1 || (cat $(SAN_BUILD).configure.log; exit 1)
+	@./scripts/install-deps.sh fuzz
+	@cmake -S . -B $(SAN_BUILD) $(SAN_CMAKE) > $(SAN_BUILD).configure.log 2>&1 || \
+	  (cat $(SAN_BUILD).configure.log; exit 1)
 	@cmake --build $(SAN_BUILD) -j $(JOBS)
 	@cd $(SAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp:print_suppressions=0 \
 	  ctest --output-on-failure -j $(JOBS) --timeout 600
 
-# docs/sweeps.md: the sweep tests (cases run concurrently on threads, and through MPI ranks)
-# built with ThreadSanitizer in their own folder; TSAN_TESTS is the ctest -R pattern. The
-# other libraries the sweep calls (SUNDIALS, yaml-cpp, urdfdom, Open MPI) are not instrumented.
+# docs/sweeps.md: the whole suite built with ThreadSanitizer (clang) in its own folder: the
+# sweep tests run cases concurrently on threads and through MPI ranks. TSAN_TESTS is a ctest -R
+# pattern (default: every test; `make test-tsan TSAN_TESTS='Sweep|Pareto'` for the sweep's
+# only). The other libraries the sweep calls (SUNDIALS, yaml-cpp, urdfdom, Open MPI) are not
+# instrumented.
 TSAN_BUILD ?= build-tsan
-TSAN_TESTS ?= Sweep|Pareto
+TSAN_TESTS ?=
+TSAN_CMAKE = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DVSIM_TSAN=ON -DVSIM_BUILD_BENCH=OFF
 test-tsan: deps
-	@cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVSIM_TSAN=ON \
-	  -DVSIM_BUILD_BENCH=OFF > $(TSAN_BUILD).configure.log 2>&1 || (cat $(TSAN_BUILD).configure.log; exit 1)
-	@cmake --build $(TSAN_BUILD) -j $(JOBS) --target vsim test_scenarios test_app
+	@./scripts/install-deps.sh fuzz
+	@cmake -S . -B $(TSAN_BUILD) $(TSAN_CMAKE) > $(TSAN_BUILD).configure.log 2>&1 || \
+	  (cat $(TSAN_BUILD).configure.log; exit 1)
+	@cmake --build $(TSAN_BUILD) -j $(JOBS)
 	@cd $(TSAN_BUILD) && TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
-	  ctest --output-on-failure -j $(JOBS) --timeout 600 -R '$(TSAN_TESTS)'
+	  ctest --output-on-failure -j $(JOBS) --timeout 1200 -R '$(TSAN_TESTS)'
 
 # libFuzzer targets (fuzz/), FUZZ_TIME seconds each (default 60), seeded from the shipped files.
 # A crash fails with its reproducer in $(FUZZ_BUILD)/findings/.
-FUZZ_BUILD ?= build-fuzz
+FUZZ_BUILD ?= $(SAN_BUILD)
 FUZZ_TIME ?= 60
 fuzz:
 	@./scripts/install-deps.sh && ./scripts/install-deps.sh fuzz
-	@FUZZ_BUILD=$(FUZZ_BUILD) FUZZ_TIME=$(FUZZ_TIME) JOBS=$(JOBS) ./scripts/fuzz.sh
+	@SAN_CMAKE="$(SAN_CMAKE)" FUZZ_BUILD=$(FUZZ_BUILD) FUZZ_TIME=$(FUZZ_TIME) JOBS=$(JOBS) ./scripts/fuzz.sh
 
 format:
 	@find core vehicles scenarios app tests bench -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i

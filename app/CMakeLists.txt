@@ -28,13 +28,21 @@ target_compile_definitions(vsim_analysis_program PRIVATE VSIM_VERSION="${PROJECT
 target_link_libraries(vsim_analysis_program PRIVATE vsim_app_common vsim::analysis vsim::plot
                       CLI11::CLI11 ${CMAKE_DL_LIBS} vsim_warnings)
 
+# Modules are linked with --no-undefined, except in the sanitizer builds: clang links the
+# sanitizer runtime into the executable only, so a module leaves the __asan_*/__tsan_* symbols to
+# the program that loads it.
+set(VSIM_MODULE_NO_UNDEFINED -Wl,--no-undefined)
+if(VSIM_SANITIZE OR VSIM_FUZZ OR VSIM_TSAN)
+  set(VSIM_MODULE_NO_UNDEFINED)
+endif()
+
 # lib/vsim-render.so: its own copy of the vsim libraries it uses, only vsim_module_get exported.
 add_library(vsim_render_module MODULE render_module.cpp cmd_render.cpp
                                       cmd_plot.cpp render_common.cpp)
 set_target_properties(vsim_render_module PROPERTIES PREFIX "" OUTPUT_NAME vsim-render
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_compile_definitions(vsim_render_module PRIVATE VSIM_VERSION="${PROJECT_VERSION}")
-target_link_options(vsim_render_module PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+target_link_options(vsim_render_module PRIVATE -Wl,--exclude-libs,ALL ${VSIM_MODULE_NO_UNDEFINED})
 target_link_libraries(vsim_render_module PRIVATE vsim::render vsim::scenarios vsim::vehicles
                       vsim::core CLI11::CLI11 vsim_yaml nlohmann_json::nlohmann_json vsim_warnings)
 
@@ -52,7 +60,7 @@ if(VSIM_MPI AND MPI_C_FOUND)
   add_library(vsim_mpi_module MODULE mpi_module.cpp)
   set_target_properties(vsim_mpi_module PROPERTIES PREFIX "" OUTPUT_NAME vsim-mpi
                         CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-  target_link_options(vsim_mpi_module PRIVATE -Wl,--no-undefined)
+  target_link_options(vsim_mpi_module PRIVATE ${VSIM_MODULE_NO_UNDEFINED})
   target_link_libraries(vsim_mpi_module PRIVATE MPI::MPI_C vsim_warnings)
   add_dependencies(vsim vsim_mpi_module)
   message(STATUS "vsim: MPI module for vsim sweep: ${MPI_C_LIBRARIES}")

@@ -2,15 +2,18 @@
 # make fuzz: builds the libFuzzer targets of fuzz/ with clang (ASan + UBSan) in $FUZZ_BUILD and
 # runs each for $FUZZ_TIME seconds from a seed corpus made of the shipped files. Exit status 1
 # when a target finds a crash; its reproducer is in $FUZZ_BUILD/findings/ (docs/reliability.md
-# says how to replay it).
+# says how to replay it). $FUZZ_BUILD is the build of `make test-sanitize` (build-sanitize/,
+# configured with the same options, $SAN_CMAKE), so the one instrumented build of the libraries
+# serves both.
 set -eu
 cd "$(dirname "$0")/.."
-B=${FUZZ_BUILD:-build-fuzz}
+B=${FUZZ_BUILD:-build-sanitize}
 T=${FUZZ_TIME:-60}
 J=${JOBS:-2}
-cmake -S . -B "$B" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
-  -DCMAKE_CXX_COMPILER=clang++ -DVSIM_FUZZ=ON -DVSIM_BUILD_TESTS=OFF -DVSIM_BUILD_BENCH=OFF \
-  > "$B.configure.log" 2>&1 || { cat "$B.configure.log"; exit 1; }
+SAN_CMAKE=${SAN_CMAKE:--DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
+-DCMAKE_CXX_COMPILER=clang++ -DVSIM_SANITIZE=ON -DVSIM_FUZZ=ON -DVSIM_BUILD_BENCH=OFF}
+# shellcheck disable=SC2086  # SAN_CMAKE is a list of options
+cmake -S . -B "$B" $SAN_CMAKE > "$B.configure.log" 2>&1 || { cat "$B.configure.log"; exit 1; }
 cmake --build "$B" -j "$J" --target fuzz_targets
 
 # Seeds: the shipped files of each kind (copied, so the corpus can grow beside them).
