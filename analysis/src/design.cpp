@@ -93,8 +93,8 @@ MatrixXd solve_care(const MatrixXd& A, const MatrixXd& G, const MatrixXd& Q) {
         "singular A",
         "the Hamiltonian cannot be reduced to Schur form",
         "the Schur form cannot be ordered",
-        "the Hamiltonian has fewer than n stable eigenvalues (eigenvalues on the imaginary axis: "
-        "the system is not stabilisable or not detectable)",
+        ("the Hamiltonian has fewer than n stable eigenvalues (eigenvalues on the imaginary axis: "
+         "the system is not stabilisable or not detectable)"),
         "the solution is singular to working precision (U11 singular)"};
     throw std::runtime_error(
         std::string("Riccati equation (SLICOT SB02MD): ") +
