@@ -19,6 +19,15 @@ StateSpace two_blocks(const StateSpace& a, const StateSpace& b, Eigen::Index inp
   return g;
 }
 
+// m.block(row, col, rows, cols) as a matrix. Eigen 3.4.0 forms a block's data pointer by
+// offsetting the matrix's even when the matrix is empty and its pointer null (a plant without
+// states has C of 2p x 0): undefined behaviour, found by UBSan (pointer-overflow).
+MatrixXd sub(const MatrixXd& m, Eigen::Index row, Eigen::Index col, Eigen::Index rows,
+             Eigen::Index cols) {
+  if (m.size() == 0) return MatrixXd(rows, cols);
+  return m.block(row, col, rows, cols);
+}
+
 }  // namespace
 
 StateSpace stack_inputs(const StateSpace& a, const StateSpace& b) {
@@ -151,10 +160,10 @@ StateSpace lower_lft(const StateSpace& P, const StateSpace& K, int n_y, int n_u)
                 std::to_string(K.num_inputs()) + ", the plant's control part " +
                 std::to_string(n_u) + " inputs, " + std::to_string(n_y) + " outputs");
   const int np = P.num_states(), nk = K.num_states();
-  const MatrixXd B1 = P.B.leftCols(nw), B2 = P.B.rightCols(n_u);
-  const MatrixXd C1 = P.C.topRows(nz), C2 = P.C.bottomRows(n_y);
-  const MatrixXd D11 = P.D.topLeftCorner(nz, nw), D12 = P.D.topRightCorner(nz, n_u);
-  const MatrixXd D21 = P.D.bottomLeftCorner(n_y, nw), D22 = P.D.bottomRightCorner(n_y, n_u);
+  const MatrixXd B1 = sub(P.B, 0, 0, np, nw), B2 = sub(P.B, 0, nw, np, n_u);
+  const MatrixXd C1 = sub(P.C, 0, 0, nz, np), C2 = sub(P.C, nz, 0, n_y, np);
+  const MatrixXd D11 = sub(P.D, 0, 0, nz, nw), D12 = sub(P.D, 0, nw, nz, n_u);
+  const MatrixXd D21 = sub(P.D, nz, 0, n_y, nw), D22 = sub(P.D, nz, nw, n_y, n_u);
   // y = C2 x + D21 w + D22 u, u = Ck xk + Dk y  =>  (I - D22 Dk) y = C2 x + D22 Ck xk + D21 w.
   const MatrixXd R = MatrixXd::Identity(n_y, n_y) - D22 * K.D;
   Eigen::FullPivLU<MatrixXd> lu(R);
