@@ -17,6 +17,18 @@
 #include "vsim/core/simulator.hpp"
 #include "vsim/vehicles/vehicle.hpp"
 
+// Under AddressSanitizer or ThreadSanitizer (make test-sanitize, make test-tsan) the
+// sanitizer's allocator must own malloc and operator new: replacing them here would mix the two
+// allocators in one program (glibc's free on the sanitizer's blocks aborts). There the count is
+// not taken and the tests are skipped.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define VSIM_UNDER_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define VSIM_UNDER_SANITIZER 1
+#endif
+#endif
+
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -27,11 +39,12 @@ void __libc_free(void*);
 namespace {
 std::atomic<long> g_allocations{0};
 std::atomic<bool> g_counting{false};
-void count() {
+[[maybe_unused]] void count() {
   if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
 }
 }  // namespace
 
+#ifndef VSIM_UNDER_SANITIZER
 extern "C" {
 void* malloc(std::size_t n) {
   count();
@@ -71,6 +84,7 @@ void operator delete(void* p, std::size_t) noexcept {
 void operator delete[](void* p, std::size_t) noexcept {
   __libc_free(p);
 }
+#endif  // VSIM_UNDER_SANITIZER
 
 namespace vsim {
 namespace {
@@ -164,35 +178,44 @@ void expect_none(const Counted& c) {
   EXPECT_EQ(c.steps, 0) << "allocations in 0.2 s of integration";
 }
 
-TEST(HotPathAllocations, FullCar) {
+class HotPathAllocations : public ::testing::Test {
+ protected:
+  void SetUp() override {
+#ifdef VSIM_UNDER_SANITIZER
+    GTEST_SKIP() << "the sanitizer's allocator owns malloc: allocations are not counted";
+#endif
+  }
+};
+
+TEST_F(HotPathAllocations, FullCar) {
   expect_none(count_hot_path("vehicles/models/full_car.urdf", "", {{"Fs", -1000.0}}));
 }
 
-TEST(HotPathAllocations, FullCarWithController) {
+TEST_F(HotPathAllocations, FullCarWithController) {
   expect_none(count_hot_path("vehicles/models/full_car.urdf", "controllers/thesis/full_car.yaml",
                              {{"Fs", -1000.0}}));
 }
 
-TEST(HotPathAllocations, DoubleWishboneFullCar) {
+TEST_F(HotPathAllocations, DoubleWishboneFullCar) {
   expect_none(count_hot_path("vehicles/models/double_wishbone_full.urdf", "", {{"zr1", 0.01}}));
 }
 
-TEST(HotPathAllocations, DoubleWishboneFullCarWithController) {
+TEST_F(HotPathAllocations, DoubleWishboneFullCarWithController) {
   expect_none(count_hot_path("vehicles/models/double_wishbone_full.urdf",
                              "controllers/thesis/double_wishbone_full.yaml", {{"zr1", 0.01}}));
 }
 
-TEST(HotPathAllocations, NonlinearFullCarMagicFormula) {
+TEST_F(HotPathAllocations, NonlinearFullCarMagicFormula) {
   expect_none(count_hot_path("vehicles/models/full_car_nonlinear.urdf",
                              "controllers/thesis/full_car.yaml",
                              {{"drive1", 500.0}, {"drive2", 500.0}}));
 }
 
-TEST(HotPathAllocations, TrailingArmRollingConstraints) {
+TEST_F(HotPathAllocations, TrailingArmRollingConstraints) {
   expect_none(count_hot_path("vehicles/models/trailing_arm.urdf", "", {{"T1", 50.0}}));
 }
 
-TEST(HotPathAllocations, TrailingArmMagicFormula) {
+TEST_F(HotPathAllocations, TrailingArmMagicFormula) {
   expect_none(count_hot_path("vehicles/models/trailing_arm_mf.urdf", "", {{"drive1", 100.0}}));
 }
 
