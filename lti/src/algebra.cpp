@@ -169,7 +169,13 @@ StateSpace lower_lft(const StateSpace& P, const StateSpace& K, int n_y, int n_u)
   Eigen::FullPivLU<MatrixXd> lu(R);
   if (!lu.isInvertible())
     throw Error("the loop is not well posed (I - D_plant D_controller is singular)");
-  const MatrixXd Y_x = lu.solve(C2), Y_k = lu.solve(D22 * K.C), Y_w = lu.solve(D21);
+  // (Eigen 3.4.0's LU solve of a right-hand side without columns binds a reference to its null
+  // data pointer: UBSan. Such a solve is the empty matrix.)
+  const auto solve = [&](const MatrixXd& rhs) -> MatrixXd {
+    if (rhs.size() == 0) return MatrixXd(n_y, rhs.cols());
+    return lu.solve(rhs);
+  };
+  const MatrixXd Y_x = solve(C2), Y_k = solve(D22 * K.C), Y_w = solve(D21);
   // u = Ck xk + Dk y.
   const MatrixXd U_x = K.D * Y_x, U_k = K.C + K.D * Y_k, U_w = K.D * Y_w;
   StateSpace g{MatrixXd(np + nk, np + nk), MatrixXd(np + nk, nw), MatrixXd(nz, np + nk),
