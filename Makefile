@@ -47,6 +47,12 @@ bench-memory: build
 # docs/reliability.md. The whole suite built with AddressSanitizer and UndefinedBehaviorSanitizer
 # in its own folder (LeakSanitizer on; scripts/lsan.supp lists the leaks of system libraries).
 SAN_BUILD ?= build-sanitize
+# Run without LeakSanitizer: the mpirun test's ranks end with Open MPI's own allocations after
+# MPI_Finalize, in components it has already unloaded (frames "<unknown module>", which no
+# suppression can name; no vsim frame among them). ASan and UBSan stay on for it. The README
+# tour is left out: it renders two videos through OSMesa's uninstrumented llvmpipe and takes
+# more than 10 minutes under ASan; its vsim commands are each covered by other tests.
+SAN_SEPARATE = SweepCli.OneThreadTwoThreadsAndThreeMpiRanksGiveTheSameResults
 # Built with clang and -fsanitize=fuzzer-no-link as well (VSIM_FUZZ), so that this one
 # instrumented build also serves `make fuzz` (the fuzz targets link against the same libraries).
 SAN_CMAKE = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
@@ -59,7 +65,10 @@ test-sanitize: deps
 	@cd $(SAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp:print_suppressions=0 \
-	  ctest --output-on-failure -j $(JOBS) --timeout 600
+	  ctest --output-on-failure -j $(JOBS) --timeout 600 -E '$(SAN_SEPARATE)|readme.tour'
+	@cd $(SAN_BUILD) && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j $(JOBS) --timeout 600 -R '$(SAN_SEPARATE)'
 
 # docs/sweeps.md: the whole suite built with ThreadSanitizer (clang) in its own folder: the
 # sweep tests run cases concurrently on threads and through MPI ranks. TSAN_TESTS is a ctest -R

@@ -62,12 +62,16 @@ def test_file_scenario_with_compare_equals_cli(tmp_path):
 
 
 def test_nothing_written_without_out(tmp_path, monkeypatch):
-    monkeypatch.chdir(tmp_path)
-    before = set(os.listdir(os.environ.get("TMPDIR", "/tmp")))
+    # A temporary folder of this test's own: other tests running vsim.run at the same time
+    # create (and remove) theirs in the shared TMPDIR.
+    cwd, tmp = tmp_path / "cwd", tmp_path / "tmp"
+    cwd.mkdir()
+    tmp.mkdir()
+    monkeypatch.chdir(cwd)
+    monkeypatch.setenv("TMPDIR", str(tmp))
     r = vsim.run(SCENARIO)
-    assert os.listdir(tmp_path) == []  # no runs/qc_step
-    after = set(os.listdir(os.environ.get("TMPDIR", "/tmp")))
-    assert not [n for n in after - before if n.startswith("vsim-python-")]
+    assert os.listdir(cwd) == []  # no runs/qc_step
+    assert os.listdir(tmp) == []  # the run's temporary folder is gone
     assert len(r.time) == 301
 
 
