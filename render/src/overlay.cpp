@@ -87,18 +87,23 @@ const Font::Glyph& Font::glyph(char32_t c) const {
   return cache_.emplace(c, std::move(g)).first->second;
 }
 
+namespace {
+// The kerning between two glyphs in 26.6 pixels (0 without a pair or kerning table).
+long kerning(FT_Face face, FT_UInt prev, FT_UInt idx) {
+  if (!prev || !idx || !FT_HAS_KERNING(face)) return 0;
+  FT_Vector k;
+  FT_Get_Kerning(face, prev, idx, FT_KERNING_DEFAULT, &k);
+  return k.x;
+}
+}  // namespace
+
 int Font::width(const std::string& text) const {
   FT_Face face = static_cast<FT_Face>(face_);
   long x = 0;
   FT_UInt prev = 0;
   for (const char32_t c : decode(text)) {
     const FT_UInt idx = FT_Get_Char_Index(face, c);
-    if (prev && idx && FT_HAS_KERNING(face)) {
-      FT_Vector k;
-      FT_Get_Kerning(face, prev, idx, FT_KERNING_DEFAULT, &k);
-      x += k.x;
-    }
-    x += glyph(c).advance;
+    x += kerning(face, prev, idx) + glyph(c).advance;
     prev = idx;
   }
   return static_cast<int>((x + 63) >> 6);
@@ -111,11 +116,7 @@ void Font::draw(Image& img, int x0, int y0, const std::string& text, Rgb color) 
   FT_UInt prev = 0;
   for (const char32_t c : decode(text)) {
     const FT_UInt idx = FT_Get_Char_Index(face, c);
-    if (prev && idx && FT_HAS_KERNING(face)) {
-      FT_Vector k;
-      FT_Get_Kerning(face, prev, idx, FT_KERNING_DEFAULT, &k);
-      pen += k.x;
-    }
+    pen += kerning(face, prev, idx);
     const Glyph& g = glyph(c);
     const int gx = static_cast<int>(pen >> 6) + g.left, gy = baseline - g.top;
     for (int y = 0; y < g.rows; ++y)
