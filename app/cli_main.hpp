@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -43,6 +44,47 @@ inline std::size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+/// True for a command-line token that names an option: "--name" or "-x" with a letter, not "-"
+/// (standard input/output) nor a value that begins with a minus sign ("-0.1", "-0.1:0.1:0.05").
+inline bool looks_like_option(const char* token) {
+  if (token[0] != '-') return false;
+  if (token[1] == '-') return token[2] != '\0';
+  return std::isalpha(static_cast<unsigned char>(token[1])) != 0;
+}
+
+/// CLI11 gives an option that takes a value the next token whatever it is, so `vsim run s.yaml
+/// --out --help` would write the run into a directory named "--help". Refuses a value that is
+/// itself an option (usage error, status 2); `--out=--x` or `--out ./--x` say it is meant.
+inline int check_option_values(CLI::App& app, int argc, char** argv) {
+  CLI::App* cmd = &app;
+  for (int i = 1; i < argc; ++i) {
+    const std::string token = argv[i];
+    if (token == "--") break;
+    if (!looks_like_option(argv[i])) {
+      const auto subs =
+          cmd->get_subcommands([&](const CLI::App* c) { return c->get_name() == token; });
+      if (!subs.empty()) cmd = subs.front();
+      continue;
+    }
+    if (token.find('=') != std::string::npos || i + 1 >= argc) continue;
+    const CLI::Option* opt = cmd->get_option_no_throw(token);
+    if (opt == nullptr || opt->get_items_expected_min() <= 0) continue;
+    if (!looks_like_option(argv[i + 1])) {
+      ++i;  // the value
+      continue;
+    }
+    const std::string name = cmd == &app ? std::string("vsim") : "vsim " + cmd->get_name();
+    const std::string value = files::escape_text(argv[i + 1], 80);
+    std::fprintf(stderr,
+                 "vsim: error: %s: option '%s' expects a value, not the option '%s' (a value "
+                 "that begins with '-' is written %s=%s) (see '%s --help')\n",
+                 name.c_str(), token.c_str(), value.c_str(), token.c_str(), value.c_str(),
+                 name.c_str());
+    return 2;
+  }
+  return 0;
+}
+
 /// Parses and runs; --help/--version exit 0, a usage error prints one line and returns 2,
 /// any other error one line and 1.
 inline int run_cli(CLI::App& app, int argc, char** argv) {
@@ -61,6 +103,7 @@ inline int run_cli(CLI::App& app, int argc, char** argv) {
                  best.empty() ? "" : ("; did you mean '" + best + "'?").c_str());
     return 2;
   }
+  if (const int status = check_option_values(app, argc, argv)) return status;
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

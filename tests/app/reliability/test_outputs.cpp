@@ -138,6 +138,27 @@ TEST(Outputs, UnknownOptionNamesItselfAndTheNearest) {
             "'vsim run --help')\n");
 }
 
+TEST(Outputs, AnOptionIsNotTakenAsAnotherOptionsValue) {
+  TempDir t;
+  write_file(t / "s.yaml", scenario(""));
+  // CLI11 alone would run into a directory named "--help".
+  const auto r = vsim("run s.yaml --out --help", t.path);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "vsim: error: vsim run: option '--out' expects a value, not the option '--help' (a "
+            "value that begins with '-' is written --out=--help) (see 'vsim run --help')\n");
+  EXPECT_EQ(listing(t.path), std::vector<std::string>{"s.yaml"});
+  // The explicit form is taken as meant, and a negative number is a value.
+  const auto e = vsim("run s.yaml --out=--x", t.path);
+  EXPECT_EQ(e.status, 0) << e.err;
+  EXPECT_TRUE(fs::exists(t / "--x" / "timeseries.csv"));
+  const auto n =
+      vsim("tyre " + source("tyres/data/example_205_60R15.tir") + " --fz 4000 --slip -0.1:0.1:0.1",
+           t.path);
+  EXPECT_EQ(n.status, 0) << n.err;
+  EXPECT_EQ(std::count(n.out.begin(), n.out.end(), '\n'), 4) << n.out;
+}
+
 TEST(Outputs, ControllerPathThatIsADirectory) {
   TempDir t;
   fs::create_directories(t / "k.yaml");
