@@ -62,7 +62,7 @@ inline int check_option_values(CLI::App& app, int argc, char** argv) {
     if (token == "--") break;
     if (!looks_like_option(argv[i])) {
       const auto subs =
-          cmd->get_subcommands([&](const CLI::App* c) { return c->get_name() == token; });
+          cmd->get_subcommands([&](const CLI::App* c) { return c->check_name(token); });
       if (!subs.empty()) cmd = subs.front();
       continue;
     }
@@ -90,7 +90,7 @@ inline int check_option_values(CLI::App& app, int argc, char** argv) {
 inline int run_cli(CLI::App& app, int argc, char** argv) {
   files::Cleanup::install_signal_handlers();
   if (argc > 1 && argv[1][0] != '-' &&
-      !app.get_subcommands([&](const CLI::App* c) { return c->get_name() == argv[1]; }).size()) {
+      !app.get_subcommands([&](const CLI::App* c) { return c->check_name(argv[1]); }).size()) {
     // CLI11 would say "A subcommand is required": name the command and the nearest one.
     std::string best;
     std::size_t best_d = std::string::npos;

@@ -56,29 +56,65 @@ int main(int argc, char** argv) {
   vsim::app::add_design_command(app);
   vsim::app::add_geometry_command(app);
 #else
+  const char* command = nullptr;  // the first word that is not an option
+  bool help = false;
   for (int i = 1; i < argc; ++i) {
-    if (argv[i][0] == '-') continue;  // --help, --version: the only options before a command
-    if (vsim::app::is_analysis_command(argv[i])) return run_analysis_program(argv);
-    if (std::strcmp(argv[i], "render") == 0 || std::strcmp(argv[i], "plot") == 0)
-      return vsim::app::run_module_command("render", argc, argv);
+    if (argv[i][0] == '-') {  // --help, --version: the only options before a command
+      help = help || std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0;
+      continue;
+    }
+    command = argv[i];
     break;
   }
-  vsim::app::add_info_command(app);
-  vsim::app::add_run_command(app);
-  vsim::app::add_sweep_command(app);
-  vsim::app::add_linearise_command(app);
-  vsim::app::add_modes_command(app);
-  vsim::app::add_freqresp_command(app);
-  vsim::app::add_ride_command(app);
-  vsim::app::add_equilibrium_command(app);
-  vsim::app::add_report_command(app);
-  // Listed for --help; `vsim render ...` and `vsim plot ...` never get here (see above).
-  app.add_subcommand("render", vsim::app::render_command_description())->allow_extras();
-  app.add_subcommand("plot", vsim::app::plot_command_description())->allow_extras();
-  vsim::app::add_tyre_command(app);
-  vsim::app::add_controllers_command(app);
-  // Listed in --help here; run by the helper.
-  for (const auto& c : vsim::app::analysis_commands()) app.add_subcommand(c.name, c.description);
+  if (command != nullptr) {
+    if (vsim::app::is_analysis_command(command)) return run_analysis_program(argv);
+    if (std::strcmp(command, "render") == 0 || std::strcmp(command, "plot") == 0)
+      return vsim::app::run_module_command("render", argc, argv);
+  }
+  // Only the named command is built (its options, validators and help text are most of
+  // start-up's heap); every command for --help or a word that names none, so that the listing
+  // and "did you mean" see them all; none for `vsim --version` alone.
+  struct Command {
+    const char* name;
+    void (*add)(CLI::App&);
+  };
+  static constexpr Command kCommands[] = {
+      {"info", vsim::app::add_info_command},
+      {"run", vsim::app::add_run_command},
+      {"sweep", vsim::app::add_sweep_command},
+      {"linearise", vsim::app::add_linearise_command},
+      {"linearize", vsim::app::add_linearise_command},  // its alias
+      {"modes", vsim::app::add_modes_command},
+      {"freqresp", vsim::app::add_freqresp_command},
+      {"ride", vsim::app::add_ride_command},
+      {"equilibrium", vsim::app::add_equilibrium_command},
+      {"report", vsim::app::add_report_command},
+      {"render", nullptr},
+      {"plot", nullptr},
+      {"tyre", vsim::app::add_tyre_command},
+      {"controllers", vsim::app::add_controllers_command},
+  };
+  const Command* named = nullptr;
+  for (const Command& c : kCommands)
+    if (command != nullptr && std::strcmp(command, c.name) == 0) named = &c;
+  if (named != nullptr) {
+    named->add(app);
+  } else if (command != nullptr || help) {
+    for (const Command& c : kCommands) {
+      if (std::strcmp(c.name, "linearize") == 0) continue;  // linearise's alias
+      if (c.add != nullptr) {
+        c.add(app);
+      } else {
+        // Listed for --help; `vsim render ...` and `vsim plot ...` never get here (see above).
+        const bool render = std::strcmp(c.name, "render") == 0;
+        app.add_subcommand(c.name, render ? vsim::app::render_command_description()
+                                          : vsim::app::plot_command_description())
+            ->allow_extras();
+      }
+    }
+    // Listed in --help here; run by the helper.
+    for (const auto& c : vsim::app::analysis_commands()) app.add_subcommand(c.name, c.description);
+  }
 #endif
   return vsim::app::run_cli(app, argc, argv);
 }

@@ -129,6 +129,23 @@ TEST(Outputs, UnknownCommandNamesItselfAndTheNearest) {
   EXPECT_EQ(r.err, "vsim: error: unknown command 'rnu'; did you mean 'run'? (see 'vsim --help')\n");
 }
 
+TEST(Outputs, EveryCommandIsListedAndTheAliasRuns) {
+  TempDir t;
+  // `vsim` builds only the command it is given; --help still lists them all.
+  const auto help = vsim("--help", t.path);
+  EXPECT_EQ(help.status, 0);
+  for (const char* c : {"info", "run", "sweep", "linearise, linearize", "modes", "freqresp",
+                        "ride", "equilibrium", "report", "render", "plot", "tyre", "controllers",
+                        "passivity", "design", "geometry"})
+    EXPECT_NE(help.out.find(std::string("\n  ") + c + " "), std::string::npos) << c;
+  const auto us = vsim("linearise " + kQuarter + " --format json", t.path);
+  const auto them = vsim("linearize " + kQuarter + " --format json", t.path);
+  EXPECT_EQ(us.status, 0) << us.err;
+  EXPECT_EQ(them.status, 0) << them.err;
+  EXPECT_EQ(them.out, us.out);
+  EXPECT_GT(us.out.size(), 100u);
+}
+
 TEST(Outputs, UnknownOptionNamesItselfAndTheNearest) {
   TempDir t;
   const auto r = vsim("run s.yaml --ot x", t.path);
