@@ -56,22 +56,39 @@ bool newton_equilibrium(const Model& model, OperatingPoint& op, double tolerance
     expand(dae, mc, z, op.u, y, yp);
     return Eigen::VectorXd(minimal_rates(model, mc, y, yp).segment(niq, niv));
   };
+  // A trial configuration whose loops cannot be closed is rejected like one that increases the
+  // residual: the soft directions of a car (its stance on the tyres' horizontal stiffness) can
+  // make a full Newton step far larger than the loops' reach.
+  auto try_accel = [&](const Eigen::VectorXd& qi, Eigen::VectorXd& out) {
+    try {
+      out = accel(qi);
+    } catch (const Error&) {
+      return false;
+    }
+    return std::isfinite(out.norm());
+  };
   Eigen::VectorXd q = z0.head(niq);
-  Eigen::VectorXd r = accel(q);
+  Eigen::VectorXd r = accel(q);  // the start itself: its assembly error is the user's
+  Eigen::MatrixXd J(niv, niq);
   for (int it = 0; it < max_iterations && r.norm() > tolerance; ++it) {
-    Eigen::MatrixXd J(niv, niq);
-    for (Eigen::Index j = 0; j < niq; ++j)
-      J.col(j) = richardson_derivative(accel, q, static_cast<int>(j),
-                                       1e-6 * std::max(std::fabs(q[j]), 1.0));
+    try {
+      for (Eigen::Index j = 0; j < niq; ++j)
+        J.col(j) = richardson_derivative(accel, q, static_cast<int>(j),
+                                         1e-6 * std::max(std::fabs(q[j]), 1.0));
+    } catch (const Error&) {
+      break;  // at the edge of the loops' reach: no Jacobian
+    }
     const Eigen::VectorXd step =
         Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(J).solve(-r);
     double alpha = 1.0;
-    Eigen::VectorXd q_new = q + step, r_new = accel(q_new);
-    while (r_new.norm() > r.norm() && alpha > 1e-4) {  // backtracking keeps Newton from diverging
+    Eigen::VectorXd q_new = q + step, r_new;
+    bool ok = try_accel(q_new, r_new);
+    while ((!ok || r_new.norm() > r.norm()) && alpha > 1e-4) {  // backtracking
       alpha *= 0.5;
       q_new = q + alpha * step;
-      r_new = accel(q_new);
+      ok = try_accel(q_new, r_new);
     }
+    if (!ok) break;
     q = q_new;
     r = r_new;
   }
@@ -110,9 +127,12 @@ OperatingPoint static_equilibrium(const Model& model, const OperatingPoint& star
     trial = op;
     trial.y = sim.y();
     trial.y.segment(nv, nv).setZero();
-    if (sim.y().segment(nv, nv).norm() < 1e-3 &&
-        newton_equilibrium(model, trial, tolerance, max_iterations, residual))
-      return trial;
+    if (sim.y().segment(nv, nv).norm() >= 1e-3) continue;
+    try {
+      if (newton_equilibrium(model, trial, tolerance, max_iterations, residual)) return trial;
+    } catch (const Error&) {
+      // the relaxed state cannot be assembled by the minimal coordinates: go on relaxing
+    }
   }
   throw Error("static equilibrium of model '" + model.name +
               "' not found: the accelerations at "

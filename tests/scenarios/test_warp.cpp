@@ -17,6 +17,8 @@
 #include "vsim/core/dae.hpp"
 #include "vsim/core/equilibrium.hpp"
 #include "vsim/core/outputs.hpp"
+#include "vsim/core/signal.hpp"
+#include "vsim/core/simulator.hpp"
 #include "vsim/scenarios/scenario.hpp"
 #include "vsim/vehicles/vehicle.hpp"
 
@@ -172,3 +174,47 @@ TEST(Warp, DoubleWishboneWarpAndRollOutputsAreTheCornersTransformed) {
 }
 
 }  // namespace
+
+namespace vsim {
+namespace {
+
+// static_equilibrium on the double-wishbone car under road twists of 5 and 15 mm, where the
+// first Newton step (along the car's soft stance on the tyres' horizontal stiffness) went beyond
+// the loops' reach and the solve gave up with "cannot assemble the loops". The independent
+// reference is where the car comes to rest: the twist ramped in over 1 s and held, 30 s
+// simulated (the suspension's damping settles it; the coordinates stop changing to 1e-12).
+TEST(Warp, DoubleWishboneEquilibriumOfLargeTwistsIsWhereTheCarComesToRest) {
+  const auto v = vehicles::load_vehicle(std::string(VSIM_SOURCE_DIR) +
+                                        "/vehicles/models/double_wishbone_full.urdf");
+  const core::Model& m = *v.model;
+  const int nv = m.nv();
+  for (const double a : {0.005, 0.015}) {
+    const std::array<double, 4> zr = {a, -a, -a, a};
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m.inputs.size()));
+    core::InputSchedule inputs(m.inputs.size());
+    for (int i = 0; i < 4; ++i) {
+      const int k = m.find_input("zr" + std::to_string(i + 1));
+      u[k] = zr[static_cast<std::size_t>(i)];
+      inputs.set(static_cast<std::size_t>(k),
+                 core::PiecewiseLinear({{0.0, 0.0}, {1.0, zr[static_cast<std::size_t>(i)]}}));
+    }
+    const core::OperatingPoint op = core::static_equilibrium(m, core::nominal_point(m, u));
+    EXPECT_LT(core::rate_norm(m, op), 1e-8) << a;
+
+    core::SolverOptions opt;
+    opt.rtol = 1e-9;
+    opt.atol = 1e-11;
+    core::Simulator sim(m, inputs, opt);
+    sim.initialize(0.0, core::nominal_point(m, Eigen::VectorXd::Zero(u.size())).y);
+    sim.advance_to(30.0);
+    const Eigen::VectorXd rest = sim.y().head(nv);
+    EXPECT_LT(sim.y().segment(nv, nv).cwiseAbs().maxCoeff(), 1e-9) << a;
+    EXPECT_LT((op.y.head(nv) - rest).cwiseAbs().maxCoeff(), 1e-8)
+        << a << ": equilibrium " << op.y.head(nv).transpose() << "\nrest " << rest.transpose();
+    // Not the nominal stance: the twist moves the wheels' joints by about 12 rad/m of twist.
+    EXPECT_GT(op.y.head(nv).cwiseAbs().maxCoeff(), 8.0 * a) << a;
+  }
+}
+
+}  // namespace
+}  // namespace vsim
