@@ -15,6 +15,9 @@ add_executable(vsim main.cpp module.cpp cmd_info.cpp cmd_run.cpp cmd_linearise.c
                     cmd_modes.cpp cmd_freqresp.cpp cmd_ride.cpp cmd_equilibrium.cpp cmd_tyre.cpp
                     cmd_controllers.cpp cmd_sweep.cpp cmd_report.cpp)
 target_compile_definitions(vsim PRIVATE VSIM_VERSION="${PROJECT_VERSION}")
+# One translation unit: CLI11's validators are namespace-scope constants that every file
+# including it constructs at start-up (heap and page faults before main); one copy instead of 13.
+set_target_properties(vsim PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 target_link_libraries(vsim PRIVATE vsim_app_common vsim::sweep vsim::report vsim::plot vsim::tyres vsim::scenarios
                       vsim::controllers vsim::vehicles vsim::core CLI11::CLI11 vsim_yaml
                       nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} vsim_warnings)
