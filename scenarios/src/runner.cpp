@@ -91,8 +91,8 @@ class SwitchableFeedback final : public core::Feedback {
     if (xdot) std::fill(xdot, xdot + f_.num_states(), 0.0);
     if (u) std::fill(u, u + f_.commanded_inputs().size(), 0.0);
   }
-  void jacobians(double t, const double* x, const double* m, Eigen::MatrixXd& A,
-                 Eigen::MatrixXd& B, Eigen::MatrixXd& C, Eigen::MatrixXd& D) const override {
+  void jacobians(double t, const double* x, const double* m, Eigen::MatrixXd& A, Eigen::MatrixXd& B,
+                 Eigen::MatrixXd& C, Eigen::MatrixXd& D) const override {
     if (on) return f_.jacobians(t, x, m, A, B, C, D);
     const auto nx = f_.num_states();
     const auto nm = static_cast<Eigen::Index>(f_.measured_outputs().size());
@@ -123,15 +123,17 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
 
   vehicles::LoadOptions lo;
   lo.parameter_set = opt.parameter_set.empty() ? sc.parameter_set : opt.parameter_set;
-  lo.parameter_set_origin = opt.parameter_set.empty() ? sc.parameter_set_origin
-                                                      : "--params " + opt.parameter_set;
+  lo.parameter_set_origin =
+      opt.parameter_set.empty() ? sc.parameter_set_origin : "--params " + opt.parameter_set;
   for (std::size_t i = 0; i < sc.parameters.size(); ++i) {
     const int line = i < sc.parameter_lines.size() ? sc.parameter_lines[i] : 0;
     lo.overrides.push_back(
         {sc.parameters[i].first, sc.parameters[i].second,
          file + ":" + std::to_string(line) + ": key 'parameters." + sc.parameters[i].first + "'"});
   }
-  for (const auto& [n, v] : opt.overrides) lo.overrides.push_back({n, v, ""});
+  for (std::size_t i = 0; i < opt.overrides.size(); ++i)
+    lo.overrides.push_back({opt.overrides[i].first, opt.overrides[i].second,
+                            i < opt.override_origins.size() ? opt.override_origins[i] : ""});
   if (!fs::exists(sc.model))
     throw ScenarioError(file + ":" + std::to_string(sc.model_line) + ": key 'model': the file '" +
                         sc.model.string() +
@@ -297,8 +299,8 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
           throw ScenarioError(file + ":" + std::to_string(e.signal_line) + ": key 'when[" +
                               std::to_string(&e - sc.events.data()) + "].signal': '" + e.signal +
                               "' is not a signal of model '" + model.name + "'" +
-                              did_you_mean(e.signal, names) + " (outputs: " +
-                              list_names(names) + ")");
+                              did_you_mean(e.signal, names) + " (outputs: " + list_names(names) +
+                              ")");
         }
       }
       auto input_index = [&](const std::string& name, int line, const std::string& key) {
@@ -317,13 +319,14 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
         if (ride)
           for (const auto& w : ride->wheels)
             if (w.input_index == i)
-              throw ScenarioError(at + ": the input '" + name + "' follows the road (road: section)");
+              throw ScenarioError(at + ": the input '" + name +
+                                  "' follows the road (road: section)");
         return i;
       };
       const std::string k = where.substr(where.find("key '") + 5);
       for (std::size_t j = 0; j < e.stop.size(); ++j)
-        ev.inputs.push_back({input_index(e.stop[j], e.line, k + ".stop"),
-                             core::PiecewiseLinear(0.0), false});
+        ev.inputs.push_back(
+            {input_index(e.stop[j], e.line, k + ".stop"), core::PiecewiseLinear(0.0), false});
       for (const auto& in : e.start)
         ev.inputs.push_back(
             {input_index(in.name, in.line, k + ".start." + in.name), in.signal, true});
@@ -333,8 +336,9 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
       if (e.controller >= 0) {
         controller_events = true;
         if (ride && loop)
-          throw ScenarioError(where + ".controller': switching the controller is not supported "
-                                      "in a run with a road: section");
+          throw ScenarioError(where +
+                              ".controller': switching the controller is not supported "
+                              "in a run with a road: section");
       }
       events.push_back(std::move(ev));
     }
@@ -421,7 +425,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   for (const auto& in : model.inputs) ss << ",u:" << in.name;
   ss << "\n";
 
-  core::Feedback* feedback = ride ? static_cast<core::Feedback*>(ride->feedback.get())
+  core::Feedback* feedback = ride         ? static_cast<core::Feedback*>(ride->feedback.get())
                              : switchable ? static_cast<core::Feedback*>(switchable.get())
                                           : loop.get();
   core::SolverOptions solver = sc.solver;
@@ -603,7 +607,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   auto condition = [&](const EventRun& ev) {
     if (ev.source == kNoState) return true;
     const double g = event_g(ev, sim.time(), sim.y().data(), sim.yp().data());
-    return ev.spec->kind == EventSpec::Kind::Above ? g > 0
+    return ev.spec->kind == EventSpec::Kind::Above   ? g > 0
            : ev.spec->kind == EventSpec::Kind::Below ? g < 0
                                                      : false;
   };
@@ -627,8 +631,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
           throw ScenarioError(file + ":" + std::to_string(spec.line) + ": key 'when[" +
                               std::to_string(e) + "]': the event chatters: it fired " +
                               std::to_string(kChatter) + " times between t = " +
-                              files::format_number(ft.front()) + " and " +
-                              files::format_number(t) +
+                              files::format_number(ft.front()) + " and " + files::format_number(t) +
                               " s (its actions cross a trigger's threshold back at once; give "
                               "the opposite triggers different thresholds, or drop repeat)");
         if (!spec.repeat) ev.active = false;
@@ -679,8 +682,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   auto at_root = [&]() {
     std::vector<std::size_t> fire = arm_due(true);
     for (std::size_t e = 0; e < events.size(); ++e)
-      if (sim.roots_found()[2 * e] != 0 && events[e].armed && events[e].active)
-        fire.push_back(e);
+      if (sim.roots_found()[2 * e] != 0 && events[e].armed && events[e].active) fire.push_back(e);
     if (fire.empty())
       sim.restart();  // an armed trigger whose condition does not hold yet
     else

@@ -31,6 +31,12 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
+/// Where a case's value of parameter i comes from, for the model's error messages.
+std::string parameter_origin(const Sweep& s, std::size_t i) {
+  return s.file.string() + ":" + std::to_string(s.parameters[i].line) + ": key 'parameters." +
+         s.parameters[i].name + "'";
+}
+
 std::string read_text(const fs::path& p) {
   std::ifstream in(p);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -64,9 +70,7 @@ std::vector<std::pair<std::string, double>> linear_metrics(const Sweep& s, const
   spec.controller =
       c.controller >= 0 ? s.controller_files[static_cast<std::size_t>(c.controller)] : l.controller;
   for (std::size_t i = 0; i < s.parameters.size(); ++i)
-    spec.sets.push_back({s.parameters[i].name, format_value(c.values[i]),
-                         s.file.string() + ":" + std::to_string(s.parameters[i].line) +
-                             ": key 'parameters." + s.parameters[i].name + "'"});
+    spec.sets.push_back({s.parameters[i].name, format_value(c.values[i]), parameter_origin(s, i)});
   const auto problem = analysis::prepare_linear_problem(spec);
   const auto L = analysis::linearise(problem);
   std::vector<std::pair<std::string, double>> m;
@@ -99,9 +103,7 @@ std::vector<std::pair<std::string, double>> ride_metrics(const Sweep& s, const S
   spec.controller = c.controller >= 0 ? s.controller_files[static_cast<std::size_t>(c.controller)]
                                       : rc.controller;
   for (std::size_t i = 0; i < s.parameters.size(); ++i)
-    spec.sets.push_back({s.parameters[i].name, format_value(c.values[i]),
-                         s.file.string() + ":" + std::to_string(s.parameters[i].line) +
-                             ": key 'parameters." + s.parameters[i].name + "'"});
+    spec.sets.push_back({s.parameters[i].name, format_value(c.values[i]), parameter_origin(s, i)});
   scenarios::Iso8608 road = analysis::parse_iso8608_road(rc.road);
   road.n_min = rc.n_min;
   road.n_max = rc.n_max;
@@ -360,8 +362,10 @@ CaseResult run_case(const Sweep& s, const SweepCase& c, const fs::path& run_dir)
       RunOptions ro;
       ro.out_dir = run_dir;
       ro.quiet = true;
-      for (std::size_t i = 0; i < s.parameters.size(); ++i)
+      for (std::size_t i = 0; i < s.parameters.size(); ++i) {
         ro.overrides.emplace_back(s.parameters[i].name, format_value(c.values[i]));
+        ro.override_origins.push_back(parameter_origin(s, i));
+      }
       try {
         const auto result = run_scenario(sc, ro);
         r.metrics = select(s.metrics, scenario_metrics(result.summary));

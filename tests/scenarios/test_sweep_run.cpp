@@ -119,7 +119,9 @@ TEST_F(SweepRun, AFailingCaseIsRecordedAndTheSweepGoesOn) {
   const auto rows = lines(read(r.results));
   ASSERT_EQ(rows.size(), 9u);
   EXPECT_THAT(rows[5], ::testing::StartsWith("5,-5,3000,failed,"));
-  EXPECT_THAT(rows[5], HasSubstr("ks"));
+  // The error names the sweep file's key the value came from, not a --set option.
+  EXPECT_THAT(rows[5], HasSubstr("value -5 (from " + (dir_ / "s.yaml").string() +
+                                 ":3: key 'parameters.ks') is below the minimum 0"));
   EXPECT_THAT(rows[7], ::testing::StartsWith("7,20000,3000,ok,,"));
   EXPECT_TRUE(fs::exists(dir_ / "out" / "runs" / "case-0007" / "summary.json"));
   const auto j = nlohmann::json::parse(read(r.sweep_json));
