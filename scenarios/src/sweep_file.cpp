@@ -480,6 +480,36 @@ Sweep load_sweep_from_string(const std::string& yaml, const std::string& display
     if (s.kind == Sweep::CaseKind::Ride && root["ride"]["controller"])
       r.fail(c, "controllers", "give the controller in ride: or controllers:, not both");
   }
+  // The cases are expanded in memory and numbered with int: a grid past the limit would exhaust
+  // memory (or overflow the count) before the first case ran.
+  {
+    constexpr double kMaxCases = 1e7;
+    const double nc = s.controllers.empty() ? 1.0 : static_cast<double>(s.controllers.size());
+    double n = 1.0;
+    std::string what;
+    if (sampled) {
+      n = static_cast<double>(s.samples);
+      what = std::to_string(s.samples) + " samples";
+    } else if (s.combine == Sweep::Combine::Zip) {
+      n = static_cast<double>(s.parameters.front().values.size());
+      what = "zip of " + std::to_string(s.parameters.front().values.size()) + " values";
+    } else {
+      for (const auto& p : s.parameters) {
+        n *= static_cast<double>(p.values.size());
+        what += (what.empty() ? "grid of " : " x ") + p.name + " (" +
+                std::to_string(p.values.size()) + ")";
+      }
+    }
+    if (n * nc > kMaxCases) {
+      char count[32];
+      std::snprintf(count, sizeof count, "%.6g", n * nc);
+      r.fail(sampled ? root["samples"] : params, sampled ? "samples" : "parameters",
+             "the " + what +
+                 (nc > 1 ? " x " + std::to_string(s.controllers.size()) + " controllers" : "") +
+                 " makes " + count +
+                 " cases; at most 10000000 are allowed (split the study into several sweeps)");
+    }
+  }
   if (const auto m = root["metrics"]) {
     s.metrics = string_list(r, m, "metrics");
     std::set<std::string> seen;

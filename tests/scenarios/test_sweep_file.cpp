@@ -222,6 +222,24 @@ TEST(SweepFileErrors, NameTheLineTheKeyAndWhatWasExpected) {
               StartsWith("s.yaml:1: key 'linearise.modle': unknown key"));
 }
 
+TEST(SweepFileErrors, TooManyCasesAreRefusedBeforeTheyAreExpanded) {
+  // 10^12 cases: expanding them took minutes and all the memory before the limit.
+  const std::string grid = kHead +
+                           "parameters:\n  a: {range: {from: 1, to: 2, steps: 1000000}}\n"
+                           "  b: {range: {from: 1, to: 2, steps: 1000000}}\n";
+  EXPECT_EQ(error_of(grid),
+            "s.yaml:3: key 'parameters': the grid of a (1000000) x b (1000000) makes 1e+12 "
+            "cases; at most 10000000 are allowed (split the study into several sweeps)");
+  EXPECT_EQ(error_of(kHead + "combine: random\nsamples: 6000000\ncontrollers: [none, none]\n"
+                             "parameters: {a: {values: [1, 2]}}\n"),
+            "s.yaml:3: key 'samples': the 6000000 samples x 2 controllers makes 1.2e+07 cases; "
+            "at most 10000000 are allowed (split the study into several sweeps)");
+  // At the limit it is accepted.
+  EXPECT_EQ(error_of(kHead + "parameters:\n  a: {range: {from: 1, to: 2, steps: 1000}}\n"
+                             "  b: {range: {from: 1, to: 2, steps: 10000}}\n"),
+            "no error");
+}
+
 TEST(SweepFile, DryRunListingHasOneLinePerCase) {
   const auto s = parse(kHead + "parameters:\n  ks: {values: [1, 2.5]}\n");
   EXPECT_EQ(describe_cases(s, expand_cases(s)),
