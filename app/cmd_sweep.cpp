@@ -134,7 +134,7 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--out,-o", opt->out, "output directory (default: runs/<sweep name>)");
   cmd->add_option("-j,--jobs", opt->threads,
                   "worker threads (default: every core; under mpirun or srun: 1 per rank)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1024));
   cmd->add_flag("--resume", opt->resume,
                 "keep the cases already in DIR/results.csv and run only the others");
   cmd->add_flag("--dry-run", opt->dry_run, "list the cases without running them");

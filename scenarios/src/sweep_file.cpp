@@ -306,7 +306,8 @@ bool flag(const Reader& r, const YAML::Node& n, const std::string& key) {
 }
 
 // plots: a list of {kind: lines|tradeoff|carpet, file, x, y, lines, ...}; the names are
-// checked against the parameters here and against the metrics when the plot is drawn.
+// checked against the parameters here, against the metrics here when metrics: lists them, and
+// otherwise when the plot is drawn.
 std::vector<SweepPlot> read_plots(const Reader& r, const YAML::Node& n, const Sweep& s) {
   if (!n.IsSequence() || n.size() == 0) r.expected(n, "plots", "a list of plots");
   std::vector<SweepPlot> out;
@@ -356,6 +357,17 @@ std::vector<SweepPlot> read_plots(const Reader& r, const YAML::Node& n, const Sw
                  "a parameter of this sweep (" + param_list +
                      (controller_ok && !s.controllers.empty() ? ", or controller" : "") + ")");
     };
+    // With metrics: given the metric names are known before any case runs.
+    const auto need_metric = [&](const std::string& name, const std::string& key) {
+      if (s.metrics.empty() ||
+          std::find(s.metrics.begin(), s.metrics.end(), name) != s.metrics.end())
+        return;
+      std::string list;
+      for (const auto& m : s.metrics) list += (list.empty() ? "" : ", ") + m;
+      r.expected(e[key], k + "." + key, "a metric of this sweep's metrics: (" + list + ")");
+    };
+    need_metric(p.y, "y");
+    if (p.kind == SweepPlot::Kind::Tradeoff) need_metric(p.x, "x");
     if (p.kind != SweepPlot::Kind::Tradeoff) need_param(p.x, "x", false);
     if (!p.lines.empty()) need_param(p.lines, "lines", p.kind != SweepPlot::Kind::Carpet);
     if (p.kind == SweepPlot::Kind::Carpet) {

@@ -399,7 +399,16 @@ SweepSummary run_sweep(const Sweep& s, const SweepRunOptions& opt) {
   sum.threads = opt.threads > 0
                     ? opt.threads
                     : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  fs::create_directories(opt.out_dir);
+  {
+    std::error_code ec;
+    if (fs::exists(opt.out_dir, ec) && !fs::is_directory(opt.out_dir, ec))
+      throw std::runtime_error(opt.out_dir.string() +
+                               ": the sweep's output directory exists and is not a directory");
+    fs::create_directories(opt.out_dir, ec);
+    if (ec)
+      throw std::runtime_error(opt.out_dir.string() +
+                               ": cannot create the sweep's output directory: " + ec.message());
+  }
   sum.results = opt.out_dir / "results.csv";
   sum.sweep_json = opt.out_dir / "sweep.json";
 

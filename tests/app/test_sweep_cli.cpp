@@ -75,6 +75,21 @@ TEST(SweepCli, ABadSweepFileIsOneErrorWithItsLine) {
                         "found \"grd\""));
 }
 
+TEST(SweepCli, BadJobsAndAnOutputPathThatIsAFileAreClearErrors) {
+  Dir d;
+  write_sweep(d.path / "s.yaml", "parameters:\n  ks: {values: [1.0e4]}\n");
+  const std::string sweep = "sweep " + (d.path / "s.yaml").string();
+  EXPECT_EQ(vsim(sweep + " -j -1", d.path / "o", d.path / "e"), 2);
+  EXPECT_EQ(slurp(d.path / "e"),
+            "vsim: error: --jobs: Value -1 not in range 0 to 1024 (see 'vsim --help')\n");
+  std::ofstream(d.path / "afile") << "x";
+  EXPECT_EQ(vsim(sweep + " --out " + (d.path / "afile").string(), d.path / "o", d.path / "e"), 1);
+  EXPECT_EQ(slurp(d.path / "e"), "vsim: error: " + (d.path / "afile").string() +
+                                     ": the sweep's output directory exists and is not a "
+                                     "directory\n");
+  EXPECT_EQ(slurp(d.path / "afile"), "x");
+}
+
 TEST(SweepCli, RunWritesTheResultsTable) {
   Dir d;
   write_sweep(d.path / "s.yaml",

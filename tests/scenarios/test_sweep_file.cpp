@@ -218,6 +218,15 @@ TEST(SweepFileErrors, NameTheLineTheKeyAndWhatWasExpected) {
   EXPECT_THAT(error_of(kHead + "parameters: {a: {values: [1]}}\nparameters: {b: {values: [1]}}\n"),
               StartsWith("s.yaml:3: key 'parameters': given twice (first on line 2)"));
   EXPECT_THAT(error_of(kHead + "parameters: [a, b\n"), StartsWith("s.yaml:3: malformed YAML"));
+  // With metrics: listed, a plot's metric is checked before any case runs.
+  EXPECT_EQ(error_of(kHead + "parameters: {a: {values: [1]}}\nmetrics: [zs.max, zu.rms]\n"
+                             "plots: [{file: p.png, x: a, y: zs.mxa}]\n"),
+            "s.yaml:4: key 'plots[0].y': expected a metric of this sweep's metrics: (zs.max, "
+            "zu.rms), found \"zs.mxa\"");
+  EXPECT_EQ(error_of(kHead + "parameters: {a: {values: [1]}}\nmetrics: [zs.max, zu.rms]\n"
+                             "plots: [{kind: tradeoff, file: p.png, x: zu.rm, y: zs.max}]\n"),
+            "s.yaml:4: key 'plots[0].x': expected a metric of this sweep's metrics: (zs.max, "
+            "zu.rms), found \"zu.rm\"");
   EXPECT_THAT(error_of("linearise: {modle: m.urdf}\nparameters: {a: {values: [1]}}\n"),
               StartsWith("s.yaml:1: key 'linearise.modle': unknown key"));
 }

@@ -83,12 +83,13 @@ struct SweepPlots : ::testing::Test {
     fs::create_directories(dir);
   }
   void TearDown() override { fs::remove_all(dir); }
-  Sweep sweep(const std::string& plots) const {
+  Sweep sweep(const std::string& plots, bool with_metrics = true) const {
     return load_sweep_from_string(
         "linearise: {model: " + std::string(VSIM_SOURCE_DIR) +
             "/vehicles/models/quarter_car.urdf, inputs: [Fs], outputs: [zs, zu]}\n"
-            "parameters:\n  ks: {values: [1.0e4, 2.0e4, 4.0e4]}\n  kt: {values: [1.0e5, 2.0e5]}\n"
-            "metrics: [dc_gain.zs.Fs, dc_gain.zu.Fs, mode1.wn]\n" +
+            "parameters:\n  ks: {values: [1.0e4, 2.0e4, 4.0e4]}\n  kt: {values: [1.0e5, 2.0e5]}\n" +
+            std::string(with_metrics ? "metrics: [dc_gain.zs.Fs, dc_gain.zu.Fs, mode1.wn]\n"
+                                     : "description: every metric\n") +
             plots,
         (dir / "p.yaml").string(), dir);
   }
@@ -131,7 +132,17 @@ TEST_F(SweepPlots, AnUnknownMetricOrParameterIsAnErrorWithTheLine) {
     EXPECT_THAT(e.what(), HasSubstr("p.yaml:7: key 'plots[0].kind': expected lines, tradeoff or "
                                     "carpet, found \"pie\""));
   }
-  const Sweep s = sweep("plots:\n  - {file: a.png, x: ks, y: dc_gain.zs.Fr}\n");
+  // metrics: listed: the plot's metric is checked when the file is read.
+  try {
+    (void)sweep("plots:\n  - {file: a.png, x: ks, y: dc_gain.zs.Fr}\n");
+    ADD_FAILURE();
+  } catch (const SweepError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("p.yaml:7: key 'plots[0].y': expected a metric of this "
+                                    "sweep's metrics: (dc_gain.zs.Fs, dc_gain.zu.Fs, mode1.wn), "
+                                    "found \"dc_gain.zs.Fr\""));
+  }
+  // Every metric (no metrics:): they are known once a case has run, so when the plot is drawn.
+  const Sweep s = sweep("plots:\n  - {file: a.png, x: ks, y: dc_gain.zs.Fr}\n", false);
   SweepRunOptions o;
   o.out_dir = dir / "out";
   o.threads = 1;
@@ -140,8 +151,9 @@ TEST_F(SweepPlots, AnUnknownMetricOrParameterIsAnErrorWithTheLine) {
     ADD_FAILURE();
   } catch (const SweepError& e) {
     EXPECT_THAT(e.what(), HasSubstr("p.yaml:7: key 'plots[0].y': expected a metric of "
-                                    "results.csv (dc_gain.zs.Fs, dc_gain.zu.Fs, mode1.wn), found "
-                                    "\"dc_gain.zs.Fr\""));
+                                    "results.csv ("));
+    EXPECT_THAT(e.what(), HasSubstr("dc_gain.zs.Fs, "));
+    EXPECT_THAT(e.what(), HasSubstr("), found \"dc_gain.zs.Fr\""));
   }
   EXPECT_TRUE(fs::exists(dir / "out" / "results.csv"));  // the results are kept
 }
