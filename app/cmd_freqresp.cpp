@@ -22,8 +22,9 @@ void add_freqresp_command(CLI::App& app) {
   };
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
-      "freqresp", "Frequency response (magnitude, dB, phase) of chosen input->output channels "
-                  "on a log-spaced grid, as CSV, and their d.c. gains");
+      "freqresp",
+      "Frequency response (magnitude, dB, phase) of chosen input->output channels "
+      "on a log-spaced grid, as CSV, and their d.c. gains");
   add_linear_options(cmd, *opt, true);
   cmd->add_option("--from", opt->from, "lowest frequency, rad/s (default 0.1)");
   cmd->add_option("--to", opt->to, "highest frequency, rad/s (default 1000)");
@@ -35,7 +36,9 @@ void add_freqresp_command(CLI::App& app) {
   cmd->callback([opt]() {
     if (!(opt->from > 0) || !(opt->to > opt->from))
       throw std::runtime_error("--from and --to: expected 0 < from < to (rad/s)");
-    if (opt->points < 2) throw std::runtime_error("--points: expected at least 2");
+    if (opt->points < 2 || opt->points > 100000)
+      throw std::runtime_error("--points: expected 2 to 100000 frequencies, found " +
+                               std::to_string(opt->points));
     const LinearProblem p = prepare_linear_problem(*opt);
     const lti::StateSpace L = analysis::linearise(p);
     std::ostringstream os;

@@ -121,9 +121,23 @@ OperatingPoint static_equilibrium(const Model& model, const OperatingPoint& star
   opt.rtol = 1e-8;
   opt.atol = 1e-10;
   Simulator sim(model, inputs, opt);
-  sim.initialize(0.0, op.y);
+  const auto relaxation_failed = [&](const std::exception& e) {
+    return Error("static equilibrium of model '" + model.name +
+                 "' not found: Newton from the start did not converge (accelerations at rest " +
+                 std::to_string(residual) +
+                 "), and letting the model come to rest failed: " + e.what());
+  };
+  try {
+    sim.initialize(0.0, op.y);
+  } catch (const std::exception& e) {
+    throw relaxation_failed(e);
+  }
   for (double t = 1.0; t <= 200.0; t += 1.0) {
-    sim.advance_to(t);
+    try {
+      sim.advance_to(t);
+    } catch (const std::exception& e) {
+      throw relaxation_failed(e);
+    }
     trial = op;
     trial.y = sim.y();
     trial.y.segment(nv, nv).setZero();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -131,8 +132,17 @@ std::vector<RideFigure> ride_figures(const lti::StateSpace& L,
       var[static_cast<std::size_t>(o)] += f_hi * psd[static_cast<std::size_t>(o)];
   }
   for (int o = 0; o < ny; ++o) {
-    out[static_cast<std::size_t>(o)].rms = std::sqrt(var[static_cast<std::size_t>(o)]);
-    out[static_cast<std::size_t>(o)].rms_wk = std::sqrt(var_w[static_cast<std::size_t>(o)]);
+    RideFigure& fig = out[static_cast<std::size_t>(o)];
+    fig.rms = std::sqrt(var[static_cast<std::size_t>(o)]);
+    fig.rms_wk = std::sqrt(var_w[static_cast<std::size_t>(o)]);
+    if (!std::isfinite(fig.rms) || !std::isfinite(fig.rms_wk)) {
+      char b[160];
+      std::snprintf(b, sizeof b,
+                    "the ride figures of '%s' are not finite (rms %g, rms_wk %g) at %g m/s, "
+                    "where the road's band reaches %g Hz",
+                    fig.name.c_str(), fig.rms, fig.rms_wk, speed, road.n_max * speed);
+      throw std::invalid_argument(b);
+    }
   }
   if (spectrum) {
     spectrum->frequency.clear();

@@ -56,6 +56,41 @@ TEST(NoSilentNan, ControllerThatOverflowsStopsTheRun) {
   EXPECT_FALSE(fs::exists(t / "out"));
 }
 
+TEST(NoSilentNan, RideAtAnAbsurdSpeedIsAnError) {
+  // Printed "zs m inf" and exited 0: the road's band n V overflows.
+  TempDir t;
+  const auto r = vsim("ride " + kQuarter + " --road iso8608:C --speed 1e308", t.path);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err,
+            "vsim: error: the ride figures of 'zs' are not finite (rms inf, rms_wk 0) at 1e+308 "
+            "m/s, where the road's band reaches inf Hz\n");
+  EXPECT_EQ(r.out, "");
+}
+
+TEST(BoundedRuns, FrequencyPointsAreBounded) {
+  // 10^8 points ran for minutes.
+  TempDir t;
+  const auto r =
+      vsim("freqresp " + kQuarter + " --inputs Fs --outputs zs --points 100000000", t.path);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "vsim: error: --points: expected 2 to 100000 frequencies, found 100000000\n");
+}
+
+TEST(BoundedRuns, AnEquilibriumThatOverflowsSaysWhatFailed) {
+  // Was the relaxation's bare IDA failure, without "equilibrium" in it.
+  TempDir t;
+  const auto r = vsim("equilibrium " + kQuarter + " --input-value Fs=1e300", t.path);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err.rfind("vsim: error: static equilibrium of model 'quarter_car' not found: "
+                        "Newton from the start did not converge (accelerations at rest inf), and "
+                        "letting the model come to rest failed: solver failure in IDASolve at t "
+                        "= 0 s",
+                        0),
+            0u)
+      << r.err;
+  EXPECT_NE(r.err.find("coordinate 'zs' = -nan"), std::string::npos) << r.err;
+}
+
 TEST(BoundedRuns, MaxStepsStopsTheRunWithTheStiffestComponents) {
   TempDir t;
   write_file(t / "s.yaml", quarter_scenario("solver: {max_steps: 40}\n"));
