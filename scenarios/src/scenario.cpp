@@ -8,10 +8,10 @@
 #include <set>
 #include <sstream>
 
+#include "road_section.hpp"
 #include "vsim/files/text.hpp"
 #include "vsim/files/yaml_reader.hpp"
 #include "vsim/scenarios/scenario.hpp"
-#include "road_section.hpp"
 
 namespace vsim::scenarios {
 namespace {
@@ -26,8 +26,7 @@ core::PiecewiseLinear read_signal(const Reader& r, const YAML::Node& spec, const
     return core::PiecewiseLinear(r.number(spec, key));
   }
   r.mapping(spec, key, {"constant", "step", "ramp", "table"});
-  if (spec.size() != 1)
-    r.fail(spec, key, "expected exactly one of constant, step, ramp, table");
+  if (spec.size() != 1) r.fail(spec, key, "expected exactly one of constant, step, ramp, table");
   const auto kv = *spec.begin();
   kind = kv.first.Scalar();
   const YAML::Node& v = kv.second;
@@ -59,11 +58,15 @@ core::PiecewiseLinear read_signal(const Reader& r, const YAML::Node& spec, const
       if (!row.IsSequence() || row.size() != 2) r.expected(row, rk, "a [time, value] pair");
       rows.emplace_back(r.number(row[0], rk), r.number(row[1], rk));
       if (i > 0 && rows[i].first < rows[i - 1].first)
-        r.fail(row, rk, "time " + row[0].Scalar() + " is before the previous row's; table times "
-                        "must not decrease");
+        r.fail(row, rk,
+               "time " + row[0].Scalar() +
+                   " is before the previous row's; table times "
+                   "must not decrease");
       if (i > 1 && rows[i].first == rows[i - 2].first)
-        r.fail(row, rk, "time " + row[0].Scalar() + " appears a third time; a repeated time is "
-                        "one step, so a time may appear at most twice");
+        r.fail(row, rk,
+               "time " + row[0].Scalar() +
+                   " appears a third time; a repeated time is "
+                   "one step, so a time may appear at most twice");
     }
     return core::PiecewiseLinear(std::move(rows));
   } catch (const core::Error& e) {
@@ -104,8 +107,8 @@ void read_size(const Reader& r, const YAML::Node& n, const std::string& key, int
   const std::string t = r.string(n, key);
   int a = 0, b = 0;
   char x = 0, extra = 0;
-  if (std::sscanf(t.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || x != 'x' || a < 16 ||
-      b < 16 || a > 8192 || b > 8192 || a % 2 || b % 2)
+  if (std::sscanf(t.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || x != 'x' || a < 16 || b < 16 ||
+      a > 8192 || b > 8192 || a % 2 || b % 2)
     r.expected(n, key, "WIDTHxHEIGHT with even numbers from 16 to 8192, e.g. 1280x720");
   w = a;
   h = b;
@@ -143,8 +146,8 @@ void read_events(const Reader& r, const YAML::Node& w, double duration,
     const std::string k = "when[" + std::to_string(i) + "]";
     const YAML::Node& n = w[i];
     r.mapping(n, k,
-              {"signal", "above", "below", "crosses", "after", "repeat", "stop", "start",
-               "replace", "end", "controller"});
+              {"signal", "above", "below", "crosses", "after", "repeat", "stop", "start", "replace",
+               "end", "controller"});
     EventSpec e;
     e.line = n.Mark().line + 1;
     int conditions = 0;
@@ -225,8 +228,7 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
                                    const std::filesystem::path& base_dir) {
   Reader r(display_name);
   const YAML::Node root = files::YamlReader<ScenarioError>::load_text(text, display_name);
-  if (!root.IsMap())
-    throw ScenarioError(display_name + ":1: expected a mapping of scenario keys");
+  if (!root.IsMap()) throw ScenarioError(display_name + ":1: expected a mapping of scenario keys");
   r.mapping(root, "",
             {"name", "description", "model", "parameter_set", "parameters", "duration", "output",
              "inputs", "solver", "initial", "label", "render", "plots", "compare", "controller",
@@ -242,10 +244,11 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
   s.model = model.is_absolute() ? model : base_dir / model;
   if (root["parameter_set"]) {
     s.parameter_set = r.string(root["parameter_set"], "parameter_set");
-    s.parameter_set_origin = r.file() + ":" + std::to_string(r.line_of(root["parameter_set"])) +
-                             ": key 'parameter_set'";
+    s.parameter_set_origin =
+        r.file() + ":" + std::to_string(r.line_of(root["parameter_set"])) + ": key 'parameter_set'";
   }
-  if (auto p = root["parameters"]) read_parameters(r, p, "parameters", s.parameters, s.parameter_lines);
+  if (auto p = root["parameters"])
+    read_parameters(r, p, "parameters", s.parameters, s.parameter_lines);
   s.label = root["label"] ? r.string(root["label"], "label")
                           : (s.parameter_set.empty() ? "default" : s.parameter_set);
   if (auto c = root["compare"]) {
@@ -258,7 +261,8 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
       r.expected(c["label"], "compare.label", "a name usable as a directory name");
     if (c["parameter_set"]) {
       s.compare.parameter_set = r.string(c["parameter_set"], "compare.parameter_set");
-      s.compare.parameter_set_origin = r.file() + ":" + std::to_string(r.line_of(c["parameter_set"])) +
+      s.compare.parameter_set_origin = r.file() + ":" +
+                                       std::to_string(r.line_of(c["parameter_set"])) +
                                        ": key 'compare.parameter_set'";
     }
     if (auto p = c["parameters"])
@@ -326,11 +330,19 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
     if (auto sig = o["signals"]) {
       if (!sig.IsSequence()) r.expected(sig, "output.signals", "a list of signal names");
       s.signals_line = sig.Mark().line + 1;
-      for (std::size_t i = 0; i < sig.size(); ++i)
-        s.signals.push_back(r.string(sig[i], "output.signals[" + std::to_string(i) + "]"));
+      std::map<std::string, std::size_t> seen;
+      for (std::size_t i = 0; i < sig.size(); ++i) {
+        const std::string key = "output.signals[" + std::to_string(i) + "]";
+        s.signals.push_back(r.string(sig[i], key));
+        if (const auto [at, fresh] = seen.emplace(s.signals.back(), i); !fresh)
+          r.fail(sig[i], key,
+                 "'" + s.signals.back() + "' is listed twice (first as output.signals[" +
+                     std::to_string(at->second) + "])");
+      }
     }
   }
-  if (s.output_dt > s.duration) r.expected(root["output"]["dt"], "output.dt", "at most the duration");
+  if (s.output_dt > s.duration)
+    r.expected(root["output"]["dt"], "output.dt", "at most the duration");
   if (s.duration / s.output_dt > 1e8)
     r.fail(root["output"], "output.dt", "would write more than 1e8 rows; choose a larger dt");
 
@@ -361,7 +373,13 @@ Scenario load_scenario_from_string(const std::string& text, const std::string& d
     if (so["max_wall_time"])
       s.solver.max_wall_time = r.positive(so["max_wall_time"], "solver.max_wall_time");
     if (so["min_step"]) s.solver.min_step = r.positive(so["min_step"], "solver.min_step");
-    if (so["rtol"]) s.solver.rtol = r.positive(so["rtol"], "solver.rtol");
+    if (so["rtol"]) {
+      // Below ~100 eps IDA cannot meet it (its first step came out 0 and it stopped with a
+      // misleading tstop message); 1 or more asks for no accuracy at all.
+      s.solver.rtol = r.number(so["rtol"], "solver.rtol");
+      if (!(s.solver.rtol >= 1e-14 && s.solver.rtol < 1))
+        r.expected(so["rtol"], "solver.rtol", "a relative tolerance from 1e-14 to below 1");
+    }
     if (so["atol"]) s.solver.atol = r.positive(so["atol"], "solver.atol");
     if (so["max_step"]) s.solver.max_step = r.positive(so["max_step"], "solver.max_step");
     if (so["initial_step"])

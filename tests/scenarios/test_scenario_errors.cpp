@@ -32,7 +32,9 @@ using vsim::scenarios::ScenarioError;
 
 const std::string kFile = "inline.yaml";
 
-fs::path models_dir() { return fs::path(VSIM_SOURCE_DIR) / "vehicles" / "models"; }
+fs::path models_dir() {
+  return fs::path(VSIM_SOURCE_DIR) / "vehicles" / "models";
+}
 
 // A valid scenario of the shipped quarter car; tests append keys.
 const std::string kBase =
@@ -57,7 +59,9 @@ std::string at(const std::string& yaml, const std::string& needle, int occurrenc
   return kFile + ":" + std::to_string(line_of(yaml, needle, occurrence)) + ": ";
 }
 
-Scenario load(const std::string& yaml) { return load_scenario_from_string(yaml, kFile, models_dir()); }
+Scenario load(const std::string& yaml) {
+  return load_scenario_from_string(yaml, kFile, models_dir());
+}
 
 // The message of the ScenarioError loading must raise.
 std::string load_error(const std::string& yaml) {
@@ -81,9 +85,9 @@ class TempDir {
   TempDir() {
     static std::atomic<int> counter{0};
     const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-    path_ = fs::temp_directory_path() /
-            ("vsim_scenario_errors_" + std::to_string(::getpid()) + "_" + std::to_string(stamp) +
-             "_" + std::to_string(counter++));
+    path_ =
+        fs::temp_directory_path() / ("vsim_scenario_errors_" + std::to_string(::getpid()) + "_" +
+                                     std::to_string(stamp) + "_" + std::to_string(counter++));
     fs::create_directories(path_);
   }
   ~TempDir() {
@@ -286,7 +290,8 @@ TEST(ScenarioErrors, StepNegativeTime) {
   const std::string yaml = kBase + "inputs:\n  Fs: {step: {time: -1, value: 5}}\n";
   const std::string msg = load_error(yaml);
   EXPECT_THAT(msg, StartsWith(at(yaml, "Fs:")));
-  EXPECT_THAT(msg, HasSubstr("key 'inputs.Fs.step.time': expected a non-negative number, found \"-1\""));
+  EXPECT_THAT(msg,
+              HasSubstr("key 'inputs.Fs.step.time': expected a non-negative number, found \"-1\""));
 }
 
 TEST(ScenarioErrors, ConstantNotANumber) {
@@ -308,8 +313,8 @@ TEST(ScenarioErrors, TableRowsThatAreNotPairs) {
     const std::string yaml = kBase + "inputs:\n  zr: {table: " + table + "}\n";
     const std::string msg = load_error(yaml);
     EXPECT_THAT(msg, StartsWith(at(yaml, "zr:")));
-    EXPECT_THAT(msg, HasSubstr("key 'inputs.zr.table[1]': expected a [time, value] pair, found " +
-                               found));
+    EXPECT_THAT(
+        msg, HasSubstr("key 'inputs.zr.table[1]': expected a [time, value] pair, found " + found));
   }
 }
 
@@ -341,8 +346,7 @@ TEST(ScenarioErrors, TableTimesDecreasing) {
 }
 
 TEST(ScenarioErrors, TableTimeThreeTimes) {
-  const std::string yaml =
-      kBase + "inputs:\n  zr: {table: [[0, 0], [1, 0], [1, 0.1], [1, 0.2]]}\n";
+  const std::string yaml = kBase + "inputs:\n  zr: {table: [[0, 0], [1, 0], [1, 0.1], [1, 0.2]]}\n";
   const std::string msg = load_error(yaml);
   EXPECT_THAT(msg, StartsWith(at(yaml, "zr:")));
   EXPECT_THAT(msg, HasSubstr("key 'inputs.zr.table[3]'"));
@@ -383,13 +387,23 @@ TEST(ScenarioErrors, RampMissingSlope) {
 
 // --- solver and initial state --------------------------------------------------------------
 
+TEST(ScenarioErrors, ASignalListedTwice) {
+  const std::string yaml = kBase + "output:\n  signals: [zs, zu, zs]\n";
+  const std::string msg = load_error(yaml);
+  EXPECT_THAT(msg, HasSubstr("key 'output.signals[2]': 'zs' is listed twice (first as "
+                             "output.signals[0])"));
+}
+
 TEST(ScenarioErrors, SolverRtolNotPositive) {
-  for (const std::string v : {"0", "-1e-6"}) {
+  // Also below what IDA can meet (1e-300 made its first step 0) and no accuracy at all (1).
+  for (const std::string v : {"0", "-1e-6", "1e-300", "1"}) {
     SCOPED_TRACE(v);
     const std::string yaml = kBase + "solver:\n  rtol: " + v + "\n";
     const std::string msg = load_error(yaml);
     EXPECT_THAT(msg, StartsWith(at(yaml, "rtol")));
-    EXPECT_THAT(msg, HasSubstr("key 'solver.rtol': expected a positive number, found \"" + v + "\""));
+    EXPECT_THAT(msg, HasSubstr("key 'solver.rtol': expected a relative tolerance from 1e-14 to "
+                               "below 1, found \"" +
+                               v + "\""));
   }
 }
 
@@ -530,8 +544,9 @@ TEST(ScenarioRunErrors, ScenarioParameterErrorsNameTheScenario) {
 TEST(ScenarioRunErrors, SuccessfulRunWritesBothFilesAndNoPartials) {
   // Control for the tests below: the same directory layout does get files when a run succeeds.
   TempDir tmp;
-  const Scenario sc = load(kBase + "inputs: {Fs: {step: {time: 0.005, value: 1000}}}\n"
-                                   "output: {dt: 0.005, signals: [zs, Fs]}\n");
+  const Scenario sc = load(kBase +
+                           "inputs: {Fs: {step: {time: 0.005, value: 1000}}}\n"
+                           "output: {dt: 0.005, signals: [zs, Fs]}\n");
   RunOptions opt;
   opt.out_dir = tmp.path() / "out";
   opt.quiet = true;
@@ -581,9 +596,10 @@ TEST(ScenarioRunErrors, SolverFailureDoesNotClobberEarlierResults) {
   // A failing re-run into the directory of a good run: the earlier files are left as they were
   // (never replaced by half-written ones).
   TempDir tmp;
-  const std::string yaml = kBase + "inputs: {Fs: {step: {time: 0.001, value: 1000}}}\n"
-                                   "output: {dt: 0.01}\n"
-                                   "solver: {initial_step: 1e-9}\n";
+  const std::string yaml = kBase +
+                           "inputs: {Fs: {step: {time: 0.001, value: 1000}}}\n"
+                           "output: {dt: 0.01}\n"
+                           "solver: {initial_step: 1e-9}\n";
   RunOptions opt;
   opt.out_dir = tmp.path() / "out";
   opt.quiet = true;
@@ -612,8 +628,8 @@ TEST(ScenarioErrors, MissingScenarioFile) {
 }
 
 TEST(ScenarioErrors, ShippedScenarioLoads) {
-  const Scenario s =
-      load_scenario(fs::path(VSIM_SOURCE_DIR) / "scenarios" / "files" / "quarter_car_load_step.yaml");
+  const Scenario s = load_scenario(fs::path(VSIM_SOURCE_DIR) / "scenarios" / "files" /
+                                   "quarter_car_load_step.yaml");
   EXPECT_EQ(s.name, "quarter_car_load_step");
   EXPECT_EQ(s.duration, 3.0);
   EXPECT_TRUE(fs::exists(s.model)) << s.model;
