@@ -12,6 +12,16 @@ namespace fs = std::filesystem;
 
 AtomicFile::AtomicFile(fs::path target, bool open_stream)
     : target_(std::move(target)), partial_(target_.string() + ".partial") {
+  // Checked before anything is written: the writers that fill the partial file themselves
+  // (gnuplot, ffmpeg) would otherwise fail with their own multi-line messages, and a target
+  // that is a directory only at the final rename.
+  std::error_code ec;
+  if (fs::is_directory(target_, ec))
+    throw FileError(target_.string() + ": is a directory; expected a file name to write");
+  const fs::path dir = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
+  if (!fs::is_directory(dir, ec))
+    throw FileError(target_.string() + ": cannot write: the directory '" + dir.string() + "' " +
+                    (fs::exists(dir, ec) ? "is not a directory" : "does not exist"));
   // SIGINT/SIGTERM remove the partial file (cleanup.hpp).
   ticket_ = Cleanup::remove_on_signal(partial_);
   if (!open_stream) return;

@@ -134,9 +134,9 @@ TEST(Outputs, EveryCommandIsListedAndTheAliasRuns) {
   // `vsim` builds only the command it is given; --help still lists them all.
   const auto help = vsim("--help", t.path);
   EXPECT_EQ(help.status, 0);
-  for (const char* c : {"info", "run", "sweep", "linearise, linearize", "modes", "freqresp",
-                        "ride", "equilibrium", "report", "render", "plot", "tyre", "controllers",
-                        "passivity", "design", "geometry"})
+  for (const char* c :
+       {"info", "run", "sweep", "linearise, linearize", "modes", "freqresp", "ride", "equilibrium",
+        "report", "render", "plot", "tyre", "controllers", "passivity", "design", "geometry"})
     EXPECT_NE(help.out.find(std::string("\n  ") + c + " "), std::string::npos) << c;
   const auto us = vsim("linearise " + kQuarter + " --format json", t.path);
   const auto them = vsim("linearize " + kQuarter + " --format json", t.path);
@@ -174,6 +174,28 @@ TEST(Outputs, AnOptionIsNotTakenAsAnotherOptionsValue) {
            t.path);
   EXPECT_EQ(n.status, 0) << n.err;
   EXPECT_EQ(std::count(n.out.begin(), n.out.end(), '\n'), 4) << n.out;
+}
+
+TEST(Outputs, APlotPathThatCannotBeWrittenIsRefusedBeforeGnuplotRuns) {
+  TempDir t;
+  write_file(t / "s.yaml", scenario(""));
+  ASSERT_EQ(vsim("run s.yaml --out run", t.path).status, 0);
+  const auto before = listing(t.path);
+  // Was gnuplot's own multi-line "cannot open file" for the first, and a failed rename of the
+  // written plot for the second.
+  auto r = vsim("plot run --signals zs -o nodir/p.png", t.path);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err,
+            "vsim: error: nodir/p.png: cannot write: the directory 'nodir' does not exist\n");
+  r = vsim("plot run --signals zs -o run", t.path);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "vsim: error: run: is a directory; expected a file name to write\n");
+  r = vsim("plot run --signals zs -o s.yaml/p.png", t.path);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err,
+            "vsim: error: s.yaml/p.png: cannot write: the directory 's.yaml' is not a "
+            "directory\n");
+  EXPECT_EQ(listing(t.path), before);  // nothing written, no .partial left
 }
 
 TEST(Outputs, ControllerPathThatIsADirectory) {
