@@ -286,6 +286,8 @@ struct Model {
   analysis::LinearProblemSpec spec(const py::dict& inputs_at, const std::string& at,
                                    const py::object& controller) const {
     analysis::LinearProblemSpec s;
+    s.inputs_key = "inputs";
+    s.outputs_key = "outputs";
     s.model = path;
     s.parameter_set = params;
     s.sets = sets;

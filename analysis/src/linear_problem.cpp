@@ -98,9 +98,8 @@ LinearProblem prepare_linear_problem(const LinearProblemSpec& o) {
     for (const auto& name : list) {
       const int i = inputs ? m.find_input(name) : m.find_output(name);
       if (i < 0)
-        throw std::runtime_error(std::string(inputs ? "--inputs" : "--outputs") + ": model '" +
-                                 m.name + "' has no " + (inputs ? "input" : "output") + " '" +
-                                 name +
+        throw std::runtime_error((inputs ? o.inputs_key : o.outputs_key) + ": model '" + m.name +
+                                 "' has no " + (inputs ? "input" : "output") + " '" + name +
                                  "'; it has: " + (inputs ? names(m.inputs) : names(m.outputs)));
       idx.push_back(i);
     }

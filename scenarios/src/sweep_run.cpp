@@ -67,6 +67,8 @@ std::vector<std::pair<std::string, double>> linear_metrics(const Sweep& s, const
   spec.operating_inputs = l.operating_inputs;
   spec.inputs = l.inputs;
   spec.outputs = l.outputs;
+  spec.inputs_key = s.file.string() + ": key 'linearise.inputs'";
+  spec.outputs_key = s.file.string() + ": key 'linearise.outputs'";
   spec.controller =
       c.controller >= 0 ? s.controller_files[static_cast<std::size_t>(c.controller)] : l.controller;
   for (std::size_t i = 0; i < s.parameters.size(); ++i)
@@ -100,6 +102,7 @@ std::vector<std::pair<std::string, double>> ride_metrics(const Sweep& s, const S
   spec.at = rc.at;
   spec.operating_inputs = rc.operating_inputs;
   spec.outputs = rc.outputs;
+  spec.outputs_key = s.file.string() + ": key 'ride.outputs'";
   spec.controller = c.controller >= 0 ? s.controller_files[static_cast<std::size_t>(c.controller)]
                                       : rc.controller;
   for (std::size_t i = 0; i < s.parameters.size(); ++i)

@@ -54,9 +54,10 @@ def test_controller_error(tmp_path):
 
 def test_bad_arguments():
     m = vsim.Model(QUARTER_CAR)
-    with pytest.raises(ValueError, match="nope"):
+    # Named by the keyword, not by the command line's --inputs option.
+    with pytest.raises(ValueError, match=r"^inputs: model 'quarter_car' has no input 'nope'; "):
         m.linearise(inputs=["nope"])
-    with pytest.raises(ValueError, match="nope"):
+    with pytest.raises(ValueError, match=r"^outputs: model 'quarter_car' has no output 'nope'; "):
         m.linearise(outputs=["zs", "nope"])
     with pytest.raises(ValueError, match="list of names"):
         m.linearise(inputs="Fs")

@@ -189,6 +189,21 @@ TEST_F(SweepRun, LinearCasesGiveTheStaticDeflectionOfSpringsInSeries) {
   }
 }
 
+TEST_F(SweepRun, AnUnknownChannelIsNamedByTheSweepFilesKey) {
+  const Sweep s =
+      load_sweep_from_string("linearise: {model: " + (models_dir() / "quarter_car.urdf").string() +
+                                 ", inputs: [Fz], outputs: [zs]}\n"
+                                 "parameters:\n  ks: {values: [10.0e3]}\n",
+                             "lin.yaml", dir_);
+  SweepRunOptions o;
+  o.out_dir = dir_ / "lin";
+  o.threads = 1;
+  const auto r = run_sweep(s, o);
+  EXPECT_EQ(r.failed, 1);
+  EXPECT_THAT(read(r.results), HasSubstr("lin.yaml: key 'linearise.inputs': model 'quarter_car' "
+                                         "has no input 'Fz'; it has: Fs, zr, u"));
+}
+
 TEST_F(SweepRun, AnUnknownMetricFailsEachCaseWithTheFiguresItHas) {
   SweepRunOptions o;
   o.out_dir = dir_ / "m";

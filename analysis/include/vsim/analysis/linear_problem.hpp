@@ -25,6 +25,9 @@ struct LinearProblemSpec {
   std::vector<std::string> operating_inputs;  ///< "name=value": operating input values
   std::vector<std::string> inputs, outputs;   ///< channel names; empty: all the model declares
   std::string controller;                     ///< controller file: the closed loop; may be empty
+  /// How errors name `inputs` and `outputs`: the command line's options by default; the Python
+  /// module's keywords, a sweep file's keys.
+  std::string inputs_key = "--inputs", outputs_key = "--outputs";
 };
 
 struct LinearProblem {
