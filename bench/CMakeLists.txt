@@ -60,6 +60,8 @@ target_compile_definitions(bench_vsim PRIVATE VSIM_SOURCE_DIR="${PROJECT_SOURCE_
                            VSIM_EXE="$<TARGET_FILE:vsim>"
                            HANDCODED_RUN_EXE="$<TARGET_FILE:handcoded_full_car_run>"
                            STARTUP_FLOOR_EXE="$<TARGET_FILE:startup_floor>")
+# core/src: the compiled SUNDIALS parts vsim uses (the [HFC+] row).
+target_include_directories(bench_vsim PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_link_libraries(bench_vsim PRIVATE vsim_handcoded_dw_full vsim_handcoded_dw vsim_bench_mujoco
                       vsim::scenarios vsim::vehicles vsim::core vsim_warnings)
 add_dependencies(bench_vsim vsim handcoded_full_car_run startup_floor)

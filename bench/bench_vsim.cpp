@@ -39,10 +39,12 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "eigen_linear_solver.hpp"  // core/src: the compiled SUNDIALS parts, for HFC+
 #include "handcoded_dw_full.hpp"
 #include "handcoded_dw_quarter.hpp"
 #include "handcoded_full_car.hpp"
 #include "mujoco_full_car.hpp"
+#include "serial_vector_ops.hpp"
 #include "vsim/core/equilibrium.hpp"
 #include "vsim/core/linearise.hpp"
 #include "vsim/core/outputs.hpp"
@@ -663,6 +665,34 @@ int main(int argc, char** argv) {
         "HFC tol/100");
     table.push_back(r);
   }
+  // Debian's SUNDIALS is compiled without optimisation (docs/performance.md, "The baselines"):
+  // the same program with the N_Vector operations, the matrix zeroing and the dense LU that
+  // vsim compiles itself says how much of HFC's time that is.
+  double hfc_plus_per_s = kNaN;
+  {
+    Row r = make_row("baseline_full_car", "[HFC+] HFC with compiled vector ops and dense LU");
+    vsim::bench::SolverParts parts;
+    parts.vector_ops = vsim::core::detail::use_compiled_vector_ops;
+    parts.matrix_zero = vsim::core::detail::use_compiled_matrix_zero;
+    parts.dense_solver = vsim::core::detail::make_eigen_dense_solver;
+    vsim::bench::HandcodedResult plus;
+    const double t_plus = median_time([&] {
+      plus = vsim::bench::run_handcoded_full_car(fc_params, fc_in, kFcDuration, kFcRtol, kFcAtol,
+                                                 kFcDt, 5, parts);
+    });
+    hfc_plus_per_s = t_plus / kFcDuration;
+    r.rtf = kFcDuration / t_plus;
+    r.steps = plus.steps, r.res = plus.residual_evals, r.jac = plus.jac_evals;
+    r.nlf = plus.nonlinear_failures, r.etf = plus.error_test_failures;
+    r.cost = time_text(hfc_plus_per_s) + "/s";
+    r.value = t_plus / t_hfc;
+    r.value_text = fmt("%.2fx HFC", r.value);
+    r.check = info_text(
+        compare(hfc_traj, traj3(plus.times, plus.zs_ztheta_zphi, {"zs", "ztheta", "zphi"}), kFcRtol,
+                kFcAtol),
+        "HFC");
+    table.push_back(r);
+  }
   // vsim's full car is the rigid-body (geometrically nonlinear) model, HFC the linear one: they
   // differ by more than the tolerance at 0.06 rad of roll, so vsim's full-car rows check against
   // the stored tighter-tolerance vsim run of the same 15 s (bench/reference/full_car_15s.csv).
@@ -877,6 +907,13 @@ int main(int argc, char** argv) {
     notes.push_back(
         "DW half car with a controller: not run, controllers/thesis/ has no controller for "
         "double_wishbone_half.");
+  if (!per_second.empty() && hfc_plus_per_s == hfc_plus_per_s) {
+    std::string text = "against HFC+ (HFC with SUNDIALS' vector ops and LU compiled, " +
+                       fmt("%.2fx HFC's time", hfc_plus_per_s / hfc_per_s) +
+                       ") the per-second rows read:";
+    for (const auto& [id, t] : per_second) text += " " + id + fmt(" %.1fx", t / hfc_plus_per_s);
+    notes.push_back(text);
+  }
 
   // ---- 6b. Hand-coded double-wishbone full car vs vsim on the same scenario.
   if (selected("dw_full")) {
@@ -914,6 +951,30 @@ int main(int argc, char** argv) {
         Row b = make_row("dw_full", "DW full car 10 s, passive / HDWF");
         b.value = per_second.at("dw_full") / (th / sc.duration);
         b.value_text = fmt("%.2fx HDWF", b.value);
+        table.push_back(b);
+      }
+      // The same with the compiled SUNDIALS parts, as [HFC+].
+      Row p = make_row("dw_full", "[HDWF+] HDWF with compiled vector ops and dense LU");
+      vsim::bench::SolverParts parts;
+      parts.vector_ops = vsim::core::detail::use_compiled_vector_ops;
+      parts.matrix_zero = vsim::core::detail::use_compiled_matrix_zero;
+      parts.dense_solver = vsim::core::detail::make_eigen_dense_solver;
+      vsim::bench::DwFullResult hp;
+      const double tp = median_time([&] {
+        hp = vsim::bench::run_handcoded_dw_full(parameters(v), in, sc.duration, sc.solver.rtol,
+                                                sc.solver.atol, sc.output_dt, 5, parts);
+      });
+      p.rtf = sc.duration / tp;
+      p.steps = hp.steps, p.res = hp.residual_evals, p.jac = hp.jac_evals;
+      p.nlf = hp.nonlinear_failures, p.etf = hp.error_test_failures;
+      p.cost = time_text(tp / sc.duration) + "/s";
+      p.value = tp / th;
+      p.value_text = fmt("%.2fx HDWF", p.value);
+      table.push_back(p);
+      if (per_second.count("dw_full")) {
+        Row b = make_row("dw_full", "DW full car 10 s, passive / HDWF+");
+        b.value = per_second.at("dw_full") / (tp / sc.duration);
+        b.value_text = fmt("%.2fx HDWF+", b.value);
         table.push_back(b);
       }
     } catch (const std::exception& e) {

@@ -558,7 +558,8 @@ std::vector<std::string> DwFullResult::names() {
 
 DwFullResult run_handcoded_dw_full(const std::map<std::string, double>& params,
                                    const HandcodedInputs& in, double t_end, double rtol,
-                                   double atol, double dt_out, int max_order) {
+                                   double atol, double dt_out, int max_order,
+                                   const SolverParts& parts) {
   if (!(t_end > 0.0) || !(dt_out > 0.0))
     throw std::invalid_argument("run_handcoded_dw_full: t_end and dt_out must be positive");
   std::array<const Table*, kNw> tables{};
@@ -600,6 +601,9 @@ DwFullResult run_handcoded_dw_full(const std::map<std::string, double>& params,
   ida.yp = check_ptr(N_VNew_Serial(kN, ida.ctx), "N_VNew_Serial");
   ida.id = check_ptr(N_VNew_Serial(kN, ida.ctx), "N_VNew_Serial");
   ida.atol = check_ptr(N_VNew_Serial(kN, ida.ctx), "N_VNew_Serial");
+  if (parts.vector_ops) {  // before IDAInit, which clones y for its work vectors
+    for (N_Vector v : {ida.y, ida.yp, ida.id, ida.atol}) parts.vector_ops(v);
+  }
   double* y = N_VGetArrayPointer(ida.y);
   double* yp = N_VGetArrayPointer(ida.yp);
   double* id = N_VGetArrayPointer(ida.id);
@@ -618,7 +622,10 @@ DwFullResult run_handcoded_dw_full(const std::map<std::string, double>& params,
   check(IDASVtolerances(ida.mem, rtol, ida.atol), "IDASVtolerances");
   check(IDASetUserData(ida.mem, &model), "IDASetUserData");
   ida.A = check_ptr(SUNDenseMatrix(kN, kN, ida.ctx), "SUNDenseMatrix");
-  ida.LS = check_ptr(SUNLinSol_Dense(ida.y, ida.A, ida.ctx), "SUNLinSol_Dense");
+  if (parts.matrix_zero) parts.matrix_zero(ida.A);
+  ida.LS = check_ptr(
+      parts.dense_solver ? parts.dense_solver(kN, ida.ctx) : SUNLinSol_Dense(ida.y, ida.A, ida.ctx),
+      "SUNLinSol_Dense");
   check(IDASetLinearSolver(ida.mem, ida.LS, ida.A), "IDASetLinearSolver");
   check(IDASetJacFn(ida.mem, jacobian), "IDASetJacFn");
   check(IDASetMaxOrd(ida.mem, max_order), "IDASetMaxOrd");

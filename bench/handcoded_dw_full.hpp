@@ -29,6 +29,7 @@ struct DwFullResult {
 // Throws std::invalid_argument on bad arguments and std::runtime_error on a SUNDIALS failure.
 DwFullResult run_handcoded_dw_full(const std::map<std::string, double>& params,
                                    const HandcodedInputs& in, double t_end, double rtol,
-                                   double atol, double dt_out, int max_order = 5);
+                                   double atol, double dt_out, int max_order = 5,
+                                   const SolverParts& parts = {});
 
 }  // namespace vsim::bench

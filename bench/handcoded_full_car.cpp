@@ -204,7 +204,8 @@ struct Ida {
 
 HandcodedResult run_handcoded_full_car(const std::map<std::string, double>& params,
                                        const HandcodedInputs& in, double t_end, double rtol,
-                                       double atol, double dt_out, int max_order) {
+                                       double atol, double dt_out, int max_order,
+                                       const SolverParts& parts) {
   if (!(t_end > 0.0) || !(dt_out > 0.0)) {
     throw std::invalid_argument("run_handcoded_full_car: t_end and dt_out must be positive");
   }
@@ -248,6 +249,10 @@ HandcodedResult run_handcoded_full_car(const std::map<std::string, double>& para
   check(SUNContext_Create(nullptr, &ida.ctx), "SUNContext_Create");
   ida.y = check_ptr(N_VNew_Serial(kN, ida.ctx), "N_VNew_Serial");
   ida.yp = check_ptr(N_VNew_Serial(kN, ida.ctx), "N_VNew_Serial");
+  if (parts.vector_ops) {  // before IDAInit, which clones y for its work vectors
+    parts.vector_ops(ida.y);
+    parts.vector_ops(ida.yp);
+  }
   double* y = N_VGetArrayPointer(ida.y);
   double* yp = N_VGetArrayPointer(ida.yp);
   N_VConst(0.0, ida.y);
@@ -259,7 +264,10 @@ HandcodedResult run_handcoded_full_car(const std::map<std::string, double>& para
   check(IDASStolerances(ida.mem, rtol, atol), "IDASStolerances");
   check(IDASetUserData(ida.mem, &model), "IDASetUserData");
   ida.A = check_ptr(SUNDenseMatrix(kN, kN, ida.ctx), "SUNDenseMatrix");
-  ida.LS = check_ptr(SUNLinSol_Dense(ida.y, ida.A, ida.ctx), "SUNLinSol_Dense");
+  if (parts.matrix_zero) parts.matrix_zero(ida.A);
+  ida.LS = check_ptr(
+      parts.dense_solver ? parts.dense_solver(kN, ida.ctx) : SUNLinSol_Dense(ida.y, ida.A, ida.ctx),
+      "SUNLinSol_Dense");
   check(IDASetLinearSolver(ida.mem, ida.LS, ida.A), "IDASetLinearSolver");
   check(IDASetJacFn(ida.mem, jacobian), "IDASetJacFn");
   check(IDASetMaxOrd(ida.mem, max_order), "IDASetMaxOrd");
