@@ -33,6 +33,10 @@ target_link_libraries(vsim_handcoded_dw_full PUBLIC vsim_handcoded PRIVATE vsim_
 # The hand-coded side of the whole-process pair: a program writing the same rows as `vsim run`.
 add_executable(handcoded_full_car_run handcoded_full_car_run.cpp)
 target_link_libraries(handcoded_full_car_run PRIVATE vsim_handcoded vsim_warnings)
+add_executable(handcoded_full_car_run_plus handcoded_full_car_run.cpp)
+target_compile_definitions(handcoded_full_car_run_plus PRIVATE HANDCODED_COMPILED_PARTS)
+target_include_directories(handcoded_full_car_run_plus PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+target_link_libraries(handcoded_full_car_run_plus PRIVATE vsim_handcoded vsim::core vsim_warnings)
 
 # MuJoCo (Debian libmujoco-dev) is optional: without it the MuJoCo row says "not built". Found by
 # header and library (Debian's mujocoConfig.cmake names /usr/include/libqhull_r/, which only
@@ -59,12 +63,13 @@ target_compile_definitions(bench_vsim PRIVATE VSIM_SOURCE_DIR="${PROJECT_SOURCE_
                            VSIM_BINARY_DIR="${PROJECT_BINARY_DIR}"
                            VSIM_EXE="$<TARGET_FILE:vsim>"
                            HANDCODED_RUN_EXE="$<TARGET_FILE:handcoded_full_car_run>"
+                           HANDCODED_RUN_PLUS_EXE="$<TARGET_FILE:handcoded_full_car_run_plus>"
                            STARTUP_FLOOR_EXE="$<TARGET_FILE:startup_floor>")
 # core/src: the compiled SUNDIALS parts vsim uses (the [HFC+] row).
 target_include_directories(bench_vsim PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_link_libraries(bench_vsim PRIVATE vsim_handcoded_dw_full vsim_handcoded_dw vsim_bench_mujoco
                       vsim::scenarios vsim::vehicles vsim::core vsim_warnings)
-add_dependencies(bench_vsim vsim handcoded_full_car_run startup_floor)
+add_dependencies(bench_vsim vsim handcoded_full_car_run handcoded_full_car_run_plus startup_floor)
 
 if(TARGET GTest::gtest_main)
   add_executable(test_handcoded_dw_full test_handcoded_dw_full.cpp)

@@ -750,6 +750,20 @@ int main(int argc, char** argv) {
     b.target_text = "<= 1.5x";
     b.check = fc_check(vt);
     table.push_back(b);
+    // The fair pair: the hand-coded program with the compiled SUNDIALS parts (as [HFC+]).
+    const fs::path hcsv_plus = opt.out / "process_handcoded_plus.csv";
+    const auto pp = median_process({HANDCODED_RUN_PLUS_EXE, hcsv_plus.string()}, runs);
+    Row c = make_row("full_car_process", "[HFP+] HFP with compiled vector ops and dense LU");
+    c.rtf = kFcDuration / pp.wall;
+    c.cost = time_text(pp.wall) + " (cpu " + time_text(pp.cpu) + ")";
+    c.value = timed(pp) / timed(ph);
+    c.value_text = fmt("%.2fx HFP", c.value);
+    c.check = info_text(compare(read_csv(hcsv_plus), hfc_traj, kFcRtol, kFcAtol), "HFC");
+    table.push_back(c);
+    Row d = make_row("full_car_process", "full car 15 s, whole process (vsim run) / HFP+");
+    d.value = timed(pv) / timed(pp);
+    d.value_text = fmt("%.2fx HFP+", d.value);
+    table.push_back(d);
   }
   if (selected("startup")) {
     // Issue 12 item 1: start-up alone, CPU time (user + system) of `vsim --version` and of

@@ -6,12 +6,19 @@
 // integration and output writing count on both sides of the comparison.
 //
 //   handcoded_full_car_run OUT.csv
+//
+// Built twice: handcoded_full_car_run with Debian's SUNDIALS as it is, and
+// handcoded_full_car_run_plus with vsim's compiled vector operations and dense LU.
 #include <cstdio>
 #include <exception>
 #include <map>
 #include <string>
 
 #include "handcoded_full_car.hpp"
+#ifdef HANDCODED_COMPILED_PARTS
+#include "eigen_linear_solver.hpp"  // core/src
+#include "serial_vector_ops.hpp"
+#endif
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -29,7 +36,16 @@ int main(int argc, char** argv) {
   in.tables["Tphi"].rows = {{8.0, 0}, {9.0, 2000}, {11.0, 2000}, {12.0, 0}};
   in.tables["u2"].rows = {{13.0, 0}, {13.0, 0.01}, {13.5, 0.01}, {13.5, 0}};
   try {
-    const auto r = vsim::bench::run_handcoded_full_car(params, in, 15.0, 1e-6, 1e-9, 0.005);
+    vsim::bench::SolverParts parts;
+#ifdef HANDCODED_COMPILED_PARTS
+    // handcoded_full_car_run_plus: SUNDIALS' vector operations and dense LU compiled, as vsim
+    // has them (Debian's are not optimised: docs/performance.md, "The baselines").
+    parts.vector_ops = vsim::core::detail::use_compiled_vector_ops;
+    parts.matrix_zero = vsim::core::detail::use_compiled_matrix_zero;
+    parts.dense_solver = vsim::core::detail::make_eigen_dense_solver;
+#endif
+    const auto r =
+        vsim::bench::run_handcoded_full_car(params, in, 15.0, 1e-6, 1e-9, 0.005, 5, parts);
     std::FILE* f = std::fopen(argv[1], "w");
     if (!f) {
       std::fprintf(stderr, "%s: cannot open for writing\n", argv[1]);
