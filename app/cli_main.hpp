@@ -85,6 +85,30 @@ inline int check_option_values(CLI::App& app, int argc, char** argv) {
   return 0;
 }
 
+/// The command the parsed line selected, deepest first ("vsim design structure"), and its
+/// name as the user types it.
+inline CLI::App* selected_command(CLI::App& app, std::string& path) {
+  CLI::App* cmd = &app;
+  path = "vsim";
+  for (std::vector<CLI::App*> subs = cmd->get_subcommands(); !subs.empty();
+       subs = cmd->get_subcommands()) {
+    cmd = subs.front();
+    path += " " + cmd->get_name();
+  }
+  return cmd;
+}
+
+/// "; did you mean 'NAME'?" for the nearest of `names`, when it is near enough to be a typo
+/// (an edit distance of at most 2, or a third of the word); otherwise empty.
+inline std::string did_you_mean(const std::string& given, const std::vector<std::string>& names) {
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  for (const auto& n : names)
+    if (const std::size_t d = edit_distance(given, n); d < best_d) best_d = d, best = n;
+  if (best.empty() || best_d > std::max<std::size_t>(2, given.size() / 3)) return "";
+  return "; did you mean '" + best + "'?";
+}
+
 /// Parses and runs; --help/--version exit 0, a usage error prints one line and returns 2,
 /// any other error one line and 1.
 inline int run_cli(CLI::App& app, int argc, char** argv) {
@@ -92,15 +116,11 @@ inline int run_cli(CLI::App& app, int argc, char** argv) {
   if (argc > 1 && argv[1][0] != '-' &&
       !app.get_subcommands([&](const CLI::App* c) { return c->check_name(argv[1]); }).size()) {
     // CLI11 would say "A subcommand is required": name the command and the nearest one.
-    std::string best;
-    std::size_t best_d = std::string::npos;
-    for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; })) {
-      const std::size_t d = edit_distance(argv[1], c->get_name());
-      if (d < best_d) best_d = d, best = c->get_name();
-    }
+    std::vector<std::string> names;
+    for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; }))
+      names.push_back(c->get_name());
     std::fprintf(stderr, "vsim: error: unknown command '%s'%s (see 'vsim --help')\n",
-                 files::escape_text(argv[1], 80).c_str(),
-                 best.empty() ? "" : ("; did you mean '" + best + "'?").c_str());
+                 files::escape_text(argv[1], 80).c_str(), did_you_mean(argv[1], names).c_str());
     return 2;
   }
   if (const int status = check_option_values(app, argc, argv)) return status;
@@ -108,33 +128,46 @@ inline int run_cli(CLI::App& app, int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
-  } catch (const CLI::ExtrasError& e) {
-    // An unknown option: name it and the nearest option of the command.
-    const std::vector<CLI::App*> selected = app.get_subcommands();
-    const CLI::App* cmd = selected.empty() ? &app : selected.front();
+  } catch (const CLI::ParseError& e) {
+    // One line naming the command; the exit code 2 says "usage error" as in most Unix tools.
+    // An unknown word is reported first: CLI11 would name a missing required option instead.
+    std::string path;
+    CLI::App* cmd = selected_command(app, path);
     for (const std::string& arg : cmd->remaining()) {
-      if (arg.size() < 2 || arg[0] != '-') continue;
-      const std::string given = arg.substr(0, arg.find('='));
-      std::string best;
-      std::size_t best_d = std::string::npos;
-      for (const CLI::Option* o : cmd->get_options()) {
+      if (looks_like_option(arg.c_str())) {
+        const std::string given = arg.substr(0, arg.find('='));
         std::vector<std::string> names;
-        for (const auto& l : o->get_lnames()) names.push_back("--" + l);
-        for (const auto& n : o->get_snames()) names.push_back("-" + n);
-        for (const auto& n : names)
-          if (const std::size_t d = edit_distance(given, n); d < best_d) best_d = d, best = n;
+        for (const CLI::Option* o : cmd->get_options()) {
+          for (const auto& l : o->get_lnames()) names.push_back("--" + l);
+          for (const auto& n : o->get_snames()) names.push_back("-" + n);
+        }
+        std::fprintf(stderr, "vsim: error: %s: unknown option '%s'%s (see '%s --help')\n",
+                     path.c_str(), files::escape_text(given, 80).c_str(),
+                     did_you_mean(given, names).c_str(), path.c_str());
+        return 2;
       }
-      const std::string name = cmd == &app ? std::string("vsim") : "vsim " + cmd->get_name();
-      std::fprintf(stderr, "vsim: error: %s: unknown option '%s'%s (see '%s --help')\n",
-                   name.c_str(), files::escape_text(given, 80).c_str(),
-                   best.empty() ? "" : ("; did you mean '" + best + "'?").c_str(), name.c_str());
+      if (!cmd->get_subcommands([](const CLI::App*) { return true; }).empty()) {
+        std::vector<std::string> names;
+        for (const CLI::App* c : cmd->get_subcommands([](const CLI::App*) { return true; }))
+          names.push_back(c->get_name());
+        std::fprintf(stderr, "vsim: error: %s: unknown command '%s'%s (see '%s --help')\n",
+                     path.c_str(), files::escape_text(arg, 80).c_str(),
+                     did_you_mean(arg, names).c_str(), path.c_str());
+        return 2;
+      }
+      std::fprintf(stderr, "vsim: error: %s: unexpected argument '%s' (see '%s --help')\n",
+                   path.c_str(), files::escape_text(arg, 80).c_str(), path.c_str());
       return 2;
     }
-    std::fprintf(stderr, "vsim: error: %s (see 'vsim --help')\n", e.what());
-    return 2;
-  } catch (const CLI::ParseError& e) {
-    // One line; the exit code 2 says "usage error" as in most Unix tools.
-    std::fprintf(stderr, "vsim: error: %s (see 'vsim --help')\n", e.what());
+    if (cmd->get_require_subcommand_min() > 0 && cmd->get_subcommands().empty()) {
+      std::string list;
+      for (const CLI::App* c : cmd->get_subcommands([](const CLI::App*) { return true; }))
+        list += (list.empty() ? "" : ", ") + c->get_name();
+      std::fprintf(stderr, "vsim: error: %s: a command is required%s (see '%s --help')\n",
+                   path.c_str(), list.empty() ? "" : (": one of " + list).c_str(), path.c_str());
+      return 2;
+    }
+    std::fprintf(stderr, "vsim: error: %s (see '%s --help')\n", e.what(), path.c_str());
     return 2;
   } catch (const ModuleFailed& e) {
     return e.status();

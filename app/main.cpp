@@ -72,8 +72,8 @@ int main(int argc, char** argv) {
       return vsim::app::run_module_command("render", argc, argv);
   }
   // Only the named command is built (its options, validators and help text are most of
-  // start-up's heap); every command for --help or a word that names none, so that the listing
-  // and "did you mean" see them all; none for `vsim --version` alone.
+  // start-up's heap); every command for --help, a bare `vsim` or a word that names none, so that
+  // the listing and "did you mean" see them all; none for `vsim --version` alone.
   struct Command {
     const char* name;
     void (*add)(CLI::App&);
@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
     if (command != nullptr && std::strcmp(command, c.name) == 0) named = &c;
   if (named != nullptr) {
     named->add(app);
-  } else if (command != nullptr || help) {
+  } else if (command != nullptr || help || argc == 1) {
     for (const Command& c : kCommands) {
       if (std::strcmp(c.name, "linearize") == 0) continue;  // linearise's alias
       if (c.add != nullptr) {

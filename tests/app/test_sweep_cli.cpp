@@ -81,7 +81,7 @@ TEST(SweepCli, BadJobsAndAnOutputPathThatIsAFileAreClearErrors) {
   const std::string sweep = "sweep " + (d.path / "s.yaml").string();
   EXPECT_EQ(vsim(sweep + " -j -1", d.path / "o", d.path / "e"), 2);
   EXPECT_EQ(slurp(d.path / "e"),
-            "vsim: error: --jobs: Value -1 not in range 0 to 1024 (see 'vsim --help')\n");
+            "vsim: error: --jobs: Value -1 not in range 0 to 1024 (see 'vsim sweep --help')\n");
   std::ofstream(d.path / "afile") << "x";
   EXPECT_EQ(vsim(sweep + " --out " + (d.path / "afile").string(), d.path / "o", d.path / "e"), 1);
   EXPECT_EQ(slurp(d.path / "e"), "vsim: error: " + (d.path / "afile").string() +

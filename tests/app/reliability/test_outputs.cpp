@@ -99,7 +99,7 @@ TEST(Outputs, EmptyOutIsAUsageError) {
   const auto r = vsim("run s.yaml --out ''", t.path);
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err,
-            "vsim: error: --out: expected a directory, found an empty string (see 'vsim "
+            "vsim: error: --out: expected a directory, found an empty string (see 'vsim run "
             "--help')\n");
   EXPECT_FALSE(fs::exists(t / "runs"));
 }
@@ -144,6 +144,35 @@ TEST(Outputs, EveryCommandIsListedAndTheAliasRuns) {
   EXPECT_EQ(them.status, 0) << them.err;
   EXPECT_EQ(them.out, us.out);
   EXPECT_GT(us.out.size(), 100u);
+}
+
+TEST(Outputs, UsageErrorsNameTheCommand) {
+  TempDir t;
+  auto r = vsim("design strukture", t.path);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "vsim: error: vsim design: unknown command 'strukture'; did you mean 'structure'? "
+            "(see 'vsim design --help')\n");
+  // The unknown option is the cause, not the required option CLI11 would name first.
+  r = vsim("design structure m.urdf --rod iso8608:C", t.path);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "vsim: error: vsim design structure: unknown option '--rod'; did you mean '--road'? "
+            "(see 'vsim design structure --help')\n");
+  r = vsim("design", t.path);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "vsim: error: vsim design: a command is required: one of structure, loopshape, "
+            "compose (see 'vsim design --help')\n");
+  r = vsim("run", t.path);
+  EXPECT_EQ(r.err, "vsim: error: SCENARIO is required (see 'vsim run --help')\n");
+  r = vsim("run a.yaml b.yaml", t.path);
+  EXPECT_EQ(r.err, "vsim: error: vsim run: unexpected argument 'b.yaml' (see 'vsim run --help')\n");
+  // No far-fetched suggestion.
+  r = vsim("run a.yaml --ports x", t.path);
+  EXPECT_EQ(r.err, "vsim: error: vsim run: unknown option '--ports' (see 'vsim run --help')\n");
+  r = vsim("frobnicate", t.path);
+  EXPECT_EQ(r.err, "vsim: error: unknown command 'frobnicate' (see 'vsim --help')\n");
 }
 
 TEST(Outputs, UnknownOptionNamesItselfAndTheNearest) {
