@@ -92,13 +92,16 @@ int main(int argc, char** argv) {
   fs::create_directories(dir);
   const std::string scenario =
       std::string(VSIM_SOURCE_DIR) + "/scenarios/files/half_car_road_bump.yaml";
-  // 24 cases of the half car over its road bump: front and rear springs and dampers.
-  const std::vector<double> k1 = {30e3, 40e3, 50e3}, k2 = {30e3, 40e3},
-                            c1 = {8e3, 10e3, 12e3, 14e3};
-  std::ofstream(dir / "bench.yaml") << "scenario: " << scenario
-                                    << "\nparameters:\n  k1: {values: [30.0e3, 40.0e3, 50.0e3]}\n"
-                                       "  k2: {values: [30.0e3, 40.0e3]}\n"
-                                       "  c1: {values: [8.0e3, 10.0e3, 12.0e3, 14.0e3]}\n";
+  // 96 cases of the half car over its road bump: front and rear springs and dampers (about a
+  // second of work on one core, so that the fixed costs of a sweep, its start and its last
+  // uneven cases, are small against the cases, as in a real study).
+  const std::vector<double> k1 = {30e3, 40e3, 50e3, 60e3}, k2 = {30e3, 40e3, 50e3, 60e3},
+                            c1 = {6e3, 8e3, 10e3, 12e3, 14e3, 16e3};
+  std::ofstream(dir / "bench.yaml")
+      << "scenario: " << scenario
+      << "\nparameters:\n  k1: {values: [30.0e3, 40.0e3, 50.0e3, 60.0e3]}\n"
+         "  k2: {values: [30.0e3, 40.0e3, 50.0e3, 60.0e3]}\n"
+         "  c1: {values: [6.0e3, 8.0e3, 10.0e3, 12.0e3, 14.0e3, 16.0e3]}\n";
   const std::string sweep = (dir / "bench.yaml").string();
   const long n = static_cast<long>(k1.size() * k2.size() * c1.size());
 
