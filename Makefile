@@ -84,8 +84,9 @@ test-tsan: deps
 	@cmake -S . -B $(TSAN_BUILD) $(TSAN_CMAKE) > $(TSAN_BUILD).configure.log 2>&1 || \
 	  (cat $(TSAN_BUILD).configure.log; exit 1)
 	@cmake --build $(TSAN_BUILD) -j $(JOBS)
-	@cd $(TSAN_BUILD) && TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
-	  ctest --output-on-failure -j $(JOBS) --timeout 1200 -R '$(TSAN_TESTS)'
+	@cd $(TSAN_BUILD) && \
+	  TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/scripts/tsan.supp \
+	  ctest --output-on-failure -j $(JOBS) --timeout 1200 $(if $(TSAN_TESTS),-R '$(TSAN_TESTS)')
 
 # libFuzzer targets (fuzz/), FUZZ_TIME seconds each (default 60), seeded from the shipped files.
 # A crash fails with its reproducer in $(FUZZ_BUILD)/findings/.
