@@ -123,6 +123,24 @@ if(VSIM_PYTHON)
       list(APPEND _vsim_pyentries "${_name}|${f}")
     endif()
   endforeach()
+  # Under ThreadSanitizer (make test-tsan) the module is instrumented but Debian's python3 is not,
+  # so the interpreters of the tests (and the example scripts they start) run with a TSan runtime
+  # preloaded: GCC's libtsan.so.2 (clang 14's libclang_rt.tsan-x86_64.so crashes when preloaded,
+  # even into /bin/true). The vsim program carries clang's runtime and refuses a second one, so
+  # the tests call it through a wrapper that drops the preload.
+  set(_vsim_pybin $<TARGET_FILE:vsim>)
+  set(_vsim_pyenv "")
+  if(VSIM_TSAN)
+    find_library(VSIM_LIBTSAN NAMES libtsan.so.2 tsan)
+    if(NOT VSIM_LIBTSAN)
+      message(FATAL_ERROR "VSIM_TSAN: the Python tests need GCC's libtsan.so.2 (Debian libtsan2)")
+    endif()
+    set(_vsim_pybin ${CMAKE_BINARY_DIR}/vsim-without-preload)  # in Python: dash crashes preloaded
+    file(GENERATE OUTPUT ${_vsim_pybin}
+         CONTENT "#!${VSIM_PYTHON_EXECUTABLE}\nimport os, sys\nos.environ.pop('LD_PRELOAD', None)\nos.execv('$<TARGET_FILE:vsim>', ['$<TARGET_FILE:vsim>'] + sys.argv[1:])\n"
+         FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ WORLD_READ)
+    set(_vsim_pyenv "LD_PRELOAD=${VSIM_LIBTSAN};")
+  endif()
   foreach(e ${_vsim_pyentries})
     string(REPLACE "|" ";" e "${e}")
     list(POP_FRONT e _name)
@@ -130,6 +148,6 @@ if(VSIM_PYTHON)
              COMMAND ${VSIM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${e}
              WORKING_DIRECTORY ${VSIM_TEST_TMPDIR})
     set_tests_properties(python.${_name} PROPERTIES ENVIRONMENT
-      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;VSIM_BIN=$<TARGET_FILE:vsim>;VSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};TMPDIR=${VSIM_TEST_TMPDIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
+      "${_vsim_pyenv}PYTHONPATH=${CMAKE_BINARY_DIR}/python;VSIM_BIN=${_vsim_pybin};VSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};TMPDIR=${VSIM_TEST_TMPDIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
   endforeach()
 endif()
