@@ -39,7 +39,7 @@ void add_run_command(CLI::App& app) {
     RunOutputs outputs(sc, ro.out_dir);
     outputs.begin();
     ro.parameter_set = opt->params;
-    for (const auto& o : parse_sets(opt->sets)) ro.overrides.emplace_back(o.name, o.value);
+    ro.overrides = parse_sets(opt->sets);
     std::vector<scenarios::RunResult> results;
     const auto dirs = run_with_compare(sc, ro, &results);
     for (std::size_t i = 0; i < results.size(); ++i) {

@@ -76,42 +76,42 @@ int main(int argc, char** argv) {
   // the listing and "did you mean" see them all; none for `vsim --version` alone.
   struct Command {
     const char* name;
+    const char* alias;  ///< another name CLI11 knows the command by, or null
     void (*add)(CLI::App&);
   };
+  // render and plot are listed for --help only: `vsim render ...` and `vsim plot ...` never
+  // get here (see above).
   static constexpr Command kCommands[] = {
-      {"info", vsim::app::add_info_command},
-      {"run", vsim::app::add_run_command},
-      {"sweep", vsim::app::add_sweep_command},
-      {"linearise", vsim::app::add_linearise_command},
-      {"linearize", vsim::app::add_linearise_command},  // its alias
-      {"modes", vsim::app::add_modes_command},
-      {"freqresp", vsim::app::add_freqresp_command},
-      {"ride", vsim::app::add_ride_command},
-      {"equilibrium", vsim::app::add_equilibrium_command},
-      {"report", vsim::app::add_report_command},
-      {"render", nullptr},
-      {"plot", nullptr},
-      {"tyre", vsim::app::add_tyre_command},
-      {"controllers", vsim::app::add_controllers_command},
+      {"info", nullptr, vsim::app::add_info_command},
+      {"run", nullptr, vsim::app::add_run_command},
+      {"sweep", nullptr, vsim::app::add_sweep_command},
+      {"linearise", "linearize", vsim::app::add_linearise_command},
+      {"modes", nullptr, vsim::app::add_modes_command},
+      {"freqresp", nullptr, vsim::app::add_freqresp_command},
+      {"ride", nullptr, vsim::app::add_ride_command},
+      {"equilibrium", nullptr, vsim::app::add_equilibrium_command},
+      {"report", nullptr, vsim::app::add_report_command},
+      {"render", nullptr,
+       [](CLI::App& a) {
+         a.add_subcommand("render", vsim::app::render_command_description())->allow_extras();
+       }},
+      {"plot", nullptr,
+       [](CLI::App& a) {
+         a.add_subcommand("plot", vsim::app::plot_command_description())->allow_extras();
+       }},
+      {"tyre", nullptr, vsim::app::add_tyre_command},
+      {"controllers", nullptr, vsim::app::add_controllers_command},
+  };
+  const auto names = [&](const Command& c) {
+    return std::strcmp(command, c.name) == 0 || (c.alias && std::strcmp(command, c.alias) == 0);
   };
   const Command* named = nullptr;
   for (const Command& c : kCommands)
-    if (command != nullptr && std::strcmp(command, c.name) == 0) named = &c;
+    if (command != nullptr && names(c)) named = &c;
   if (named != nullptr) {
     named->add(app);
   } else if (command != nullptr || help || argc == 1) {
-    for (const Command& c : kCommands) {
-      if (std::strcmp(c.name, "linearize") == 0) continue;  // linearise's alias
-      if (c.add != nullptr) {
-        c.add(app);
-      } else {
-        // Listed for --help; `vsim render ...` and `vsim plot ...` never get here (see above).
-        const bool render = std::strcmp(c.name, "render") == 0;
-        app.add_subcommand(c.name, render ? vsim::app::render_command_description()
-                                          : vsim::app::plot_command_description())
-            ->allow_extras();
-      }
-    }
+    for (const Command& c : kCommands) c.add(app);
     // Listed in --help here; run by the helper.
     for (const auto& c : vsim::app::analysis_commands()) app.add_subcommand(c.name, c.description);
   }

@@ -39,12 +39,11 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "eigen_linear_solver.hpp"  // core/src: the compiled SUNDIALS parts, for HFC+
+#include "compiled_parts.hpp"  // the [HFC+], [HDWF+] rows
 #include "handcoded_dw_full.hpp"
 #include "handcoded_dw_quarter.hpp"
 #include "handcoded_full_car.hpp"
 #include "mujoco_full_car.hpp"
-#include "serial_vector_ops.hpp"
 #include "vsim/core/equilibrium.hpp"
 #include "vsim/core/linearise.hpp"
 #include "vsim/core/outputs.hpp"
@@ -497,6 +496,18 @@ void fill_run(Row& row, const vsim::core::SolverStats& s, double wall, double du
   row.cost = time_text(wall / duration) + "/s";
 }
 
+// fill_run for a hand-coded baseline's result (HandcodedResult, DwFullResult: the same counts).
+template <class Result>
+void fill_handcoded(Row& row, const Result& h, double wall, double duration) {
+  row.rtf = duration / wall;
+  row.steps = h.steps;
+  row.res = h.residual_evals;
+  row.jac = h.jac_evals;
+  row.nlf = h.nonlinear_failures;
+  row.etf = h.error_test_failures;
+  row.cost = time_text(wall / duration) + "/s";
+}
+
 // ----------------------------------------------------------------------------------------------
 // The synthetic chain: n links on pins about +Y, each a 0.4 m bar (2 kg), a strut (spring and
 // damper) across every pin, a pitch moment on the last link (ramped pulses); no gravity, so
@@ -652,10 +663,7 @@ int main(int argc, char** argv) {
   const Traj hfc_traj = traj3(hfc.times, hfc.zs_ztheta_zphi, {"zs", "ztheta", "zphi"});
   {
     Row r = make_row("baseline_full_car", "[HFC] hand-coded full car (IDA) 15 s");
-    r.rtf = kFcDuration / t_hfc;
-    r.steps = hfc.steps, r.res = hfc.residual_evals, r.jac = hfc.jac_evals;
-    r.nlf = hfc.nonlinear_failures, r.etf = hfc.error_test_failures;
-    r.cost = time_text(hfc_per_s) + "/s";
+    fill_handcoded(r, hfc, t_hfc, kFcDuration);
     r.value_text = "1 (unit)";
     const auto tight = vsim::bench::run_handcoded_full_car(fc_params, fc_in, kFcDuration,
                                                            kFcRtol / 100, kFcAtol / 100, kFcDt);
@@ -671,20 +679,14 @@ int main(int argc, char** argv) {
   double hfc_plus_per_s = kNaN;
   {
     Row r = make_row("baseline_full_car", "[HFC+] HFC with compiled vector ops and dense LU");
-    vsim::bench::SolverParts parts;
-    parts.vector_ops = vsim::core::detail::use_compiled_vector_ops;
-    parts.matrix_zero = vsim::core::detail::use_compiled_matrix_zero;
-    parts.dense_solver = vsim::core::detail::make_eigen_dense_solver;
+    const vsim::bench::SolverParts parts = vsim::bench::compiled_solver_parts();
     vsim::bench::HandcodedResult plus;
     const double t_plus = median_time([&] {
       plus = vsim::bench::run_handcoded_full_car(fc_params, fc_in, kFcDuration, kFcRtol, kFcAtol,
                                                  kFcDt, 5, parts);
     });
     hfc_plus_per_s = t_plus / kFcDuration;
-    r.rtf = kFcDuration / t_plus;
-    r.steps = plus.steps, r.res = plus.residual_evals, r.jac = plus.jac_evals;
-    r.nlf = plus.nonlinear_failures, r.etf = plus.error_test_failures;
-    r.cost = time_text(hfc_plus_per_s) + "/s";
+    fill_handcoded(r, plus, t_plus, kFcDuration);
     r.value = t_plus / t_hfc;
     r.value_text = fmt("%.2fx HFC", r.value);
     r.check = info_text(
@@ -946,20 +948,19 @@ int main(int argc, char** argv) {
         h = vsim::bench::run_handcoded_dw_full(parameters(v), in, sc.duration, sc.solver.rtol,
                                                sc.solver.atol, sc.output_dt);
       });
-      r.rtf = sc.duration / th;
-      r.steps = h.steps, r.res = h.residual_evals, r.jac = h.jac_evals;
-      r.nlf = h.nonlinear_failures, r.etf = h.error_test_failures;
-      r.cost = time_text(th / sc.duration) + "/s";
+      fill_handcoded(r, h, th, sc.duration);
       r.value = (th / sc.duration) / hfc_per_s;
       r.value_text = fmt("%.1fx HFC/s", r.value);
       const fs::path f = kReferenceDir / "dw_full.csv";
-      if (fs::exists(f)) {
+      const auto stored_ref_check = [&](const vsim::bench::DwFullResult& res) -> std::string {
+        if (!fs::exists(f)) return "-";
         Traj t;
         t.names = vsim::bench::DwFullResult::names();
-        t.t = h.times;
-        t.c = h.columns;
-        r.check = info_text(compare(t, read_csv(f), sc.solver.rtol, sc.solver.atol), "stored ref");
-      }
+        t.t = res.times;
+        t.c = res.columns;
+        return info_text(compare(t, read_csv(f), sc.solver.rtol, sc.solver.atol), "stored ref");
+      };
+      r.check = stored_ref_check(h);
       table.push_back(r);
       if (per_second.count("dw_full")) {
         Row b = make_row("dw_full", "DW full car 10 s, passive / HDWF");
@@ -969,21 +970,16 @@ int main(int argc, char** argv) {
       }
       // The same with the compiled SUNDIALS parts, as [HFC+].
       Row p = make_row("dw_full", "[HDWF+] HDWF with compiled vector ops and dense LU");
-      vsim::bench::SolverParts parts;
-      parts.vector_ops = vsim::core::detail::use_compiled_vector_ops;
-      parts.matrix_zero = vsim::core::detail::use_compiled_matrix_zero;
-      parts.dense_solver = vsim::core::detail::make_eigen_dense_solver;
+      const vsim::bench::SolverParts parts = vsim::bench::compiled_solver_parts();
       vsim::bench::DwFullResult hp;
       const double tp = median_time([&] {
         hp = vsim::bench::run_handcoded_dw_full(parameters(v), in, sc.duration, sc.solver.rtol,
                                                 sc.solver.atol, sc.output_dt, 5, parts);
       });
-      p.rtf = sc.duration / tp;
-      p.steps = hp.steps, p.res = hp.residual_evals, p.jac = hp.jac_evals;
-      p.nlf = hp.nonlinear_failures, p.etf = hp.error_test_failures;
-      p.cost = time_text(tp / sc.duration) + "/s";
+      fill_handcoded(p, hp, tp, sc.duration);
       p.value = tp / th;
       p.value_text = fmt("%.2fx HDWF", p.value);
+      p.check = stored_ref_check(hp);
       table.push_back(p);
       if (per_second.count("dw_full")) {
         Row b = make_row("dw_full", "DW full car 10 s, passive / HDWF+");

@@ -16,8 +16,7 @@
 
 #include "handcoded_full_car.hpp"
 #ifdef HANDCODED_COMPILED_PARTS
-#include "eigen_linear_solver.hpp"  // core/src
-#include "serial_vector_ops.hpp"
+#include "compiled_parts.hpp"
 #endif
 
 int main(int argc, char** argv) {
@@ -36,13 +35,12 @@ int main(int argc, char** argv) {
   in.tables["Tphi"].rows = {{8.0, 0}, {9.0, 2000}, {11.0, 2000}, {12.0, 0}};
   in.tables["u2"].rows = {{13.0, 0}, {13.0, 0.01}, {13.5, 0.01}, {13.5, 0}};
   try {
-    vsim::bench::SolverParts parts;
 #ifdef HANDCODED_COMPILED_PARTS
     // handcoded_full_car_run_plus: SUNDIALS' vector operations and dense LU compiled, as vsim
-    // has them (Debian's are not optimised: docs/performance.md, "The baselines").
-    parts.vector_ops = vsim::core::detail::use_compiled_vector_ops;
-    parts.matrix_zero = vsim::core::detail::use_compiled_matrix_zero;
-    parts.dense_solver = vsim::core::detail::make_eigen_dense_solver;
+    // has them.
+    const vsim::bench::SolverParts parts = vsim::bench::compiled_solver_parts();
+#else
+    const vsim::bench::SolverParts parts;
 #endif
     const auto r =
         vsim::bench::run_handcoded_full_car(params, in, 15.0, 1e-6, 1e-9, 0.005, 5, parts);

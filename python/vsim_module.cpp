@@ -543,7 +543,7 @@ py::object run(const py::object& scenario, const py::dict& set, const py::object
   sc.render.present = false;
   scenarios::RunOptions ro;
   if (!params.is_none()) ro.parameter_set = py::str(params).cast<std::string>();
-  for (const auto& o : overrides(set)) ro.overrides.emplace_back(o.name, o.value);
+  ro.overrides = overrides(set);  // named set['k'] in errors
   std::shared_ptr<PyStep> step;
   if (py::isinstance<SampledController>(controller)) {
     const auto& c = controller.cast<const SampledController&>();

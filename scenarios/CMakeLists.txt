@@ -5,8 +5,8 @@ add_library(vsim::scenarios ALIAS vsim_scenarios)
 target_include_directories(vsim_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(vsim_scenarios PRIVATE VSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vsim_scenarios
-  PUBLIC vsim::core vsim::files
-  PRIVATE vsim::controllers vsim::vehicles vsim::tyres vsim_yaml nlohmann_json::nlohmann_json vsim_warnings)
+  PUBLIC vsim::core vsim::files vsim::vehicles  # RunOptions::overrides are vehicles::Override
+  PRIVATE vsim::controllers vsim::tyres vsim_yaml nlohmann_json::nlohmann_json vsim_warnings)
 
 # Parameter studies (vsim sweep): scenario and linearise cases, so above vsim::analysis_linear.
 find_package(Threads REQUIRED)

@@ -174,9 +174,9 @@ double verify_pitch(const PitchRun& run) {
                ("vsim_geometry_" + std::to_string(::getpid()));
   ro.parameter_set = run.parameter_set;
   ro.quiet = true;
-  ro.overrides = run.overrides;
-  for (const char* k : P::tyre_stiffness) ro.overrides.emplace_back(k, "1e9");
-  for (const char* b : P::outboard_brakes) ro.overrides.emplace_back(b, run.outboard ? "1" : "0");
+  for (const auto& [name, value] : run.overrides) ro.overrides.push_back({name, value});
+  for (const char* k : P::tyre_stiffness) ro.overrides.push_back({k, "1e9"});
+  for (const char* b : P::outboard_brakes) ro.overrides.push_back({b, run.outboard ? "1" : "0"});
   const scenarios::RunResult r = scenarios::run_scenario(s, ro);
   std::filesystem::remove_all(ro.out_dir);
   for (const auto& sig : r.signals)

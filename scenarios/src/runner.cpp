@@ -131,9 +131,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
         {sc.parameters[i].first, sc.parameters[i].second,
          file + ":" + std::to_string(line) + ": key 'parameters." + sc.parameters[i].first + "'"});
   }
-  for (std::size_t i = 0; i < opt.overrides.size(); ++i)
-    lo.overrides.push_back({opt.overrides[i].first, opt.overrides[i].second,
-                            i < opt.override_origins.size() ? opt.override_origins[i] : ""});
+  lo.overrides.insert(lo.overrides.end(), opt.overrides.begin(), opt.overrides.end());
   if (!fs::exists(sc.model))
     throw ScenarioError(file + ":" + std::to_string(sc.model_line) + ": key 'model': the file '" +
                         sc.model.string() +

@@ -365,10 +365,9 @@ CaseResult run_case(const Sweep& s, const SweepCase& c, const fs::path& run_dir)
       RunOptions ro;
       ro.out_dir = run_dir;
       ro.quiet = true;
-      for (std::size_t i = 0; i < s.parameters.size(); ++i) {
-        ro.overrides.emplace_back(s.parameters[i].name, format_value(c.values[i]));
-        ro.override_origins.push_back(parameter_origin(s, i));
-      }
+      for (std::size_t i = 0; i < s.parameters.size(); ++i)
+        ro.overrides.push_back(
+            {s.parameters[i].name, format_value(c.values[i]), parameter_origin(s, i)});
       try {
         const auto result = run_scenario(sc, ro);
         r.metrics = select(s.metrics, scenario_metrics(result.summary));

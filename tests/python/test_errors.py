@@ -67,3 +67,9 @@ def test_bad_arguments():
         vsim.ride(QUARTER_CAR, road="iso8608:Z", speed=20)
     with pytest.raises(KeyError, match="nope"):
         vsim.run(BASE)["nope"]
+
+
+def test_a_bad_set_value_is_named_by_its_keyword():
+    # vsim.run's set= reached the model as if from the command line ("--set ms=-5").
+    with pytest.raises(vsim.ModelError, match=r"value -5 \(from set\['ms'\]\) is below the minimum 0"):
+        vsim.run(BASE, set={"ms": -5})

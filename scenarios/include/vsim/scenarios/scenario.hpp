@@ -15,6 +15,7 @@
 #include "vsim/core/simulator.hpp"
 #include "vsim/files/error.hpp"
 #include "vsim/scenarios/road.hpp"
+#include "vsim/vehicles/vehicle.hpp"
 
 namespace vsim::controllers {
 struct ControllerSpec;
@@ -176,10 +177,10 @@ Scenario load_scenario_from_string(const std::string& yaml, const std::string& d
 struct RunOptions {
   std::filesystem::path out_dir;  ///< empty: runs/<scenario name>
   std::string parameter_set;      ///< overrides the scenario's parameter_set when not empty
-  std::vector<std::pair<std::string, std::string>> overrides;  ///< --set, after the scenario's
-  /// Where each of `overrides` comes from, for error messages (a sweep's parameter: "s.yaml:4:
-  /// key 'parameters.k1'"); a missing or empty entry is a --set option.
-  std::vector<std::string> override_origins;
+  /// Parameter overrides after the scenario's own. Each names where it comes from for error
+  /// messages (a sweep's "s.yaml:4: key 'parameters.k1'", Python's "set['k1']"); an empty
+  /// origin is a --set option.
+  std::vector<vehicles::Override> overrides;
   bool quiet = false;
   /// A controller in the loop given by the caller (the Python module's SampledController), in
   /// place of the scenario's `controller:`. Unknown signal names throw std::invalid_argument.
